@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/calibrate_command.hpp"
 #include "app/error_report.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
@@ -26,7 +27,8 @@ int run_cli(int argc, char** argv) {
       "Examples:\n"
       "  aspi run cases/thesis/pullout_rough_34.yaml --out runs/pullout_rough_34 --report\n"
       "  aspi report runs/pullout_rough_34\n"
-      "  aspi validate --json runs/validation.json\n\n"
+      "  aspi validate --json runs/validation.json\n"
+      "  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out runs/calibration_rough\n\n"
       "Exit codes: 0 success, 1 the computation failed, 2 bad input.\n"
       "Run `aspi <subcommand> --help` for the options of each.");
   RunOptions run_options;
@@ -35,6 +37,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* run = add_run_command(app, run_options);
   CLI::App* report = add_report_command(app, report_options);
   CLI::App* validate = add_validate_command(app, validate_options);
+  CalibrateOptions calibrate_options;
+  CLI::App* calibrate = add_calibrate_command(app, calibrate_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +50,7 @@ int run_cli(int argc, char** argv) {
     if (run->parsed()) return run_command(run_options);
     if (validate->parsed()) return validate_command(validate_options);
     if (report->parsed()) return report_command(report_options);
+    if (calibrate->parsed()) return calibrate_command(calibrate_options);
   } catch (...) {
     // The commands map their own errors; this is the last guard against a crash.
     return report_failure(std::current_exception(), Phase::computation);

@@ -1,6 +1,8 @@
 // A material point that owns its committed and trial states (integrate, then update or revert).
 #pragma once
 
+#include <vector>
+
 #include "interface/material_point.hpp"
 
 namespace aspi::interface {
@@ -29,6 +31,20 @@ class MaterialPointState {
   void update() { committed_ = trial_; }
   void revert() { trial_ = committed_; }
   void set_external(const ExternalState& external) { external_ = external; }
+  /// Appends the committed state to `out` (gradients, forces, internal variables: a checkpoint).
+  void save(std::vector<double>& out) const {
+    out.insert(out.end(), committed_.gradients.begin(), committed_.gradients.end());
+    out.insert(out.end(), committed_.forces.begin(), committed_.forces.end());
+    out.insert(out.end(), committed_.internal.begin(), committed_.internal.end());
+  }
+  /// Reads back what save() wrote (same model, so the same number of internal variables) and
+  /// advances `in` past it; the trial state becomes the restored one.
+  void restore(const double*& in) {
+    for (double& g : committed_.gradients) g = *in++;
+    for (double& f : committed_.forces) f = *in++;
+    for (double& q : committed_.internal) q = *in++;
+    trial_ = committed_;
+  }
 
   const PointState& committed() const { return committed_; }
   const PointState& trial_state() const { return trial_; }

@@ -131,6 +131,19 @@ void PipeSection::revert() {
   w_ = w_committed_;
 }
 
+void PipeSection::save(std::vector<double>& out) const {
+  for (const auto& p : points_) p.save(out);
+  out.insert(out.end(), v_max_.begin(), v_max_.end());
+  out.push_back(w_committed_);
+}
+
+void PipeSection::restore(const double*& in) {
+  for (auto& p : points_) p.restore(in);
+  for (double& v : v_max_) v = *in++;
+  w_committed_ = *in++;
+  w_ = w_committed_;
+}
+
 double PipeSection::mean_shear_stress() const {
   std::array<double, kPoints> tau{};
   for (int i = 0; i < kPoints; ++i) tau[i] = points_[i].trial_state().forces[0];

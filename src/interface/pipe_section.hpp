@@ -49,6 +49,10 @@ class PipeSection {
   bool trial(double u, std::string& why);
   void update();
   void revert();
+  /// Appends the committed state (points, largest openings, settlement) to `out`; restore()
+  /// reads it back and advances `in` (checkpoints of a structural analysis).
+  void save(std::vector<double>& out) const;
+  void restore(const double*& in);
 
   double resistance() const;  ///< axial force per length T = pi D <tau> (N/m)
   /// Consistent tangent dT/du of the last successful trial (N/m per m of slip): the points'

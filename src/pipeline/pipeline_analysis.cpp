@@ -359,6 +359,7 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
 
   StepRecord rec;
   rec.stage = stage;
+  rec.cycle = setup_.stages[stage].cycle;
   rec.step = step;
   rec.lambda = lambda;
   rec.dT = dT_;
@@ -366,7 +367,7 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   rec.ground_factor = gf_;
   rec.newton_iterations = iterations;
   rec.cuts = cuts;
-  double extremes[6] = {0, 0, 0, 0, 0, 0};
+  double extremes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   if (rank_ == 0) {
     const int n = setup_.elements + 1;
     const PetscScalar *xz, *sz;
@@ -378,8 +379,13 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     p.r_x.resize(n);
     p.r_y.resize(n);
     p.r_z.resize(n);
+    p.position.resize(n);
+    p.ground.resize(n);
     for (int i = 0; i < n; ++i) {
       p.x[i] = i * h_;
+      p.position[i] = {p.x[i], 0.0, 0.0};
+      p.ground[i] = {0.0, 0.0, 0.0};
+      p.ground[i][setup_.ground.component] = gf_ * setup_.ground.at(p.x[i]);
       std::memcpy(&p.u[i], xz + kDofsPerNode * i, sizeof(NodeDofs));
       p.r_x[i] = sz[kDofsPerNode * i + 0];
       p.r_y[i] = sz[kDofsPerNode * i + 1];
@@ -407,6 +413,10 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       }
     }
     const double c_out = 0.5 * setup_.pipe.D;
+    const double sigma_h = setup_.pipe.hoop_stress(p_);
+    auto von_mises = [sigma_h](double sigma_a) {
+      return std::sqrt(sigma_a * sigma_a - sigma_a * sigma_h + sigma_h * sigma_h);
+    };
     for (int i = 0; i < n; ++i) {
       p.N.push_back(N_sum[i] / count[i]);
       p.kappa_y.push_back(ky_sum[i] / count[i]);
@@ -415,7 +425,18 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       const double kappa = std::hypot(p.kappa_y.back(), p.kappa_z.back());
       p.eps_max.push_back(eps_a + c_out * kappa);
       p.eps_min.push_back(eps_a - c_out * kappa);
+      p.eps_bending.push_back(c_out * kappa);
+      // Elastic steel: fibre stress E (eps - eps0) with the Poisson part of eps0 excluded
+      // (the hoop stress enters the von Mises stress itself).
+      const double eps_free_thermal = setup_.pipe.alpha * dT_;
+      const double s_max =
+          setup_.pipe.E * (p.eps_max.back() - eps_free_thermal) + setup_.pipe.nu * sigma_h;
+      const double s_min =
+          setup_.pipe.E * (p.eps_min.back() - eps_free_thermal) + setup_.pipe.nu * sigma_h;
+      p.sigma_vm.push_back(std::max(von_mises(s_max), von_mises(s_min)));
     }
+    extremes[6] = *std::max_element(p.sigma_vm.begin(), p.sigma_vm.end());
+    extremes[7] = *std::max_element(p.eps_bending.begin(), p.eps_bending.end());
     extremes[0] = *std::max_element(p.N.begin(), p.N.end());
     extremes[1] = *std::min_element(p.N.begin(), p.N.end());
     extremes[2] = *std::max_element(p.eps_max.begin(), p.eps_max.end());
@@ -426,14 +447,17 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     petsc_check(VecRestoreArrayRead(Sz, &sz), "VecRestoreArrayRead");
     profile_ = std::move(p);
   }
-  MPI_Bcast(extremes, 6, MPI_DOUBLE, 0, comm_);
+  MPI_Bcast(extremes, 8, MPI_DOUBLE, 0, comm_);
   rec.N_max = extremes[0];
   rec.N_min = extremes[1];
   rec.eps_max = extremes[2];
   rec.eps_min = extremes[3];
   rec.ux_start = extremes[4];
   rec.ux_end = extremes[5];
+  rec.sigma_vm_max = extremes[6];
+  rec.eps_bending_max = extremes[7];
   history_.push_back(rec);
+  if (observer_) observer_(rec, profile_);
   petsc_check(VecDestroy(&Sz), "VecDestroy");
   petsc_check(VecDestroy(&Xz), "VecDestroy");
   petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");

@@ -1,6 +1,8 @@
 // Pipeline analysis on PETSc: beam elements on soil springs, load stages, Newton with cut-back.
 #pragma once
 
+#include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,20 +17,27 @@ namespace aspi::pipeline {
 
 /// Fields along the pipe at one converged state (gathered on rank 0; empty elsewhere).
 struct Profile {
-  std::vector<double> x;                 ///< node chainage (m)
-  std::vector<NodeDofs> u;               ///< node displacements (m) and rotations (rad)
-  std::vector<double> r_x, r_y, r_z;     ///< soil resistance per length at nodes (N/m)
-  std::vector<double> N;                 ///< axial force, mean of adjacent elements (N)
-  std::vector<double> kappa_y, kappa_z;  ///< curvatures, mean of adjacent element ends (1/m)
-  std::vector<double> eps_max, eps_min;  ///< extreme fibre axial strain (m/m), total
-  std::vector<double> x_element;         ///< element midpoint chainage (m)
-  std::vector<double> N_element;         ///< axial force at element midpoints (N)
-  std::vector<double> eps_element;       ///< centreline axial strain of elements (m/m)
+  std::vector<double> x;                        ///< node chainage (m)
+  std::vector<std::array<double, 3>> position;  ///< initial node position (m), global x y z
+  std::vector<NodeDofs> u;                      ///< node displacements (m) and rotations (rad)
+  std::vector<double> r_x, r_y, r_z;            ///< soil resistance per length at nodes (N/m)
+  std::vector<double> N;                        ///< axial force, mean of adjacent elements (N)
+  std::vector<double> kappa_y, kappa_z;         ///< curvatures, mean of adjacent element ends (1/m)
+  std::vector<double> eps_max, eps_min;         ///< extreme fibre axial strain (m/m), total
+  std::vector<double> x_element;                ///< element midpoint chainage (m)
+  std::vector<double> N_element;                ///< axial force at element midpoints (N)
+  std::vector<double> eps_element;              ///< centreline axial strain of elements (m/m)
+  /// Largest von Mises stress over the section's fibres at the node (Pa): axial fibre stress
+  /// with the hoop stress p D / (2 t) of the internal pressure.
+  std::vector<double> sigma_vm;
+  std::vector<double> eps_bending;            ///< bending strain (D/2) |kappa| at the node (m/m)
+  std::vector<std::array<double, 3>> ground;  ///< ground displacement at the node (m), x y z
 };
 
 /// One converged load increment.
 struct StepRecord {
   int stage = 0, step = 0;
+  int cycle = 0;               ///< the stage's load cycle (1, 2, ...), 0 outside cycles
   double lambda = 0.0;         ///< load factor within the stage (-)
   double dT = 0.0;             ///< temperature change (K)
   double pressure = 0.0;       ///< internal pressure (Pa)
@@ -38,7 +47,13 @@ struct StepRecord {
   double N_max = 0.0, N_min = 0.0;      ///< extreme axial force (N)
   double eps_max = 0.0, eps_min = 0.0;  ///< extreme fibre strain (m/m)
   double ux_start = 0.0, ux_end = 0.0;  ///< axial displacement of the end nodes (m)
+  double sigma_vm_max = 0.0;            ///< largest von Mises stress (Pa)
+  double eps_bending_max = 0.0;         ///< largest bending strain (m/m)
 };
+
+/// Called after every converged increment on every rank, with the record and (on rank 0) the
+/// gathered profile at that state; the app hangs progress, outputs and checkpoints here.
+using StepObserver = std::function<void(const StepRecord&, const Profile&)>;
 
 /// The analysis of one pipeline in the deal.II step style: run() sets up the mesh (DMDA 1D, 6 dof
 /// per node, stencil width 1) and the system, then for every load increment assembles residual
@@ -60,6 +75,8 @@ class PipelineAnalysis {
 
   const Profile& profile() const { return profile_; }  ///< last converged state (rank 0)
   const std::vector<Profile>& stage_profiles() const { return stage_profiles_; }
+  /// Sets the observer of converged increments (before run()).
+  void set_observer(StepObserver observer) { observer_ = std::move(observer); }
   const std::vector<StepRecord>& history() const { return history_; }
   const SoilSpring* axial_spring(int node) const;  ///< owned node's axial spring, or nullptr
   double element_length() const { return h_; }
@@ -103,6 +120,7 @@ class PipelineAnalysis {
   Profile profile_;
   std::vector<Profile> stage_profiles_;
   std::vector<StepRecord> history_;
+  StepObserver observer_;
   // Solver knobs (PETSc options).
   PetscReal dlambda_min_ = 1e-6, growth_ = 1.5;
   PetscInt easy_iterations_ = 4, max_cuts_ = 20;

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "interface/material_point.hpp"
 #include "interface/pipe_section.hpp"
@@ -22,6 +23,10 @@ class SoilSpring {
   virtual void revert() = 0;
   virtual double resistance() const = 0;  ///< r (N/m), same sign as z
   virtual double tangent() const = 0;     ///< dr/dz (N/m^2) at the trial state
+  /// Appends the committed state to `out` (checkpoints); restore_state() reads the same values
+  /// back, advancing `in`, and leaves the spring as if it had just been committed there.
+  virtual void save_state(std::vector<double>& out) const = 0;
+  virtual void restore_state(const double*& in) = 0;
 };
 
 /// Linear spring r = k z.
@@ -33,6 +38,8 @@ class LinearSpring final : public SoilSpring {
   void revert() override {}
   double resistance() const override { return r_; }
   double tangent() const override { return k_; }
+  void save_state(std::vector<double>&) const override {}  // stateless
+  void restore_state(const double*&) override {}
 
  private:
   double k_;
@@ -54,6 +61,8 @@ class BilinearSpring final : public SoilSpring {
   double resistance() const override { return r_; }
   double tangent() const override { return k_t_; }
   double plastic_displacement() const { return z_p_; }  ///< committed z_p (m)
+  void save_state(std::vector<double>& out) const override { out.push_back(z_p_); }
+  void restore_state(const double*& in) override { z_p_ = z_p_trial_ = *in++; }
 
  private:
   double k_, r_pos_, r_neg_;
@@ -75,6 +84,8 @@ class PipeSectionSpring final : public SoilSpring {
   double resistance() const override { return r_; }
   double tangent() const override { return k_t_; }
   const interface::PipeSection& section() const { return section_; }
+  void save_state(std::vector<double>& out) const override { section_.save(out); }
+  void restore_state(const double*& in) override { section_.restore(in); }
 
  private:
   std::shared_ptr<const interface::InterfaceModel> model_;

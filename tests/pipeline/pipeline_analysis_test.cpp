@@ -31,6 +31,8 @@ class StepLimitedSpring final : public SoilSpring {
   void revert() override { z_trial_ = z_committed_; }
   double resistance() const override { return k_ * z_trial_; }
   double tangent() const override { return k_; }
+  void save_state(std::vector<double>& out) const override { out.push_back(z_committed_); }
+  void restore_state(const double*& in) override { z_committed_ = z_trial_ = *in++; }
 
  private:
   double k_, max_;

@@ -1,0 +1,106 @@
+// `aspi calibrate SPEC.yaml --out DIR`: DEM virtual tests (stored or run), fit, model file, report.
+#include "app/calibrate_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "app/error_report.hpp"
+#include "app/report_calibration.hpp"
+#include "app/run_command.hpp"
+#include "calibration/calibration_run.hpp"
+#include "calibration/calibration_spec.hpp"
+#include "calibration/dem_test_store.hpp"
+#include "calibration/model_file_writer.hpp"
+#include "calibration/model_parameters.hpp"
+#include "core/errors.hpp"
+#include "core/logger.hpp"
+#include "io/run_directory.hpp"
+
+namespace aspi::app {
+
+namespace fs = std::filesystem;
+
+std::string default_calibration_store() {
+  return (fs::path(ASPI_SOURCE_DIR) / "dem_reference" / "results" / "calibration").string();
+}
+
+CLI::App* add_calibrate_command(CLI::App& app, CalibrateOptions& options) {
+  CLI::App* c = app.add_subcommand(
+      "calibrate",
+      "Calibrate an interface model on DEM virtual direct-shear tests (and lab targets)");
+  c->add_option("spec", options.spec,
+                "Calibration spec (YAML), e.g. cases/calibration/fujian_sand_rough.yaml")
+      ->required();
+  c->add_option("--out,-o", options.out, "Output directory for calibration.md and its plots")
+      ->required();
+  c->add_option("--jobs,-j", options.jobs, "DEM tests run at once, one thread each (default 1)")
+      ->check(CLI::Range(1, 64));
+  c->add_flag("--no-run", options.no_run,
+              "Use stored DEM curves only (a missing one is an error, exit 2)");
+  c->add_flag("--quiet,-q", options.quiet, "Print errors only");
+  c->footer(
+      "Example:\n  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out "
+      "runs/calibration_rough\n\n"
+      "Runs the DEM tests of the spec that are not in the store (dem_reference/results/"
+      "calibration/<hash>/,\nkeyed by a hash of their inputs), fits the listed model parameters "
+      "by GSL multifit_nlinear on\nwhole curves, writes the model file (the spec's model_out, or "
+      "DIR/<name>.yaml) and DIR/calibration.md\n(plots in DIR/plots, curves in DIR/curves, "
+      "numbers in DIR/calibration.json). Exit codes: 0 ok,\n1 the DEM or the fit failed, 2 bad "
+      "input.");
+  return c;
+}
+
+int calibrate_command(const CalibrateOptions& options) {
+  core::set_log_level(options.quiet ? core::LogLevel::quiet : core::LogLevel::normal);
+  std::optional<calibration::CalibrationSpec> spec;
+  try {
+    spec = calibration::read_calibration_spec(options.spec, default_calibration_store());
+    check_out_folder(options.out);
+  } catch (...) {
+    return report_failure(std::current_exception(), Phase::input);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const calibration::DemTestStore store(spec->store,
+                                        calibration::engine_commit(ASPI_SOURCE_DIR));
+  std::optional<calibration::CalibrationResult> result;
+  try {
+    result = calibration::run_calibration(*spec, store, !options.no_run, options.jobs,
+                                          [](const std::string& m) { core::log_info(m); });
+  } catch (...) {
+    return report_failure(std::current_exception(),
+                          options.no_run ? Phase::input : Phase::computation);
+  }
+  const fs::path model_file =
+      spec->model_out.empty() ? fs::path(options.out) / (spec->name + ".yaml") : spec->model_out;
+  try {
+    const io::RunDirectory dir(options.out);
+    const std::string text = calibration::model_file_text(*spec, *result, model_file);
+    const io::RunDirectory model_dir(fs::absolute(model_file).parent_path());
+    model_dir.write(model_file.filename().string(), text);
+    write_calibration_report(dir, *spec, *result, model_file.string());
+  } catch (...) {
+    return report_failure(std::current_exception(), Phase::output);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& q : result->parameters) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "  %-10s %10.4g +- %-9.2g %s", q.spec.name.c_str(),
+                  calibration::to_display_unit(q.spec.name, q.value),
+                  calibration::to_display_unit(q.spec.name, q.std_dev),
+                  calibration::parameter_unit(q.spec.name).c_str());
+    core::log_info(buf);
+  }
+  for (const auto& u : result->fit.unconstrained) core::log_info("  not constrained: " + u);
+  if (!options.quiet) {
+    std::printf("model: %s\nreport: %s (%.1f s: DEM %d run, %d reused; fit %.1f s)\n",
+                model_file.string().c_str(),
+                (fs::path(options.out) / "calibration.md").string().c_str(), seconds,
+                result->dem_runs, result->dem_reused, result->fit_seconds);
+  }
+  return core::kExitOk;
+}
+
+}  // namespace aspi::app

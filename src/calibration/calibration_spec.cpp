@@ -1,0 +1,234 @@
+// Reads a calibration spec (SPEC.yaml): start model, DEM micro-parameters, test matrix, fit setup.
+#include "calibration/calibration_spec.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "calibration/model_parameters.hpp"
+#include "core/dimension.hpp"
+#include "core/errors.hpp"
+#include "io/input_node.hpp"
+
+namespace aspi::calibration {
+
+namespace {
+
+namespace dim = core::dim;
+namespace fs = std::filesystem;
+
+void read_material(const io::InputNode& m, dem::Material& out) {
+  m.expect_keys({"density", "kn_over_r", "ks_over_kn", "friction", "rolling_stiffness",
+                 "rolling_strength", "surface_tension"});
+  out.density = m.quantity_in("density", dim::density, 0.0, 1e5, false, true);
+  out.kn_over_r = m.quantity_in("kn_over_r", dim::pressure, 0.0, 1e13, false, true);
+  out.ks_over_kn = m.number_or("ks_over_kn", out.ks_over_kn);
+  out.friction_angle = m.quantity_in("friction", dim::angle, 0.0, M_PI / 2, true, false);
+  out.rolling_stiffness = m.number_or("rolling_stiffness", out.rolling_stiffness);
+  out.rolling_strength = m.number_or("rolling_strength", out.rolling_strength);
+  out.surface_tension = m.quantity_or("surface_tension", dim::surface_tension, out.surface_tension);
+  try {
+    out.validate();
+  } catch (const std::invalid_argument& e) {
+    m.fail("", e.what());
+  }
+}
+
+DemSettings read_dem(const io::InputNode& d) {
+  d.expect_keys({"specimen", "soil", "surface", "loading", "numerics", "seeds", "history_every"});
+  DemSettings s;
+  dem::DirectShearSpec& b = s.base;
+  const io::InputNode g = d.at("specimen");
+  g.expect_keys({"length", "width", "height", "d_min", "d_max", "porosity"});
+  b.length = g.quantity_in("length", dim::length, 0.0, 1.0, false, true);
+  b.width = g.quantity_in("width", dim::length, 0.0, 1.0, false, true);
+  b.height = g.quantity_in("height", dim::length, 0.0, 1.0, false, true);
+  b.d_min = g.quantity_in("d_min", dim::length, 0.0, 0.1, false, true);
+  b.d_max = g.quantity_in("d_max", dim::length, b.d_min, 0.1, true, true);
+  b.porosity = g.number_in("porosity", 0.2, 0.9);
+  b.soil.name = "soil";
+  b.soil.friction_angle = 22.0 * M_PI / 180.0;
+  b.soil.rolling_stiffness = 0.8;
+  b.soil.rolling_strength = 0.8;
+  read_material(d.at("soil"), b.soil);
+  const io::InputNode f = d.at("surface");
+  f.expect_keys({"sphere_diameter", "roughness", "material"});
+  b.sphere_diameter = f.quantity_in("sphere_diameter", dim::length, 0.0, 0.1, false, true);
+  b.roughness = f.number_in("roughness", 0.0, 10.0, false, true);
+  b.surface.name = "surface";
+  b.surface.kn_over_r = 300e6;
+  b.surface.friction_angle = 20.0 * M_PI / 180.0;
+  b.surface.rolling_stiffness = 0.7;
+  b.surface.rolling_strength = 0.8;
+  read_material(f.at("material"), b.surface);
+  if (auto l = d.find("loading")) {
+    l->expect_keys({"velocity", "displacement"});
+    b.velocity = l->quantity_or("velocity", dim::velocity, b.velocity);
+    b.displacement = l->quantity_or("displacement", dim::length, b.displacement);
+    if (!(b.velocity > 0.0)) l->fail("velocity", "must be > 0");
+    if (!(b.displacement > 0.0)) l->fail("displacement", "must be > 0");
+  }
+  if (auto n = d.find("numerics")) {
+    n->expect_keys({"damping", "gravity", "time_step_factor"});
+    b.damping = n->number_or("damping", b.damping);
+    b.gravity = n->quantity_or("gravity", dim::acceleration, b.gravity);
+    b.time_step_factor = n->number_or("time_step_factor", b.time_step_factor);
+  }
+  if (auto q = d.find("seeds")) {
+    if (!q->is_sequence() || q->size() == 0) d.fail("seeds", "must be a list of integers");
+    s.seeds.clear();
+    for (std::size_t i = 0; i < q->size(); ++i) {
+      const double v = (*q)[i].as_number();
+      if (v < 0.0 || v != std::floor(v)) d.fail("seeds", "must be non-negative integers");
+      s.seeds.push_back(static_cast<std::uint64_t>(v));
+    }
+  }
+  s.history_every = d.integer_or("history_every", 500);
+  if (s.history_every < 1) d.fail("history_every", "must be >= 1");
+  return s;
+}
+
+VirtualTest read_test(const io::InputNode& t, const dem::DirectShearSpec& base) {
+  t.expect_keys({"name", "control", "normal_stress", "cns_stiffness", "roughness", "suction",
+                 "displacement", "cycles", "amplitude", "weight"});
+  VirtualTest v;
+  v.name = t.text("name");
+  v.sigma_n = t.quantity_in("normal_stress", dim::pressure, 0.0, 1e8, false, true);
+  v.cns = t.has("control") && t.choice("control", {"cnl", "cns"}) == "cns";
+  if (v.cns) v.k_cns = t.quantity_in("cns_stiffness", dim::stiffness_per_area, 0.0, 1e13);
+  if (!v.cns && t.has("cns_stiffness")) t.fail("cns_stiffness", "only for control: cns");
+  v.roughness =
+      t.has("roughness") ? t.number_in("roughness", 0.0, 10.0, false, true) : base.roughness;
+  v.suction = t.quantity_or("suction", dim::pressure, 0.0);
+  if (v.suction < 0.0) t.fail("suction", "must be >= 0");
+  if (v.suction > 0.0)
+    t.fail("suction",
+           "the DEM direct shear (dem_reference/dem/direct_shear.hpp) has no capillary slot "
+           "yet; only dry tests (0 kPa) can be run");
+  v.displacement = t.quantity_or("displacement", dim::length, base.displacement);
+  if (!(v.displacement > 0.0)) t.fail("displacement", "must be > 0");
+  v.cycles = t.integer_or("cycles", 0);
+  if (v.cycles < 0) t.fail("cycles", "must be >= 0");
+  if (v.cycles > 0) v.amplitude = t.quantity_in("amplitude", dim::length, 0.0, 0.1, false, true);
+  v.weight = t.has("weight") ? t.number_in("weight", 0.0, 1e6) : 1.0;
+  return v;
+}
+
+FitParameter read_parameter(const io::InputNode& p) {
+  p.expect_keys({"name", "start", "min", "max"});
+  FitParameter f;
+  const std::vector<std::string>& names = fittable_parameters();
+  f.name = p.choice("name", names);
+  const core::Dimension d = parameter_dimension(f.name);
+  const bool plain = d == dim::dimensionless;
+  auto value = [&](const std::string& key) {
+    return plain ? p.number(key) : p.quantity(key, d);
+  };
+  f.lo = value("min");
+  f.hi = value("max");
+  if (!(f.hi > f.lo)) p.fail("max", "must be above min");
+  f.start = value("start");
+  if (!(f.start > f.lo && f.start < f.hi)) p.fail("start", "must lie strictly between min and max");
+  return f;
+}
+
+LabTarget read_lab_target(const io::InputNode& t) {
+  t.expect_keys({"quantity", "normal_stress", "value", "weight", "source"});
+  LabTarget l;
+  l.quantity = t.choice("quantity", {"peak_friction_angle", "critical_friction_angle"});
+  l.sigma_n = t.quantity_in("normal_stress", dim::pressure, 0.0, 1e8, false, true);
+  l.value = t.quantity_in("value", dim::angle, 0.0, M_PI / 2, false, false);
+  l.weight = t.has("weight") ? t.number_in("weight", 0.0, 1e6) : 1.0;
+  l.source = t.text_or("source", "");
+  return l;
+}
+
+FitSettings read_fit(const io::InputNode& f) {
+  f.expect_keys({"parameters", "curves", "lab_targets", "points", "starts", "max_iterations",
+                 "model_step"});
+  FitSettings s;
+  const io::InputNode ps = f.at("parameters");
+  if (!ps.is_sequence() || ps.size() == 0) f.fail("parameters", "must be a non-empty list");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    s.parameters.push_back(read_parameter(ps[i]));
+    if (!seen.insert(s.parameters.back().name).second)
+      ps[i].fail("name", "parameter listed twice");
+  }
+  if (auto c = f.find("curves")) {
+    c->expect_keys({"shear_stress", "dilation", "normal_stress"});
+    auto weight = [&](const std::string& key, CurveWeight& w) {
+      if (auto n = c->find(key)) {
+        n->expect_keys({"weight"});
+        w.weight = n->number_in("weight", 0.0, 1e6);
+      }
+    };
+    weight("shear_stress", s.shear_stress);
+    weight("dilation", s.dilation);
+    weight("normal_stress", s.normal_stress);
+  }
+  if (auto l = f.find("lab_targets")) {
+    if (!l->is_sequence()) f.fail("lab_targets", "must be a list");
+    for (std::size_t i = 0; i < l->size(); ++i) s.lab_targets.push_back(read_lab_target((*l)[i]));
+  }
+  s.points = f.integer_or("points", s.points);
+  if (s.points < 5 || s.points > 2000) f.fail("points", "must be in [5, 2000]");
+  s.starts = f.integer_or("starts", s.starts);
+  if (s.starts < 1 || s.starts > 50) f.fail("starts", "must be in [1, 50]");
+  s.max_iterations = f.integer_or("max_iterations", s.max_iterations);
+  if (s.max_iterations < 1) f.fail("max_iterations", "must be >= 1");
+  s.model_step = f.quantity_or("model_step", dim::length, s.model_step);
+  if (!(s.model_step > 0.0 && s.model_step <= 1e-4)) f.fail("model_step", "must be in (0, 0.1 mm]");
+  return s;
+}
+
+}  // namespace
+
+CalibrationSpec read_calibration_spec(const fs::path& file, const fs::path& default_store) {
+  const io::InputNode root = io::InputNode::load_file(file);
+  root.expect_keys({"kind", "name", "title", "start_model", "model_out", "store", "dem", "tests",
+                    "fit", "notes"});
+  if (root.choice("kind", {"calibration"}) != "calibration") root.fail("kind", "must be calibration");
+  CalibrationSpec s;
+  s.file = file;
+  s.name = root.text("name");
+  for (char c : s.name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      root.fail("name", "use letters, digits, '_' and '-' only (it names the model file)");
+  s.title = root.text_or("title", s.name);
+  s.start_model = root.path("start_model");
+  s.start = drivers::read_interface_model(io::InputNode::load_file(s.start_model));
+  if (root.has("model_out")) s.model_out = root.path("model_out");
+  s.store = root.has("store") ? root.path("store") : default_store;
+  s.dem = read_dem(root.at("dem"));
+  const io::InputNode tests = root.at("tests");
+  if (!tests.is_sequence() || tests.size() == 0) root.fail("tests", "must be a non-empty list");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    s.tests.push_back(read_test(tests[i], s.dem.base));
+    if (!names.insert(s.tests.back().name).second) tests[i].fail("name", "test name used twice");
+    try {
+      dem::DirectShear probe(dem_spec_of(s, s.tests.back(), s.dem.seeds.front()));
+    } catch (const std::invalid_argument& e) {
+      tests[i].fail("", std::string("the DEM rejects this test: ") + e.what());
+    }
+  }
+  s.fit = read_fit(root.at("fit"));
+  return s;
+}
+
+dem::DirectShearSpec dem_spec_of(const CalibrationSpec& spec, const VirtualTest& t,
+                                 std::uint64_t seed) {
+  dem::DirectShearSpec d = spec.dem.base;
+  d.roughness = t.roughness;
+  d.sigma_n = t.sigma_n;
+  d.cns = t.cns;
+  d.k_cns = t.k_cns;
+  d.displacement = t.displacement;
+  d.cycles = t.cycles;
+  d.amplitude = t.cycles > 0 ? t.amplitude : d.amplitude;
+  d.seed = seed;
+  return d;
+}
+
+}  // namespace aspi::calibration

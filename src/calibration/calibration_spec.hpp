@@ -1,0 +1,95 @@
+// Reads a calibration spec (SPEC.yaml): start model, DEM micro-parameters, test matrix, fit setup.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dem/direct_shear.hpp"
+#include "drivers/interface_model_file.hpp"
+
+namespace aspi::calibration {
+
+/// One virtual direct-shear test of the matrix; run once per seed of the spec.
+struct VirtualTest {
+  std::string name;        ///< unique within the spec ("cnl_34")
+  double sigma_n = 34e3;   ///< initial (CNS) or constant (CNL) normal stress [Pa], compression +
+  bool cns = false;        ///< constant normal stiffness instead of constant load
+  double k_cns = 0.0;      ///< CNS stiffness d sigma_n / d v [Pa/m], dilation + raises sigma_n
+  double roughness = 0.0;  ///< requested DEM roughness R_n = R_max / d50 [-]
+  double suction = 0.0;    ///< matric suction [Pa] (0: dry; the DEM shear has no bridges yet)
+  double displacement = 0.0;  ///< monotonic shear displacement [m]
+  int cycles = 0;             ///< two-way cycles (0: monotonic)
+  double amplitude = 0.0;     ///< cyclic displacement amplitude [m]
+  double weight = 1.0;        ///< weight of this test's curves in the fit [-]
+};
+
+/// A model parameter the fit adjusts, with its bounds and starting point (SI).
+struct FitParameter {
+  std::string name;    ///< one of fittable_parameters()
+  double start = 0.0;  ///< starting value (SI; angles in rad)
+  double lo = 0.0;     ///< lower bound (SI)
+  double hi = 0.0;     ///< upper bound (SI)
+};
+
+/// How one kind of curve enters the residual vector.
+struct CurveWeight {
+  double weight = 1.0;  ///< relative weight [-]; 0 leaves the curve out
+};
+
+/// A lab datum (science.md section 4) the fitted model must also reproduce, in its own CNL
+/// element test at `sigma_n`.
+struct LabTarget {
+  std::string quantity;  ///< "peak_friction_angle" or "critical_friction_angle"
+  double sigma_n = 34e3;  ///< normal stress of the CNL test [Pa]
+  double value = 0.0;     ///< measured angle [rad]
+  double weight = 1.0;    ///< weight against one whole DEM curve [-]
+  std::string source;
+};
+
+struct FitSettings {
+  std::vector<FitParameter> parameters;
+  CurveWeight shear_stress{1.0};  ///< tau vs travel, normalised by the DEM curve's peak |tau|
+  CurveWeight dilation{0.5};      ///< v vs travel, normalised by the DEM curve's peak |v|
+  CurveWeight normal_stress{0.5};  ///< sigma_n vs travel (CNS tests only), by its peak
+  std::vector<LabTarget> lab_targets;
+  int points = 60;            ///< bins per curve along the travel [-]
+  int starts = 3;             ///< starting points (the spec's start and starts-1 spread ones)
+  int max_iterations = 60;    ///< trust-region iterations per start
+  double model_step = 10e-6;  ///< slip increment of the model's element tests [m]
+};
+
+/// The DEM side of the spec: everything of dem::DirectShearSpec except what a test sets.
+struct DemSettings {
+  dem::DirectShearSpec base;  ///< specimen, materials, sphere diameter, velocity, numerics
+  std::vector<std::uint64_t> seeds{1};
+  long history_every = 500;  ///< steps between recorded rows
+};
+
+struct CalibrationSpec {
+  std::filesystem::path file;  ///< the spec file
+  std::string name;            ///< model name: the output is <name>.yaml
+  std::string title;
+  std::filesystem::path start_model;  ///< interface model file the fit starts from
+  drivers::InterfaceDefinition start;  ///< its contents, read
+  std::filesystem::path model_out;     ///< where to write the model ("" = DIR/<name>.yaml)
+  std::filesystem::path store;         ///< DEM result store (default dem_reference/results/calibration)
+  DemSettings dem;
+  std::vector<VirtualTest> tests;
+  FitSettings fit;
+};
+
+/// Names of the model parameters a spec may fit: delta_cs (rad, sets M_c = tan delta_cs), n_b,
+/// n_d, A_d, h_hat (-), k_t, k_n (Pa/m), c_alpha, c_zeta (1/m), A_z, de_zeta, psi_formed (-).
+const std::vector<std::string>& fittable_parameters();
+
+/// Reads a spec; every error is a core::InputError with file, line and column. Relative paths
+/// are resolved against the spec's folder; `default_store` is used when the spec names none.
+CalibrationSpec read_calibration_spec(const std::filesystem::path& file,
+                                      const std::filesystem::path& default_store);
+
+/// The DEM input of test `t` with seed `seed` (base + the test's loading).
+dem::DirectShearSpec dem_spec_of(const CalibrationSpec& spec, const VirtualTest& t,
+                                 std::uint64_t seed);
+
+}  // namespace aspi::calibration

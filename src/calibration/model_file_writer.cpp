@@ -1,0 +1,117 @@
+// Writes a calibrated interface model file (models/<name>.yaml) with its calibration provenance.
+#include "calibration/model_file_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "calibration/model_parameters.hpp"
+#include "io/input_node.hpp"
+
+namespace aspi::calibration {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+}  // namespace
+
+std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult& r,
+                            const fs::path& out_file) {
+  const drivers::InterfaceDefinition& d = r.fitted;
+  const interface::CnsInterfaceParameters& p = d.parameters;
+  const io::InputNode start = io::InputNode::load_file(spec.start_model);
+  std::string soil;
+  if (start.at("soil").is_scalar()) {
+    const fs::path abs = fs::weakly_canonical(start.path("soil"));
+    const fs::path dir = fs::weakly_canonical(fs::absolute(out_file).parent_path());
+    soil = fs::relative(abs, dir).generic_string();
+  } else {
+    YAML::Emitter e;
+    e << YAML::Flow << start.at("soil").yaml();
+    soil = e.c_str();
+  }
+  std::ostringstream o;
+  o << "# " << d.name << ": CNS interface model calibrated by `aspi calibrate` on DEM direct shear.\n";
+  o << "kind: interface\n";
+  o << "name: " << quoted(spec.title) << "\n";
+  std::ostringstream prov;
+  prov << "Calibrated by aspi calibrate " << fs::path(spec.file).filename().string() << " on "
+       << r.date << " with the DEM engine at commit " << r.commit << " (dem_reference/, one thread, "
+       << "seeds";
+  for (auto s : spec.dem.seeds) prov << ' ' << s;
+  prov << "). Start model: " << fs::path(spec.start_model).filename().string()
+       << ". Fitted by GSL multifit_nlinear (trust region, " << spec.fit.starts
+       << " starts) on whole curves (shear stress, dilation";
+  if (spec.fit.normal_stress.weight > 0) prov << ", CNS normal stress";
+  prov << ") of the DEM tests:";
+  for (const TestOutcome& t : r.tests) {
+    prov << ' ' << t.test.name << " [weight " << num(t.test.weight) << ", DEM";
+    for (const DemCurve& c : t.dem) prov << ' ' << c.hash;
+    prov << "; RMSE tau " << num(t.rmse_tau * 1e-3) << " kPa, v " << num(t.rmse_dilation * 1e3)
+         << " mm";
+    if (t.test.cns) prov << ", sigma_n " << num(t.rmse_sigma * 1e-3) << " kPa";
+    prov << "]";
+  }
+  prov << ". Lab targets:";
+  if (r.lab.empty()) prov << " none";
+  for (const LabOutcome& l : r.lab)
+    prov << ' ' << l.target.quantity << " at " << num(l.target.sigma_n * 1e-3) << " kPa "
+         << num(l.target.value * 180 / M_PI) << " deg (weight " << num(l.target.weight)
+         << ", fitted " << num(l.fitted_value * 180 / M_PI) << " deg)";
+  prov << ". Fitted:";
+  for (const ParameterOutcome& q : r.parameters)
+    prov << ' ' << q.spec.name << ' ' << num(to_display_unit(q.spec.name, q.value)) << " +- "
+         << num(to_display_unit(q.spec.name, q.std_dev)) << ' ' << parameter_unit(q.spec.name)
+         << ';';
+  prov << " not constrained by the data:";
+  if (r.fit.unconstrained.empty()) prov << " none";
+  for (const auto& u : r.fit.unconstrained) prov << ' ' << u << ';';
+  prov << " Other constants are the start model's. Report: calibration.md of the run.";
+  o << "provenance: " << quoted(prov.str()) << "\n";
+  o << "soil: " << soil << "\n";
+  o << "surface:\n  name: " << quoted(d.surface) << "\n  R_max: " << num(d.R_n * d.soil.d50 * 1e3)
+    << " mm\n  hardness_HRA: " << num(d.hardness_HRA) << "\n  source: start model\n";
+  o << "friction:\n  delta_peak: " << num(d.delta_peak * 180 / M_PI) << " deg\n  delta_cs: "
+    << num(d.delta_cs * 180 / M_PI) << " deg\n"
+    << "  source: delta_cs fitted or from the start model; delta_peak the model's CNL peak at "
+       "34 kPa\n";
+  o << "cns_model:\n";
+  o << "  k_t: " << num(p.k_t * 1e-6) << " kPa/mm\n";
+  o << "  k_n: " << num(p.k_n * 1e-6) << " kPa/mm\n";
+  o << "  n_e: " << num(p.n_e) << "\n";
+  o << "  h_hat: " << num(p.h * p.t_s) << "\n";
+  o << "  A_d: " << num(p.A_d) << "\n";
+  o << "  n_d: " << num(p.n_d) << "\n";
+  o << "  n_b: " << num(p.n_b) << "\n";
+  o << "  c_alpha: " << num(p.c_alpha) << " 1/m\n";
+  o << "  A_z: " << num(p.A_z) << "\n";
+  o << "  c_zeta: " << num(p.c_zeta) << " 1/m\n";
+  o << "  de_zeta: " << num(p.de_zeta) << "\n";
+  o << "  psi_formed: " << num(p.psi_formed) << "\n";
+  const double n_band = p.t_s / d.soil.d50;
+  o << "  band_thickness_d50: {smooth: " << num(n_band) << ", rough: " << num(n_band)
+    << "}   # t_s of the start model for this surface\n";
+  o << "  unloading_ratio: " << num(d.unloading_ratio) << "\n";
+  if (p.c_int != 0.0) o << "  cohesion: " << num(p.c_int * 1e-3) << " kPa\n";
+  if (start.has("unsaturated"))
+    o << "unsaturated:\n  kappa_int: " << num(p.kappa_int) << "\n  source: start model\n";
+  return o.str();
+}
+
+}  // namespace aspi::calibration

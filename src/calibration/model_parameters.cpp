@@ -1,0 +1,93 @@
+// Named access to the fittable constants of a calibrated interface (get, set, dimension, unit).
+#include "calibration/model_parameters.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "calibration/calibration_spec.hpp"
+
+namespace aspi::calibration {
+
+namespace dim = core::dim;
+
+const std::vector<std::string>& fittable_parameters() {
+  static const std::vector<std::string> names = {
+      "delta_cs", "n_b", "n_d", "A_d", "h_hat", "k_t", "k_n",
+      "c_alpha",  "A_z", "c_zeta", "de_zeta", "psi_formed"};
+  return names;
+}
+
+core::Dimension parameter_dimension(const std::string& name) {
+  if (name == "delta_cs") return dim::angle;
+  if (name == "k_t" || name == "k_n") return dim::stiffness_per_area;
+  if (name == "c_alpha" || name == "c_zeta") return dim::inverse_length;
+  for (const auto& n : fittable_parameters())
+    if (n == name) return dim::dimensionless;
+  throw std::invalid_argument("not a fittable parameter: " + name);
+}
+
+std::string parameter_unit(const std::string& name) {
+  const core::Dimension d = parameter_dimension(name);
+  if (d == dim::angle) return "deg";
+  if (d == dim::stiffness_per_area) return "kPa/mm";
+  if (d == dim::inverse_length) return "1/m";
+  return "";
+}
+
+double to_display_unit(const std::string& name, double si) {
+  const core::Dimension d = parameter_dimension(name);
+  if (d == dim::angle) return si * 180.0 / M_PI;
+  if (d == dim::stiffness_per_area) return si * 1e-6;  // Pa/m -> kPa/mm
+  return si;
+}
+
+double get_parameter(const drivers::InterfaceDefinition& d, const std::string& name) {
+  const interface::CnsInterfaceParameters& p = d.parameters;
+  if (name == "delta_cs") return std::atan(p.M_c);
+  if (name == "n_b") return p.n_b;
+  if (name == "n_d") return p.n_d;
+  if (name == "A_d") return p.A_d;
+  if (name == "h_hat") return p.h * p.t_s;
+  if (name == "k_t") return p.k_t;
+  if (name == "k_n") return p.k_n;
+  if (name == "c_alpha") return p.c_alpha;
+  if (name == "A_z") return p.A_z;
+  if (name == "c_zeta") return p.c_zeta;
+  if (name == "de_zeta") return p.de_zeta;
+  if (name == "psi_formed") return p.psi_formed;
+  throw std::invalid_argument("not a fittable parameter: " + name);
+}
+
+void set_parameter(drivers::InterfaceDefinition& d, const std::string& name, double value) {
+  interface::CnsInterfaceParameters& p = d.parameters;
+  if (name == "delta_cs") {
+    d.delta_cs = value;
+    p.M_c = std::tan(value);
+  } else if (name == "n_b") {
+    p.n_b = value;
+  } else if (name == "n_d") {
+    p.n_d = value;
+  } else if (name == "A_d") {
+    p.A_d = value;
+  } else if (name == "h_hat") {
+    p.h = value / p.t_s;
+  } else if (name == "k_t") {
+    p.k_t = value;
+  } else if (name == "k_n") {
+    p.k_n = value;
+  } else if (name == "c_alpha") {
+    p.c_alpha = value;
+  } else if (name == "A_z") {
+    p.A_z = value;
+  } else if (name == "c_zeta") {
+    p.c_zeta = value;
+  } else if (name == "de_zeta") {
+    p.de_zeta = value;
+  } else if (name == "psi_formed") {
+    p.psi_formed = value;
+  } else {
+    throw std::invalid_argument("not a fittable parameter: " + name);
+  }
+}
+
+}  // namespace aspi::calibration
