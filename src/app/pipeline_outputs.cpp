@@ -176,7 +176,8 @@ std::string pipeline_profiles_csv(const PipelineCase& c, const pipeline::Pipelin
                                                                      a.history().back().pressure);
   for (std::size_t i = 0; i < p.x.size(); ++i) {
     double ground[3] = {0.0, 0.0, 0.0};
-    if (g.kind != pipeline::GroundMovement::Kind::none) ground[g.component] = gf * g.at(p.x[i]);
+    if (g.kind != pipeline::GroundMovement::Kind::none)
+      ground[g.component] = gf * g.at(p.x[i])[g.component];
     const pipeline::NodeDofs& u = p.u[i];
     csv.add_row({p.x[i],
                  u.ux / mm,

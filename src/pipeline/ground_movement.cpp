@@ -5,21 +5,32 @@
 
 namespace aspi::pipeline {
 
-double GroundMovement::at(double x) const {
+namespace {
+
+/// The pattern's amplitude at chainage x (m) for ground factor 1 (m).
+double amplitude(const GroundMovement& g, double x) {
   const double tol = 1e-9 * (1.0 + std::abs(x));
-  switch (kind) {
-    case Kind::none:
+  switch (g.kind) {
+    case GroundMovement::Kind::none:
       return 0.0;
-    case Kind::block:
+    case GroundMovement::Kind::block:
       // A node exactly on an edge carries half the movement: half its tributary length lies in
       // the moving block.
-      if (std::abs(x - x_start) <= tol || std::abs(x - x_end) <= tol) return 0.5 * delta;
-      return (x > x_start && x < x_end) ? delta : 0.0;
-    case Kind::step:
-      if (std::abs(x - x_start) <= tol) return 0.0;
-      return x < x_start ? -0.5 * delta : 0.5 * delta;
-  }  // switch (kind)
+      if (std::abs(x - g.x_start) <= tol || std::abs(x - g.x_end) <= tol) return 0.5 * g.delta;
+      return (x > g.x_start && x < g.x_end) ? g.delta : 0.0;
+    case GroundMovement::Kind::step:
+      if (std::abs(x - g.x_start) <= tol) return 0.0;
+      return x < g.x_start ? -0.5 * g.delta : 0.5 * g.delta;
+  }  // switch (g.kind)
   return 0.0;
+}
+
+}  // namespace
+
+std::array<double, 3> GroundMovement::at(double x) const {
+  std::array<double, 3> g{0.0, 0.0, 0.0};
+  g[component] = amplitude(*this, x);
+  return g;
 }
 
 }  // namespace aspi::pipeline

@@ -1,6 +1,8 @@
 // Ground displacement patterns applied at the far end of the soil springs (science.md section 9).
 #pragma once
 
+#include <array>
+
 namespace aspi::pipeline {
 
 /// Ground displacement pattern, applied at the far end of the springs and scaled by the ground
@@ -16,8 +18,9 @@ struct GroundMovement {
   double x_start = 0.0;  ///< chainage where the pattern starts (m)
   double x_end = 0.0;    ///< chainage where a block ends (m)
   double delta = 0.0;    ///< amplitude (m)
-  /// Ground displacement of the component at chainage x for ground factor 1 (m).
-  double at(double x) const;
+  /// Ground displacement at chainage x (m) for ground factor 1 (m), in the pipe's local frame
+  /// there: [axial (along increasing chainage), lateral, vertical (up)].
+  std::array<double, 3> at(double x) const;
 };
 
 }  // namespace aspi::pipeline

@@ -156,9 +156,10 @@ void PipelineAnalysis::set_loads(int stage, double lambda) {
   p_ = a.pressure + lambda * (b.pressure - a.pressure);
   gf_ = a.ground_factor + lambda * (b.ground_factor - a.ground_factor);
   eps0_ = setup_.pipe.free_strain(dT_, p_);
-  for (int c = 0; c < 3; ++c)
-    for (PetscInt i = xs_; i < xs_ + xm_; ++i)
-      ground_[c][i - xs_] = c == setup_.ground.component ? gf_ * setup_.ground.at(i * h_) : 0.0;
+  for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+    const std::array<double, 3> g = setup_.ground.at(i * h_);
+    for (int c = 0; c < 3; ++c) ground_[c][i - xs_] = gf_ * g[c];
+  }
   trial_valid_ = false;
 }
 
@@ -384,8 +385,8 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     for (int i = 0; i < n; ++i) {
       p.x[i] = i * h_;
       p.position[i] = {p.x[i], 0.0, 0.0};
-      p.ground[i] = {0.0, 0.0, 0.0};
-      p.ground[i][setup_.ground.component] = gf_ * setup_.ground.at(p.x[i]);
+      const std::array<double, 3> g = setup_.ground.at(p.x[i]);
+      p.ground[i] = {gf_ * g[0], gf_ * g[1], gf_ * g[2]};
       std::memcpy(&p.u[i], xz + kDofsPerNode * i, sizeof(NodeDofs));
       p.r_x[i] = sz[kDofsPerNode * i + 0];
       p.r_y[i] = sz[kDofsPerNode * i + 1];

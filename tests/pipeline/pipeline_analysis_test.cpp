@@ -140,14 +140,14 @@ TEST(PipelineAnalysis, RejectsBadSetup) {
 
 TEST(GroundMovement, BlockAndStepPatterns) {
   const GroundMovement block{GroundMovement::Kind::block, 0, 10.0, 20.0, 0.4};
-  EXPECT_DOUBLE_EQ(block.at(5.0), 0.0);
-  EXPECT_DOUBLE_EQ(block.at(10.0), 0.2);
-  EXPECT_DOUBLE_EQ(block.at(15.0), 0.4);
-  EXPECT_DOUBLE_EQ(block.at(25.0), 0.0);
+  EXPECT_DOUBLE_EQ(block.at(5.0)[0], 0.0);
+  EXPECT_DOUBLE_EQ(block.at(10.0)[0], 0.2);
+  EXPECT_DOUBLE_EQ(block.at(15.0)[0], 0.4);
+  EXPECT_DOUBLE_EQ(block.at(25.0)[0], 0.0);
   const GroundMovement step{GroundMovement::Kind::step, 1, 10.0, 0.0, 0.4};
-  EXPECT_DOUBLE_EQ(step.at(5.0), -0.2);
-  EXPECT_DOUBLE_EQ(step.at(10.0), 0.0);
-  EXPECT_DOUBLE_EQ(step.at(15.0), 0.2);
+  EXPECT_DOUBLE_EQ(step.at(5.0)[1], -0.2);
+  EXPECT_DOUBLE_EQ(step.at(10.0)[1], 0.0);
+  EXPECT_DOUBLE_EQ(step.at(15.0)[1], 0.2);
 }
 
 }  // namespace
