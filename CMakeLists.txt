@@ -11,7 +11,6 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ASPI_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(ASPI_BUILD_DEM "Build the embedded DEM reference engine (dem_reference/)" ON)
 
 # --- dependencies (all from Debian 12; see scripts/install-deps) -----------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,10 +34,9 @@ add_subdirectory(src/interface)
 add_subdirectory(src/guidelines)
 add_subdirectory(src/drivers)
 add_subdirectory(src/pipeline)
+# The DEM engine builds on its own; calibration runs its virtual tests.
+add_subdirectory(dem_reference)
 add_subdirectory(src/calibration)
-if(ASPI_BUILD_DEM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem_reference/CMakeLists.txt)
-  add_subdirectory(dem_reference)
-endif()
 add_subdirectory(src/app)
 
 if(ASPI_BUILD_TESTS)

@@ -1,7 +1,11 @@
-// Capillary slot variants: none, and constant-volume pendular bridges (Willett, Rabinovich).
+// Capillary slot variants: none, constant-volume closed forms (Willett, Rabinovich), and
+// suction-controlled Laplace-Young bridges (science.md section 6).
 #pragma once
 
+#include <memory>
+
 #include "dem/contact_slots.hpp"
+#include "dem/laplace_young.hpp"
 
 namespace aspi::dem {
 
@@ -27,6 +31,9 @@ class CapillaryClosedForm final : public CapillaryModel {
   int history_size() const override { return 1; }
   double rupture_distance(double r_a, double r_b) const override;
   double force(const ContactGeometry& g, const PairParams& p, double* history) const override;
+  double bridge_volume(const ContactGeometry& g, const PairParams&) const override {
+    return g.wall ? 0.5 * volume_ : volume_;
+  }
 
  private:
   Law law_;
@@ -34,5 +41,33 @@ class CapillaryClosedForm final : public CapillaryModel {
   double theta_;   ///< [rad]
   double s_c_;     ///< [m] rupture gap between spheres
 };                 // class CapillaryClosedForm
+
+/// Suction-controlled bridge (science.md section 6): the suction s is imposed, the bridge's
+/// shape, volume and force follow from the Laplace-Young tables of radius ratio 1 (computed once
+/// per contact angle), F = gamma_t R F*(s R / gamma_t, gap / R). Unequal spheres use the
+/// Derjaguin radius R = 2 r_a r_b / (r_a + r_b) (exact for ratio 1); against a wall the mirror
+/// pair (R = r_a, gap 2 d, the wall's bridge holding half its volume). Created at contact,
+/// ruptured beyond the largest gap with a solution; overlapping pairs feel the force at contact.
+/// History: one value, 1 while the bridge exists. gamma_t is the pair's (the materials' mean).
+class CapillaryLaplaceYoung final : public CapillaryModel {
+ public:
+  /// suction [Pa] > 0, theta [rad] contact angle in [0, 90) deg.
+  CapillaryLaplaceYoung(double suction, double theta);
+  std::string name() const override { return "laplace_young"; }
+  int history_size() const override { return 1; }
+  /// Without gamma_t: the range for gamma_t = 0.073 N/m (water); the engine calls the 3-arg one.
+  double rupture_distance(double r_a, double r_b) const override {
+    return rupture_distance(r_a, r_b, 0.073);
+  }
+  double rupture_distance(double r_a, double r_b, double gamma_t) const override;
+  double force(const ContactGeometry& g, const PairParams& p, double* history) const override;
+  double bridge_volume(const ContactGeometry& g, const PairParams& p) const override;
+  double suction() const { return suction_; }  ///< [Pa]
+
+ private:
+  double suction_;  ///< [Pa] u_a - u_w
+  double theta_;    ///< [rad]
+  std::shared_ptr<const LaplaceYoungTable> table_;
+};  // class CapillaryLaplaceYoung
 
 }  // namespace aspi::dem

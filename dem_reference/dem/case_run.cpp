@@ -98,6 +98,33 @@ class Reader {
     if (!v.IsScalar()) fail(v, full(key), "expected text");
     out = v.Scalar();
   }
+  /// A YAML sequence (empty node when absent).
+  YAML::Node sequence(const std::string& key) {
+    allowed_.insert(key);
+    YAML::Node v = node_[key];
+    if (v && !v.IsSequence()) fail(v, full(key), "must be a list");
+    return v;
+  }
+  /// A quantity from a scalar node (inside a list).
+  double quantity_of(const YAML::Node& v, const std::string& key, Dimension dim) const {
+    if (!v.IsScalar()) fail(v, key, "expected a " + dimension_name(dim));
+    try {
+      return parse_quantity(v.Scalar(), dim);
+    } catch (const std::invalid_argument& e) {
+      fail(v, key, e.what());
+    }
+  }
+  double number_of(const YAML::Node& v, const std::string& key) const {
+    try {
+      const double x = v.as<double>();
+      if (std::isfinite(x)) return x;
+    } catch (const YAML::Exception&) {
+    }
+    fail(v, key, "expected a plain number (dimensionless)");
+  }
+  Reader child_of(const YAML::Node& v, const std::string& key) const {
+    return Reader(v, file_, key);
+  }
   Reader child(const std::string& key, bool required = false) {
     YAML::Node v = get(key, required);
     if (!v) v = YAML::Node(YAML::NodeType::Map);
@@ -181,6 +208,163 @@ std::string vtu(const Simulation& sim) {
 
 constexpr double kDeg = 180.0 / M_PI;
 
+void read_capillary(Reader& r, const YAML::Node& root, std::string& model, double& suction,
+                    double& volume, double& theta) {
+  Reader g = r.child("capillary");
+  g.text("model", model);
+  if (model != "none" && model != "willett" && model != "rabinovich" && model != "laplace_young")
+    g.fail(root["capillary"]["model"], "capillary.model",
+           "unknown model '" + model + "' (known: none, willett, rabinovich, laplace_young)");
+  g.quantity("suction", Dimension::stress, suction, model == "laplace_young");
+  g.quantity("bridge_volume", Dimension::volume, volume,
+             model == "willett" || model == "rabinovich");
+  g.quantity("contact_angle", Dimension::angle, theta);
+  g.finish();
+}
+
+void read_triaxial(Reader& r, const YAML::Node& root, const std::string& path, CaseSpec& c) {
+  TriaxialSpec& s = c.triaxial;
+  r.integer("seed", s.seed);
+  {
+    Reader g = r.child("specimen", true);
+    g.quantity("side", Dimension::length, s.side, true);
+    g.quantity("d_min", Dimension::length, s.d_min);
+    g.quantity("d_max", Dimension::length, s.d_max);
+    g.number("f_s", s.f_s);
+    g.number("porosity", s.porosity);
+    const YAML::Node grad = g.sequence("gradation");
+    for (std::size_t k = 0; grad && k < grad.size(); ++k) {
+      const std::string key = "specimen.gradation[" + std::to_string(k) + "]";
+      if (!grad[k].IsSequence() || grad[k].size() != 2)
+        g.fail(grad[k], key, "expected [diameter, passing fraction]");
+      s.gradation.diameters.push_back(g.quantity_of(grad[k][0], key, Dimension::length));
+      s.gradation.passing.push_back(g.number_of(grad[k][1], key));
+    }
+    if (grad) {
+      try {
+        s.gradation.validate();
+      } catch (const std::invalid_argument& e) {
+        g.fail(grad, "specimen.gradation", e.what());
+      }
+    }
+    g.finish();
+  }
+  s.soil.name = "soil";
+  s.soil.friction_angle = 22.0 / kDeg;
+  s.soil.rolling_stiffness = 0.8;
+  s.soil.rolling_strength = 0.8;
+  read_material(r.child("soil"), s.soil);
+  {
+    Reader g = r.child("loading", true);
+    g.quantity("confining_stress", Dimension::stress, s.sigma_3, true);
+    std::string mode = "triaxial";
+    g.text("mode", mode);
+    if (mode != "triaxial" && mode != "oedometric")
+      g.fail(root["loading"]["mode"], "loading.mode", "must be triaxial or oedometric");
+    s.oedometric = mode == "oedometric";
+    double rate = s.strain_rate;
+    g.number("strain_rate_per_s", rate);
+    s.strain_rate = rate;
+    g.number("axial_strain", s.axial_strain);
+    g.finish();
+  }
+  read_capillary(r, root, s.capillary, s.suction, s.bridge_volume, s.contact_angle);
+  {
+    Reader g = r.child("numerics");
+    g.number("damping", s.damping);
+    g.number("time_step_factor", s.time_step_factor);
+    g.finish();
+  }
+  {
+    Reader g = r.child("output");
+    g.integer("history_every", c.output.history_every);
+    g.integer("snapshot_every", c.output.snapshot_every);
+    g.finish();
+    if (c.output.history_every < 1) throw CaseError(path + ": output.history_every must be >= 1");
+  }
+  r.finish();
+  try {
+    Triaxial probe(s);
+  } catch (const std::invalid_argument& e) {
+    throw CaseError(path + ": " + e.what());
+  }
+}
+
+/// The triaxial run: history.csv, summary.json, first and last snapshots (no checkpoint).
+int run_triaxial(const CaseSpec& c, const std::string& case_path, const fs::path& out) {
+  try {
+    fs::create_directories(out / "snapshots");
+    Triaxial tx(c.triaxial);
+    tx.sim().settings.threads = c.threads;
+    tx.prepare();
+    const Simulation& sim = tx.sim();
+    std::vector<TriaxialRecord> rows{tx.record()};
+    auto snapshot = [&]() {
+      char name[64];
+      std::snprintf(name, sizeof name, "particles_%09ld.vtu", sim.steps());
+      write_atomic(out / "snapshots" / name, vtu(sim));
+    };
+    snapshot();
+    const long s0 = sim.steps();
+    const auto t0 = std::chrono::steady_clock::now();
+    while (tx.phase() == Triaxial::Phase::compression) {
+      tx.advance(c.output.history_every);
+      const TriaxialRecord rec = tx.record();
+      if (!std::isfinite(rec.q)) {
+        std::cerr << "aspi-dem run: numerical failure at step " << sim.steps() << "\n";
+        return 1;
+      }
+      rows.push_back(rec);
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    snapshot();
+    std::ostringstream h;
+    h.precision(10);
+    h << "step,time_s,axial_strain,volumetric_strain,sigma_1_kPa,sigma_3_kPa,q_kPa,coordination,"
+         "capillary_stress_mean_kPa,degree_of_saturation\n";
+    for (const auto& r : rows)
+      h << r.step << ',' << r.time << ',' << r.axial_strain << ',' << r.volumetric_strain << ','
+        << r.sigma_1 * 1e-3 << ',' << r.sigma_3 * 1e-3 << ',' << r.q * 1e-3 << ',' << r.coordination
+        << ',' << r.capillary_mean * 1e-3 << ',' << r.saturation << '\n';
+    write_atomic(out / "history.csv", h.str());
+    std::size_t ip = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (rows[k].q > rows[ip].q) ip = k;
+    const TriaxialRecord& pk = rows[ip];
+    const double phi =
+        pk.sigma_1 + pk.sigma_3 > 0.0 ? std::asin(pk.q / (pk.sigma_1 + pk.sigma_3)) * kDeg : 0.0;
+    const long particles = static_cast<long>(sim.particles.size());
+    std::ostringstream j;
+    j.precision(8);
+    j << "{\n  \"kind\": \"triaxial\",\n  \"title\": \"" << c.title << "\",\n"
+      << "  \"mode\": \"" << (c.triaxial.oedometric ? "oedometric" : "triaxial") << "\",\n"
+      << "  \"f_s\": " << c.triaxial.f_s << ",\n"
+      << "  \"capillary\": \"" << c.triaxial.capillary << "\",\n"
+      << "  \"peak_deviatoric_stress_kPa\": " << pk.q * 1e-3 << ",\n"
+      << "  \"axial_strain_at_peak\": " << pk.axial_strain << ",\n"
+      << "  \"peak_friction_angle_deg\": " << phi << ",\n"
+      << "  \"final_volumetric_strain\": " << rows.back().volumetric_strain << ",\n"
+      << "  \"degree_of_saturation_at_peak\": " << pk.saturation << ",\n"
+      << "  \"capillary_stress_mean_at_peak_kPa\": " << pk.capillary_mean * 1e-3 << ",\n"
+      << "  \"particles\": " << particles << ",\n"
+      << "  \"steps\": " << sim.steps() << ",\n"
+      << "  \"time_step_s\": " << sim.settings.dt << ",\n"
+      << "  \"threads\": " << c.threads << ",\n"
+      << "  \"particle_steps_per_second\": "
+      << (seconds > 0.0 ? particles * static_cast<double>(sim.steps() - s0) / seconds : 0.0)
+      << "\n}\n";
+    write_atomic(out / "summary.json", j.str());
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "aspi-dem run: " << case_path << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "aspi-dem run: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 CaseSpec read_case(const std::string& path) {
@@ -197,11 +381,15 @@ CaseSpec read_case(const std::string& path) {
   Reader r(root, path, "");
   CaseSpec c;
   r.text("kind", c.kind, true);
-  if (c.kind != "direct_shear")
-    r.fail(root["kind"], "kind", "unknown kind '" + c.kind + "' (known: direct_shear)");
+  if (c.kind != "direct_shear" && c.kind != "triaxial")
+    r.fail(root["kind"], "kind", "unknown kind '" + c.kind + "' (known: direct_shear, triaxial)");
   r.text("title", c.title);
   r.integer("threads", c.threads);
   if (c.threads < 1) r.fail(root["threads"], "threads", "must be >= 1");
+  if (c.kind == "triaxial") {
+    read_triaxial(r, root, path, c);
+    return c;
+  }
   DirectShearSpec& s = c.shear;
   r.integer("seed", s.seed);
   {
@@ -212,8 +400,46 @@ CaseSpec read_case(const std::string& path) {
     g.quantity("d_min", Dimension::length, s.d_min, true);
     g.quantity("d_max", Dimension::length, s.d_max, true);
     g.number("porosity", s.porosity);
+    // gradation: [[diameter, mass fraction passing], ...], e.g. [["1 mm", 0], ["2 mm", 1]]
+    const YAML::Node grad = g.sequence("gradation");
+    for (std::size_t k = 0; grad && k < grad.size(); ++k) {
+      const std::string key = "specimen.gradation[" + std::to_string(k) + "]";
+      if (!grad[k].IsSequence() || grad[k].size() != 2)
+        g.fail(grad[k], key, "expected [diameter, passing fraction]");
+      s.gradation.diameters.push_back(g.quantity_of(grad[k][0], key, Dimension::length));
+      s.gradation.passing.push_back(g.number_of(grad[k][1], key));
+    }
+    if (grad) {
+      try {
+        s.gradation.validate();
+      } catch (const std::invalid_argument& e) {
+        g.fail(grad, "specimen.gradation", e.what());
+      }
+    }
+    // zones: [{from: 0 mm, to: 10 mm, f_s: 1, scale_surface_tension: true}, ...]
+    const YAML::Node zones = g.sequence("zones");
+    for (std::size_t k = 0; zones && k < zones.size(); ++k) {
+      const std::string key = "specimen.zones[" + std::to_string(k) + "]";
+      Reader z = g.child_of(zones[k], key);
+      RefinementZone zone;
+      z.quantity("from", Dimension::length, zone.z_lo, true);
+      z.quantity("to", Dimension::length, zone.z_hi, true);
+      z.number("f_s", zone.f_s, true);
+      std::string scale = "true";
+      z.text("scale_surface_tension", scale);
+      if (scale != "true" && scale != "false")
+        z.fail(zones[k]["scale_surface_tension"], key + ".scale_surface_tension",
+               "must be true or false");
+      zone.scale_surface_tension = scale == "true";
+      z.finish();
+      if (!(zone.f_s > 0.0) || !(zone.z_hi > zone.z_lo) || zone.z_lo < 0.0 ||
+          zone.z_hi > s.height * (1.0 + 1e-12))
+        g.fail(zones[k], key, "need f_s > 0 and 0 <= from < to <= specimen height");
+      s.zones.push_back(zone);
+    }
     g.finish();
   }
+  read_capillary(r, root, s.capillary, s.suction, s.bridge_volume, s.contact_angle);
   s.soil.name = "soil";
   s.soil.friction_angle = 22.0 / kDeg;
   s.soil.rolling_stiffness = 0.8;
@@ -279,6 +505,13 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
     return 2;
   }
   const fs::path out(out_dir);
+  if (c.kind == "triaxial") {
+    if (resume) {
+      std::cerr << "aspi-dem run: --resume is not available for kind: triaxial\n";
+      return 2;
+    }
+    return run_triaxial(c, case_path, out);
+  }
   const fs::path ckpt = out / "checkpoint.bin";
   std::vector<ShearRecord> rows;
   std::vector<std::pair<double, std::string>> snaps;  // (time, file) for the .pvd
@@ -370,12 +603,13 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
     std::ostringstream h;
     h.precision(10);
     h << "step,time_s,displacement_mm,shear_stress_kPa,normal_stress_kPa,dilation_mm,"
-         "friction_angle_deg,coordination,unbalanced_force_ratio,capillary_stress_zz_kPa\n";
+         "friction_angle_deg,coordination,unbalanced_force_ratio,capillary_stress_zz_kPa,"
+         "degree_of_saturation\n";
     for (const auto& r : rows)
       h << r.step << ',' << r.time << ',' << r.displacement * 1e3 << ',' << r.tau * 1e-3 << ','
         << r.sigma_n * 1e-3 << ',' << r.dilation * 1e3 << ','
         << (r.sigma_n > 0.0 ? std::atan(r.tau / r.sigma_n) * kDeg : 0.0) << ',' << r.coordination
-        << ',' << r.unbalanced << ',' << r.capillary_zz * 1e-3 << '\n';
+        << ',' << r.unbalanced << ',' << r.capillary_zz * 1e-3 << ',' << r.saturation << '\n';
     write_atomic(out / "history.csv", h.str());
 
     // Peak over the whole programme, critical state as the mean of the last fifth of the rows.
@@ -401,6 +635,8 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
       << "  \"sphere_spacing_mm\": " << ds.spacing() * 1e3 << ",\n"
       << "  \"porosity_after_consolidation\": " << porosity_0 << ",\n"
       << "  \"cycles_done\": " << ds.cycles_done() << ",\n"
+      << "  \"capillary\": \"" << c.shear.capillary << "\",\n"
+      << "  \"degree_of_saturation_final\": " << rows.back().saturation << ",\n"
       << "  \"particles\": " << particles << ",\n"
       << "  \"steps\": " << sim.steps() << ",\n"
       << "  \"time_step_s\": " << sim.settings.dt << ",\n"

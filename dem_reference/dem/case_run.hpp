@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dem/direct_shear.hpp"
+#include "dem/triaxial.hpp"
 
 namespace aspi::dem {
 
@@ -21,12 +22,13 @@ struct CaseOutput {
   long checkpoint_every = 20000;  ///< steps between checkpoints (always one at the end)
 };                                // struct CaseOutput
 
-/// A parsed case file (only kind: direct_shear so far).
+/// A parsed case file (kind: direct_shear or triaxial).
 struct CaseSpec {
   std::string kind;
   std::string title;
   int threads = 1;
-  DirectShearSpec shear;
+  DirectShearSpec shear;  ///< kind: direct_shear
+  TriaxialSpec triaxial;  ///< kind: triaxial
   CaseOutput output;
 };  // struct CaseSpec
 

@@ -24,6 +24,7 @@ const std::vector<RegistryEntry>& contact_registry() {
       {"capillary", "none", {}},
       {"capillary", "willett", {"bridge_volume", "contact_angle"}},
       {"capillary", "rabinovich", {"bridge_volume", "contact_angle"}},
+      {"capillary", "laplace_young", {"suction", "contact_angle"}},
   };
   return table;
 }
@@ -79,6 +80,11 @@ ContactLaw::ContactLaw(const ContactLawSpec& spec) : spec_(spec) {
   }
   if (spec.capillary == "none") {
     capillary_ = std::make_unique<CapillaryNone>();
+  } else if (spec.capillary == "laplace_young") {
+    if (!spec.options.count("suction"))
+      throw std::invalid_argument("contact law: capillary 'laplace_young' needs suction");
+    capillary_ = std::make_unique<CapillaryLaplaceYoung>(option(spec, "suction", 0.0),
+                                                         option(spec, "contact_angle", 0.0));
   } else {
     if (!spec.options.count("bridge_volume"))
       throw std::invalid_argument("contact law: capillary '" + spec.capillary +

@@ -15,8 +15,9 @@ struct ContactLawSpec {
   std::string normal = "linear";          ///< linear | linear_dashpot
   std::string tangential = "coulomb";     ///< none | coulomb
   std::string rolling = "none";           ///< none | epp
-  std::string capillary = "none";         ///< none | willett | rabinovich
-  std::map<std::string, double> options;  ///< e.g. clip_tension, bridge_volume, contact_angle
+  std::string capillary = "none";         ///< none | willett | rabinovich | laplace_young
+  std::map<std::string, double> options;  ///< clip_tension, bridge_volume [m^3], contact_angle
+                                          ///< [rad], suction [Pa]
 };                                        // struct ContactLawSpec
 
 /// One row of the registry: slot, variant name, the options it reads.
@@ -58,6 +59,10 @@ class ContactLaw {
   /// [m] largest gap at which the pair still interacts (capillary rupture), 0 without bridges.
   double interaction_range(double r_a, double r_b) const {
     return capillary_->rupture_distance(r_a, r_b);
+  }
+  /// [m] the same for a pair whose liquid has surface tension gamma_t [N/m].
+  double interaction_range(double r_a, double r_b, double gamma_t) const {
+    return capillary_->rupture_distance(r_a, r_b, gamma_t);
   }
 
   /// Evaluates the slots; `touching` is g.delta > 0. Returns false when the pair exerts nothing

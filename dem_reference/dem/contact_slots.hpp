@@ -57,6 +57,16 @@ class CapillaryModel {
   virtual bool active() const { return true; }
   /// [m] largest gap at which a bridge between radii r_a, r_b survives (0 when none).
   virtual double rupture_distance(double r_a, double r_b) const = 0;
+  /// [m] the same for a pair whose liquid has surface tension gamma_t [N/m] (suction-controlled
+  /// bridges depend on it; the closed forms do not).
+  virtual double rupture_distance(double r_a, double r_b, double /*gamma_t*/) const {
+    return rupture_distance(r_a, r_b);
+  }
+  /// [m^3] liquid held by the bridge of this contact (a wall holds half the mirror pair's
+  /// bridge); 0 when none. Reporting only (degree of saturation).
+  virtual double bridge_volume(const ContactGeometry& /*g*/, const PairParams& /*p*/) const {
+    return 0.0;
+  }
   /// [N] attraction >= 0; history holds the bridge state (created at contact, ruptured beyond
   /// rupture_distance). For delta > 0 the force is that at zero gap (science.md section 6).
   virtual double force(const ContactGeometry& g, const PairParams& p, double* history) const = 0;

@@ -5,6 +5,7 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "dem/packing.hpp"
@@ -61,8 +62,28 @@ DirectShear::DirectShear(const DirectShearSpec& s) : spec_(s) {
   bottom.friction_angle = 0.0;  // frictionless plane through the surface spheres' centres
   ContactLawSpec law;
   if (s.soil.rolling_strength > 0.0 || s.surface.rolling_strength > 0.0) law.rolling = "epp";
-  sim_ = std::make_unique<Simulation>(law, std::vector<Material>{s.soil, s.surface, top, bottom},
-                                      dom, set);
+  if (s.capillary != "none") {
+    law.capillary = s.capillary;
+    law.options["contact_angle"] = s.contact_angle;
+    if (s.capillary == "laplace_young") {
+      law.options["suction"] = s.suction;
+    } else {
+      law.options["bridge_volume"] = s.bridge_volume;
+    }
+  }
+  if (!s.gradation.empty()) s.gradation.validate();
+  std::vector<Material> mats{s.soil, s.surface, top, bottom};
+  for (std::size_t z = 0; z < s.zones.size(); ++z) {
+    const RefinementZone& zone = s.zones[z];
+    require(zone.f_s > 0.0 && zone.z_hi > zone.z_lo && zone.z_lo >= 0.0 &&
+                zone.z_hi <= s.height * (1.0 + 1e-12),
+            "zone " + std::to_string(z) + ": need f_s > 0 and 0 <= z_lo < z_hi <= height");
+    Material m = s.soil;  // zone z's particles: material 4 + z
+    m.name = "soil_zone_" + std::to_string(z);
+    if (zone.scale_surface_tension) m.surface_tension *= zone.f_s;
+    mats.push_back(m);
+  }
+  sim_ = std::make_unique<Simulation>(law, mats, dom, set);
   Simulation& sim = *sim_;
   std::vector<Vec3> centres;
   std::vector<double> radii;
@@ -96,10 +117,39 @@ void DirectShear::prepare() {
   const double r1 = 0.5 * s.d_max;
   const double r3 =
       r1 > r0 ? (std::pow(r1, 4) - std::pow(r0, 4)) / (4.0 * (r1 - r0)) : r0 * r0 * r0;
-  const int n =
-      static_cast<int>(std::lround(volume * (1.0 - s.porosity) / (4.0 / 3.0 * M_PI * r3)));
-  require(n >= 10, "the box holds fewer than 10 particles");
-  place_on_lattice(sim, n, r0, r1, {0.0, 0.0, R}, {s.length, width, R + s.height}, kSoil, s.seed);
+  if (s.gradation.empty() && s.zones.empty()) {
+    const int n =
+        static_cast<int>(std::lround(volume * (1.0 - s.porosity) / (4.0 / 3.0 * M_PI * r3)));
+    require(n >= 10, "the box holds fewer than 10 particles");
+    place_on_lattice(sim, n, r0, r1, {0.0, 0.0, R}, {s.length, width, R + s.height}, kSoil, s.seed);
+  } else {
+    // Gradation and/or zones: each zone's slice gets its share of the solid volume.
+    SizeDistribution dist = s.gradation;
+    if (dist.empty()) {  // uniform by number in [d_min, d_max]: mass passing ~ d^4
+      for (int k = 0; k <= 16; ++k) {
+        const double d = s.d_min + (s.d_max - s.d_min) * k / 16.0;
+        dist.diameters.push_back(d);
+        dist.passing.push_back((std::pow(d, 4) - std::pow(s.d_min, 4)) /
+                               (std::pow(s.d_max, 4) - std::pow(s.d_min, 4)));
+      }
+      if (!(s.d_max > s.d_min)) throw std::invalid_argument("direct_shear: need d_max > d_min");
+    }
+    std::vector<RefinementZone> zones = s.zones;
+    if (zones.empty()) zones.push_back({0.0, s.height, 1.0, false});
+    for (std::size_t z = 0; z < zones.size(); ++z) {
+      const RefinementZone& zone = zones[z];
+      const double share = (zone.z_hi - zone.z_lo) / s.height;
+      const double f3 = zone.f_s * zone.f_s * zone.f_s;
+      const int n = static_cast<int>(
+          std::lround(volume * share * (1.0 - s.porosity) / (M_PI / 6.0 * dist.mean_d3() * f3)));
+      require(n >= 1, "zone " + std::to_string(z) + " holds no particle");
+      const int material = s.zones.empty() ? kSoil : 4 + static_cast<int>(z);
+      place_graded(sim, n, dist, zone.f_s, {0.0, 0.0, R + zone.z_lo},
+                   {s.length, width, R + zone.z_hi}, material, s.seed + z, static_cast<int>(z));
+    }
+    require(sim.particles.size() - sim.clumps.members.size() >= 10,
+            "the box holds fewer than 10 particles");
+  }
   sim.settings.dt = s.time_step_factor * sim.critical_time_step();
   ExpansionOptions ex;
   ex.target_porosity = s.porosity;
@@ -191,6 +241,12 @@ ShearRecord DirectShear::record() const {
   r.unbalanced = sim.unbalanced_force_ratio();
   const double volume = area_ * (tw.position - 0.0);
   r.capillary_zz = sim.capillary_stress(volume)(2, 2);
+  double solid = 0.0;  // [m^3] free particles (overlaps neglected)
+  for (std::size_t a = 0; a < sim.particles.size(); ++a)
+    if (sim.particles.motion[a] == Motion::free)
+      solid += 4.0 / 3.0 * M_PI * std::pow(sim.particles.r[a], 3);
+  const double voids = free_volume() - solid;
+  r.saturation = voids > 0.0 ? sim.liquid_volume() / voids : 0.0;
   return r;
 }
 

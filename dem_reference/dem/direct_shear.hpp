@@ -4,7 +4,10 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "dem/packing.hpp"
 #include "dem/simulation.hpp"
 
 namespace aspi::dem {
@@ -37,7 +40,15 @@ struct DirectShearSpec {
   std::uint64_t seed = 1;           ///< lattice jitter and radii
   double consolidation_tolerance = 0.02;  ///< [-] |sigma - sigma_n| / sigma_n to start shear
   long max_consolidation_steps = 200000;  ///< numerical failure beyond this
-};                                        // struct DirectShearSpec
+  std::string capillary = "none";  ///< capillary slot: none | willett | rabinovich | laplace_young
+  double suction = 0.0;            ///< [Pa] laplace_young: imposed matric suction s = u_a - u_w
+  double bridge_volume = 0.0;      ///< [m^3] willett, rabinovich: liquid per bridge
+  double contact_angle = 0.0;      ///< [rad] liquid-solid contact angle theta
+  /// Particle size distribution (diameters [m], passing fractions [-] by number, increasing);
+  /// empty: uniform in [d_min, d_max]. Refinement zones by height above the surface.
+  SizeDistribution gradation;
+  std::vector<RefinementZone> zones;
+};  // struct DirectShearSpec
 
 /// One history row.
 struct ShearRecord {
@@ -50,6 +61,7 @@ struct ShearRecord {
   double coordination = 0.0;  ///< [-] mean contacts per free particle
   double unbalanced = 0.0;    ///< [-] unbalanced force ratio
   double capillary_zz = 0.0;  ///< [Pa] vertical capillary stress, tension +
+  double saturation = 0.0;    ///< [-] degree of saturation: bridge liquid / void volume
 };                            // struct ShearRecord
 
 /// Builds the specimen, consolidates it and shears it; the state checkpoints with save().

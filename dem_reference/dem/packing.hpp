@@ -2,10 +2,44 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "dem/simulation.hpp"
 
 namespace aspi::dem {
+
+/// Particle size distribution given as a gradation: diameters [m], increasing, with the
+/// fraction passing by mass (sieve curve) at each, rising from 0 to 1; linear between points.
+/// Sampling is by number (the number density is the mass density / d^3).
+struct SizeDistribution {
+  std::vector<double> diameters;  ///< [m]
+  std::vector<double> passing;    ///< [-] mass fraction finer than each diameter
+  bool empty() const { return diameters.empty(); }
+  /// Throws std::invalid_argument for fewer than two points, d <= 0, non-increasing d or passing
+  /// fractions, or passing fractions not from 0 to 1.
+  void validate() const;
+  /// [m] diameter at the number-cumulative fraction u in [0, 1].
+  double diameter_at(double u) const;
+  /// [m^3] mean of d^3 over the number distribution.
+  double mean_d3() const;
+  double d_max() const { return diameters.back(); }  ///< [m]
+};                                                   // struct SizeDistribution
+
+/// A particle-refinement zone (science.md section 6): the specimen's slice of heights [z_lo, z_hi)
+/// [m] above its bottom, particles scaled by f_s relative to the base distribution; with
+/// scale_surface_tension the zone's liquid has gamma_t times f_s (the capillary scaling law).
+struct RefinementZone {
+  double z_lo = 0.0;  ///< [m]
+  double z_hi = 0.0;  ///< [m]
+  double f_s = 1.0;   ///< [-] size scaling factor
+  bool scale_surface_tension = true;
+};  // struct RefinementZone
+
+/// Places n spheres with diameters f_s * dist.diameter_at(U) at the nodes of a jittered cubic
+/// lattice filling [lo, hi] [m] (deterministic for a seed), tagged with `zone`; returns the
+/// first index.
+int place_graded(Simulation& sim, int n, const SizeDistribution& dist, double f_s, const Vec3& lo,
+                 const Vec3& hi, int material, std::uint64_t seed, int zone);
 
 /// Options of the radius expansion.
 struct ExpansionOptions {

@@ -37,7 +37,9 @@ Simulation::Simulation(ContactLawSpec law, std::vector<Material> materials_in, D
       law_(std::make_shared<const ContactLaw>(law)) {}
 
 double Simulation::range_of(int a, int b) const {
-  return law_->interaction_range(particles.r[a], particles.r[b]);
+  const int nm = static_cast<int>(materials.size());
+  const double gamma_t = mix_[particles.material[a] * nm + particles.material[b]].gamma_t;
+  return law_->interaction_range(particles.r[a], particles.r[b], gamma_t);
 }
 
 void Simulation::initialise() {
@@ -87,7 +89,11 @@ void Simulation::initialise() {
   skin_ = settings.skin > 0.0 ? settings.skin : settings.skin_ratio * r_max;
   if (!(skin_ > 0.0)) throw std::invalid_argument("simulation: Verlet skin must be > 0");
   max_range_ = 0.0;
-  if (law_->has_capillary()) max_range_ = law_->interaction_range(r_max, r_max);
+  if (law_->has_capillary()) {
+    double gamma_max = 0.0;  // [N/m] the range grows with the surface tension
+    for (const auto& pc : mix_) gamma_max = std::max(gamma_max, pc.gamma_t);
+    max_range_ = law_->interaction_range(r_max, r_max, gamma_max);
+  }
   clumps.update_members(particles);
   pairs_ = PairList{};
   pairs_.stride = law_->history_size();
@@ -183,13 +189,22 @@ void Simulation::contact_forces() {
     const Vec3 d = P.x[b] + pairs_.shift[k] - P.x[a];
     const double dist2 = norm2(d);
     const double r_sum = P.r[a] + P.r[b];
-    double reach = r_sum;
-    if constexpr (cap) {
-      reach += law.interaction_range(P.r[a], P.r[b]);
-      pair_cap_[k] = 0.0;
-    }
     pair_touch_[k] = 0;
-    if (dist2 >= reach * reach) {
+    if constexpr (cap) {
+      pair_cap_[k] = 0.0;
+      // The exact (costly) range only for gaps inside the largest one.
+      const double outer = r_sum + max_range_;
+      bool out = dist2 >= outer * outer;
+      if (!out && dist2 >= r_sum * r_sum) {
+        const double gamma_t = mix_[P.material[a] * nm + P.material[b]].gamma_t;
+        const double reach = r_sum + law.interaction_range(P.r[a], P.r[b], gamma_t);
+        out = dist2 >= reach * reach;
+      }
+      if (out) {
+        for (int q = 0; q < st; ++q) h[q] = 0.0;
+        return false;
+      }
+    } else if (dist2 >= r_sum * r_sum) {
       for (int q = 0; q < st; ++q) h[q] = 0.0;
       return false;
     }
@@ -297,7 +312,10 @@ void Simulation::contact_forces() {
       wall_f_[slot] = {};
       const double dist = (P.x[a][w.axis] - w.position) * w.side;  // [m] centre to plane
       const double delta = P.r[a] - dist;
-      const double range = cap ? 0.5 * law.interaction_range(P.r[a], P.r[a]) : 0.0;
+      const double range =
+          cap ? 0.5 * law.interaction_range(P.r[a], P.r[a],
+                                            mix_wall_[P.material[a] * nm + w.material].gamma_t)
+              : 0.0;
       if (delta <= -range) {
         for (int q = 0; q < st; ++q) h[q] = 0.0;
         continue;

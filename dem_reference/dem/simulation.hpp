@@ -78,6 +78,9 @@ class Simulation {
   Eigen::Matrix3d capillary_stress(double volume) const;
   /// Largest stable step estimate 0.2 * min sqrt(m / k_n) [s].
   double critical_time_step() const;
+  /// [m^3] liquid held by the live capillary bridges of the last step (sphere-wall bridges
+  /// count half the mirror pair's); degree of saturation = liquid_volume / void volume.
+  double liquid_volume() const;
   /// Number of live capillary bridges in the last step.
   long bridges() const { return bridges_; }
 

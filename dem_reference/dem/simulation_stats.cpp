@@ -105,6 +105,40 @@ Eigen::Matrix3d Simulation::capillary_stress(double volume) const {
   return s / volume;
 }
 
+double Simulation::liquid_volume() const {
+  if (!law_->has_capillary()) return 0.0;
+  const Particles& P = particles;
+  const int nm = static_cast<int>(materials.size());
+  const CapillaryModel& cap = law_->capillary();
+  double v = 0.0;
+  for (std::size_t k = 0; k < pair_cap_.size(); ++k) {
+    if (pair_cap_[k] <= 0.0) continue;
+    const int a = pairs_.i[k];
+    const int b = pairs_.j[k];
+    ContactGeometry g;
+    g.r_a = P.r[a];
+    g.r_b = P.r[b];
+    g.delta = g.r_a + g.r_b - norm(P.x[b] + pairs_.shift[k] - P.x[a]);
+    v += cap.bridge_volume(g, pair_params(mix_[P.material[a] * nm + P.material[b]], g.r_a, g.r_b));
+  }
+  const std::size_t nw = walls.size();
+  const int st = pairs_.stride;
+  const int off_c = law_->layout().off_c;
+  for (std::size_t a = 0; a < P.size(); ++a)
+    for (std::size_t wi = 0; wi < nw; ++wi) {
+      if (wall_history_.size() < (a * nw + wi + 1) * st) continue;
+      if (wall_history_[(a * nw + wi) * st + off_c] == 0.0) continue;
+      const Wall& w = walls[wi];
+      ContactGeometry g;
+      g.wall = true;
+      g.r_a = g.r_b = P.r[a];
+      g.delta = P.r[a] - (P.x[a][w.axis] - w.position) * w.side;
+      v += cap.bridge_volume(g,
+                             pair_params(mix_wall_[P.material[a] * nm + w.material], g.r_a, g.r_a));
+    }
+  return v;
+}
+
 double Simulation::critical_time_step() const {
   double dt = 1e300;
   for (std::size_t a = 0; a < particles.size(); ++a) {

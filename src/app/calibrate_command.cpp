@@ -62,8 +62,7 @@ int calibrate_command(const CalibrateOptions& options) {
     return report_failure(std::current_exception(), Phase::input);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const calibration::DemTestStore store(spec->store,
-                                        calibration::engine_commit(ASPI_SOURCE_DIR));
+  const calibration::DemTestStore store(spec->store, calibration::engine_commit(ASPI_SOURCE_DIR));
   std::optional<calibration::CalibrationResult> result;
   try {
     result = calibration::run_calibration(*spec, store, !options.no_run, options.jobs,

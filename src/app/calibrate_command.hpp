@@ -8,9 +8,9 @@
 namespace aspi::app {
 
 struct CalibrateOptions {
-  std::string spec;   ///< the calibration spec (YAML)
-  std::string out;    ///< output directory (report, curves, calibration.json)
-  int jobs = 1;       ///< DEM tests run at once (each on one thread)
+  std::string spec;     ///< the calibration spec (YAML)
+  std::string out;      ///< output directory (report, curves, calibration.json)
+  int jobs = 1;         ///< DEM tests run at once (each on one thread)
   bool no_run = false;  ///< use stored DEM curves only; a missing one is bad input
   bool quiet = false;
 };

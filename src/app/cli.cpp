@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/bench_command.hpp"
 #include "app/calibrate_command.hpp"
 #include "app/error_report.hpp"
 #include "app/report_command.hpp"
@@ -28,7 +29,8 @@ int run_cli(int argc, char** argv) {
       "  aspi run cases/thesis/pullout_rough_34.yaml --out runs/pullout_rough_34 --report\n"
       "  aspi report runs/pullout_rough_34\n"
       "  aspi validate --json runs/validation.json\n"
-      "  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out runs/calibration_rough\n\n"
+      "  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out runs/calibration_rough\n"
+      "  aspi bench pipeline --length-km 10 --element-m 0.5 --cycles 50\n\n"
       "Exit codes: 0 success, 1 the computation failed, 2 bad input.\n"
       "Run `aspi <subcommand> --help` for the options of each.");
   RunOptions run_options;
@@ -39,6 +41,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* validate = add_validate_command(app, validate_options);
   CalibrateOptions calibrate_options;
   CLI::App* calibrate = add_calibrate_command(app, calibrate_options);
+  BenchOptions bench_options;
+  CLI::App* bench_pipeline = add_bench_command(app, bench_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,6 +55,7 @@ int run_cli(int argc, char** argv) {
     if (validate->parsed()) return validate_command(validate_options);
     if (report->parsed()) return report_command(report_options);
     if (calibrate->parsed()) return calibrate_command(calibrate_options);
+    if (bench_pipeline->parsed()) return bench_pipeline_command(bench_options);
   } catch (...) {
     // The commands map their own errors; this is the last guard against a crash.
     return report_failure(std::current_exception(), Phase::computation);

@@ -20,8 +20,11 @@
 #include "drivers/pullout_section_builder.hpp"
 #include "guidelines/ala2001_axial.hpp"
 #include "guidelines/ala2001_transverse.hpp"
+#include "guidelines/tzsimple1.hpp"
 #include "interface/cns_interface_model.hpp"
+#include "pipeline/hyperbolic_spring.hpp"
 #include "pipeline/soil_spring.hpp"
+#include "pipeline/tz_simple1_spring.hpp"
 
 namespace aspi::app {
 
@@ -54,6 +57,11 @@ pipeline::SpringFactory bilinear_factory(double r_pos, double z_pos, double r_ne
   };
 }
 
+pipeline::SpringFactory hyperbolic_factory(pipeline::HyperbolicBranch pos,
+                                           pipeline::HyperbolicBranch neg) {
+  return [pos, neg](double) { return std::make_unique<pipeline::HyperbolicSpring>(pos, neg); };
+}
+
 /// The springs of one zone.
 struct ZoneFactories {
   double from = 0.0;
@@ -82,7 +90,7 @@ struct ZoneSoil {
 pipeline::SpringFactory read_transverse(const io::InputNode& zone, const std::string& key,
                                         const ZoneSoil& soil, double D, std::string& law) {
   const io::InputNode n = zone.at(key);
-  law = n.choice("law", {"ala_bilinear", "linear"});
+  law = n.choice("law", {"ala_bilinear", "ala_hyperbolic", "linear"});
   if (law == "linear") {
     n.expect_keys({"law", "stiffness"});
     return linear_factory(n.quantity_in("stiffness", dim::pressure, 0.0, 1e13, false, true));
@@ -95,6 +103,7 @@ pipeline::SpringFactory read_transverse(const io::InputNode& zone, const std::st
     const double P_u = guidelines::ala2001_lateral_P_u(ala);
     const double y_u = guidelines::ala2001_lateral_yield_displacement(soil.H, D);
     if (!(P_u > 0.0)) zone.fail(key, "the ALA lateral capacity of this zone is 0");
+    if (law == "ala_hyperbolic") return hyperbolic_factory({P_u, y_u}, {P_u, y_u});
     return bilinear_factory(P_u, y_u, P_u);
   }
   // Vertical: uplift (Q_u) above, bearing (Q_d) below. BilinearSpring has one elastic slope,
@@ -107,6 +116,11 @@ pipeline::SpringFactory read_transverse(const io::InputNode& zone, const std::st
       b == guidelines::SoilBehaviour::cohesive ? kUpliftFractionCohesive : kUpliftFractionGranular);
   if (!(Q_u > 0.0) || !(Q_d > 0.0))
     zone.fail(key, "the ALA uplift or bearing capacity of this zone is 0");
+  // The hyperbolic spring has a backbone per side: bearing mobilises over 0.1 D (granular) or
+  // 0.2 D (cohesive).
+  if (law == "ala_hyperbolic")
+    return hyperbolic_factory({Q_u, z_u},
+                              {Q_d, guidelines::ala2001_bearing_yield_displacement(D, b)});
   return bilinear_factory(Q_u, z_u, Q_d);
 }
 
@@ -128,14 +142,11 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
 
   ZoneFactories f;
   const io::InputNode a = zone.at("axial");
-  out.axial_law = a.choice("law", {"ala_bilinear", "linear", "interface"});
-  if (out.axial_law == "linear") {
-    a.expect_keys({"law", "stiffness"});
-    f.axial = linear_factory(a.quantity_in("stiffness", dim::pressure, 0.0, 1e13, false, true));
-  } else if (out.axial_law == "ala_bilinear") {
-    a.expect_keys({"law", "coating", "slip_displacement", "K0"});
+  out.axial_law = a.choice("law", {"ala_bilinear", "tz_simple1", "linear", "interface"});
+  // ALA 2001 T_u of the zone from the axial mapping's coating and optional K0.
+  auto ala_T_u = [&]() {
     if (!soil.has_phi && !(soil.c_u > 0.0))
-      zone.fail("axial", "ala_bilinear needs the zone's friction_angle or undrained_strength");
+      zone.fail("axial", out.axial_law + " needs the zone's friction_angle or undrained_strength");
     guidelines::Ala2001AxialInput in{};
     in.D = D;
     in.sigma_c = sigma_c;
@@ -144,10 +155,39 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     in.f = guidelines::coating_factor(a.choice("coating", ala_coatings()));
     in.c_u = soil.c_u;
     const double T_u = guidelines::ala2001_axial_T(in);
-    const double slip = a.quantity_in("slip_displacement", dim::length, 0.0, 1.0, false, true);
     if (!(T_u > 0.0)) zone.fail("axial", "the ALA axial capacity of this zone is 0");
+    return T_u;
+  };
+  if (out.axial_law == "linear") {
+    a.expect_keys({"law", "stiffness"});
+    f.axial = linear_factory(a.quantity_in("stiffness", dim::pressure, 0.0, 1e13, false, true));
+  } else if (out.axial_law == "ala_bilinear") {
+    a.expect_keys({"law", "coating", "slip_displacement", "K0"});
+    const double T_u = ala_T_u();
+    const double slip = a.quantity_in("slip_displacement", dim::length, 0.0, 1.0, false, true);
     out.axial_capacity = T_u;
     f.axial = bilinear_factory(T_u, slip, T_u);
+  } else if (out.axial_law == "tz_simple1") {
+    // t_ult given, or the ALA T_u of the zone (coating and optional K0), never both.
+    a.expect_keys({"law", "type", "t_ult", "z50", "coating", "K0"});
+    guidelines::TzSimple1Backbone b{};
+    const int type = a.integer("type");
+    if (type != 1 && type != 2)
+      a.fail("type",
+             "must be 1 (Reese and O'Neill 1987) or 2 (Mosher 1984); got " + a.text("type"));
+    b.type = static_cast<guidelines::TzSimple1Type>(type);
+    if (a.has("t_ult")) {
+      if (a.has("coating") || a.has("K0"))
+        a.fail(a.has("coating") ? "coating" : "K0",
+               "give either t_ult or the ALA coating (and K0), not both");
+      b.t_ult = a.quantity_in("t_ult", dim::force_per_length, 0.0, 1e9, false, true);
+    } else {
+      if (!a.has("coating")) a.fail("", "tz_simple1 needs t_ult or the ALA coating that sets T_u");
+      b.t_ult = ala_T_u();
+    }
+    b.z50 = a.quantity_in("z50", dim::length, 0.0, 1.0, false, true);
+    out.axial_capacity = b.t_ult;
+    f.axial = [b](double) { return std::make_unique<pipeline::TzSimple1Spring>(b); };
   } else {
     a.expect_keys({"law", "model", "suction"});
     const double suction =
@@ -214,13 +254,17 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   c.file = root.file();
   c.name = root.file().stem().string();
   root.choice("kind", {"pipeline"});
-  root.expect_keys(
-      {"kind", "title", "pipe", "length", "element_size", "ends", "soil_zones", "loads", "notes"});
+  root.expect_keys({"kind", "title", "pipe", "length", "element_size", "ends", "soil_zones",
+                    "loads", "notes", "output", "strain_limits", "alignment", "geometry",
+                    "petsc_options"});
   c.title = root.text("title");
   const PipeInput pipe = read_pipe(root);
   pipeline::PipelineSetup& s = c.setup;
   s.pipe = pipe.properties;
-  s.length = root.quantity_in("length", dim::length, 0.0, 1e7, false, true);
+  s.steel = pipe.steel;
+  s.fibres = pipe.fibres;
+  read_alignment(root, s);                         // alignment: and geometry: (pipeline_case_pipe)
+  s.length = read_pipe_length(root, s.alignment);  // length: or the alignment's
   c.element_size = root.quantity_in("element_size", dim::length, 0.0, s.length, false, true);
   const double n = std::round(s.length / c.element_size);
   if (n > kMaxElements)
@@ -228,9 +272,11 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
                                   core::format_number(kMaxElements, 3) + " are allowed");
   s.elements = std::max(1, static_cast<int>(n));
   read_ends(root, s);
+  read_petsc_options(root, s);              // pipeline_case_solver.cpp
+  c.outputs = read_pipeline_outputs(root);  // output: and strain_limits: (pipeline_case_outputs)
 
   const io::InputNode loads = root.at("loads");
-  loads.expect_keys({"stages", "ground_movement"});
+  loads.expect_keys({"stages", "ground_movement", "history"});
   s.ground = read_ground(loads, s.length);
   s.stages = read_stages(loads, s.ground);
 

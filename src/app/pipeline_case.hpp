@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/pipeline_case_outputs.hpp"
 #include "io/input_node.hpp"
 #include "pipeline/pipeline_setup.hpp"
 
@@ -15,8 +16,10 @@ struct PipelineSoilZone {
   double from = 0.0;         ///< chainage where the zone starts (m); it ends at the next zone
   double cover = 0.0;        ///< H, depth of the pipe centreline below the surface (m)
   double unit_weight = 0.0;  ///< gamma, effective unit weight of the cover (N/m^3)
-  std::string axial_law, lateral_law, vertical_law;  ///< "ala_bilinear", "linear", "interface"
-  double axial_capacity = 0.0;  ///< T_u of an ala_bilinear or interface zone (N/m), else 0
+  /// "ala_bilinear", "tz_simple1", "linear", "interface" (axial); "ala_bilinear",
+  /// "ala_hyperbolic", "linear" (lateral, vertical)
+  std::string axial_law, lateral_law, vertical_law;
+  double axial_capacity = 0.0;  ///< T_u of an ala_bilinear zone, t_ult of tz_simple1 (N/m), else 0
   std::string interface_model;  ///< name of the interface model ("" unless interface)
 };
 
@@ -28,6 +31,7 @@ struct PipelineCase {
   double element_size = 0.0;  ///< requested element size (m); the mesh uses length/elements
   pipeline::PipelineSetup setup;
   std::vector<PipelineSoilZone> zones;
+  PipelineOutputOptions outputs;  ///< output schedules, strain limits, cyclic criterion
 };
 
 /// True when the YAML file at `file` is a mapping whose `kind:` is `pipeline`. A file that
@@ -41,12 +45,25 @@ bool is_pipeline_case_file(const std::filesystem::path& file);
 /// - length > 0, 0 < element_size <= length, at most 10^6 elements;
 /// - soil_zones: a non-empty list, the first `from: 0 m`, strictly increasing and < length;
 ///   cover > 0 and unit_weight > 0; axial law `ala_bilinear` (friction_angle or
-///   undrained_strength, coating, slip_displacement > 0, optional K0), `linear` (stiffness > 0)
-///   or `interface` (model file, optional suction >= 0); lateral and vertical `ala_bilinear`
-///   or `linear`;
-/// - loads: stages (each with steps >= 1 and at least one of temperature_change, pressure >= 0,
-///   ground_factor), an optional ground_movement (`longitudinal_block` inside the pipe or
-///   `transverse_step` at a chainage inside it) that some stage must apply.
+///   undrained_strength, coating, slip_displacement > 0, optional K0), `tz_simple1` (type 1 or
+///   2, z50 > 0, and t_ult > 0 or the ALA coating and optional K0 that give T_u), `linear`
+///   (stiffness > 0) or `interface` (model file, optional suction >= 0); lateral and vertical
+///   `ala_bilinear`, `ala_hyperbolic` (r = z/(A + B z), A = 0.15 z_u/P_u, B = 0.85/P_u, capped
+///   at P_u, Masing unloading; vertical: uplift and bearing backbones) or `linear`;
+/// - loads: `stages` (each with steps >= 1 and at least one of temperature_change, pressure >= 0,
+///   ground_factor) and/or a `history` run after them: `cycles: {count >= 1, temperature_low
+///   (default 0 K), temperature_high > temperature_low, pressure or pressure_low/pressure_high,
+///   steps_heat, steps_cool >= 1, steps_hold >= 0}` or `table: {rows: [[label,
+///   temperature_change, pressure], ...] or file: CSV (header line, then `label, 60 K, 10 MPa`
+///   per line), steps >= 1 per row}`;
+/// - loads.ground_movement: one pattern or a list (summed), each with `type:`
+///   `longitudinal_block`, `longitudinal_ramp`, `longitudinal_sinusoidal` (start, length > 0,
+///   displacement; shape one_minus_cosine or half_sine), `transverse_block`,
+///   `transverse_distributed` (start, width > 0, direction lateral or vertical, displacement),
+///   `transverse_step` (chainage, direction, displacement), `fault_crossing` (chainage, offset,
+///   crossing_angle in (0, 180) deg, width > 0, optional vertical_offset; the zone inside the
+///   pipe) or `table` (direction, chainage list, load_factor list, one displacement row per
+///   load factor); every zone inside the pipe, and some stage must apply the movement.
 /// Interface models are read (and calibrated) by drivers::read_interface_model.
 PipelineCase read_pipeline_case(const io::InputNode& root);
 

@@ -1,73 +1,341 @@
-// Pipeline case reader, the loads: ground-movement patterns and load stages.
+// Pipeline case reader, the loads: ground-movement patterns, load stages and temperature and
+// pressure histories (tables or generated cycles).
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "app/pipeline_case_parts.hpp"
 #include "core/dimension.hpp"
 #include "core/quantity.hpp"
+#include "pipeline/load_history.hpp"
 
 namespace aspi::app {
 
 namespace dim = core::dim;
 
+namespace {
+
+using Kind = pipeline::GroundPattern::Kind;
+
+int direction_of(const io::InputNode& n, const std::vector<std::string>& allowed) {
+  const std::string d = n.choice("direction", allowed);
+  return d == "axial" ? 0 : (d == "lateral" ? 1 : 2);
+}
+
+/// `start` and `length` (or `width`) of a zone inside the pipe.
+void read_zone_extent(const io::InputNode& n, const std::string& extent, double length,
+                      pipeline::GroundPattern& g) {
+  g.x_start = n.quantity_in("start", dim::length, 0.0, length, true, false);
+  const double l = n.quantity_in(extent, dim::length, 0.0, length, false, true);
+  g.x_end = g.x_start + l;
+  if (g.x_end > length * (1.0 + 1e-12))
+    n.fail(extent, "the zone ends at " + core::format_quantity(g.x_end, "m") +
+                       ", beyond the pipe's length " + core::format_quantity(length, "m"));
+}
+
+Kind read_shape(const io::InputNode& n) {
+  if (!n.has("shape")) return Kind::cosine;
+  return n.choice("shape", {"one_minus_cosine", "half_sine"}) == "half_sine" ? Kind::half_sine
+                                                                             : Kind::cosine;
+}
+
+double read_displacement(const io::InputNode& n, const std::string& key) {
+  const double d = n.quantity_in(key, dim::length, -100.0, 100.0);
+  if (d == 0.0) n.fail(key, "must not be 0 (leave the pattern out)");
+  return d;
+}
+
+/// A list of values of `key`, each a quantity of `dimension`, at least 2, strictly increasing.
+std::vector<double> read_axis(const io::InputNode& n, const std::string& key,
+                              const core::Dimension& dimension) {
+  const io::InputNode list = n.at(key);
+  if (!list.is_sequence() || list.size() < 2) n.fail(key, "must be a list of at least 2 values");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    v.push_back(dimension == dim::dimensionless ? list[i].as_number()
+                                                : list[i].as_quantity(dimension));
+    if (i > 0 && !(v[i] > v[i - 1])) list[i].fail("", "values must increase strictly");
+  }
+  return v;
+}
+
+pipeline::GroundPattern read_table(const io::InputNode& n, double length) {
+  n.expect_keys({"type", "direction", "chainage", "load_factor", "displacement", "notes"});
+  pipeline::GroundPattern g;
+  g.kind = Kind::table;
+  g.component = direction_of(n, {"axial", "lateral", "vertical"});
+  g.table_x = read_axis(n, "chainage", dim::length);
+  if (g.table_x.front() < 0.0 || g.table_x.back() > length * (1.0 + 1e-12))
+    n.fail("chainage",
+           "chainages must lie inside the pipe [0, " + core::format_quantity(length, "m") + "]");
+  g.table_factor = read_axis(n, "load_factor", dim::dimensionless);
+  const io::InputNode rows = n.at("displacement");
+  if (!rows.is_sequence() || rows.size() != g.table_factor.size())
+    n.fail("displacement", "must be a list of " + std::to_string(g.table_factor.size()) +
+                               " rows, one per load factor");
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    const io::InputNode row = rows[j];
+    if (!row.is_sequence() || row.size() != g.table_x.size())
+      row.fail("", "must be a list of " + std::to_string(g.table_x.size()) +
+                       " displacements, one per chainage");
+    for (std::size_t i = 0; i < row.size(); ++i)
+      g.values.push_back(row[i].as_quantity(dim::length));
+  }
+  return g;
+}
+
+pipeline::GroundPattern read_pattern(const io::InputNode& n, double length) {
+  if (!n.is_map()) n.fail("", "a ground movement pattern must be a mapping with a `type:`");
+  const std::string type =
+      n.choice("type", {"longitudinal_block", "longitudinal_ramp", "longitudinal_sinusoidal",
+                        "transverse_block", "transverse_distributed", "transverse_step",
+                        "fault_crossing", "table"});
+  pipeline::GroundPattern g;
+  if (type == "longitudinal_block" || type == "longitudinal_ramp") {
+    n.expect_keys({"type", "start", "length", "displacement", "notes"});
+    g.kind = type == "longitudinal_block" ? Kind::block : Kind::ramp;
+    read_zone_extent(n, "length", length, g);
+    g.delta = read_displacement(n, "displacement");
+  } else if (type == "longitudinal_sinusoidal") {
+    n.expect_keys({"type", "start", "length", "displacement", "shape", "notes"});
+    g.kind = read_shape(n);
+    read_zone_extent(n, "length", length, g);
+    g.delta = read_displacement(n, "displacement");
+  } else if (type == "transverse_block" || type == "transverse_distributed") {
+    n.expect_keys({"type", "start", "width", "direction", "displacement", "shape", "notes"});
+    if (type == "transverse_block" && n.has("shape"))
+      n.fail("shape", "a transverse_block is uniform; use transverse_distributed for a shape");
+    g.kind = type == "transverse_block" ? Kind::block : read_shape(n);
+    g.component = direction_of(n, {"lateral", "vertical"});
+    read_zone_extent(n, "width", length, g);
+    g.delta = read_displacement(n, "displacement");
+  } else if (type == "transverse_step") {
+    n.expect_keys({"type", "chainage", "direction", "displacement", "notes"});
+    g.kind = Kind::step;
+    g.component = direction_of(n, {"lateral", "vertical"});
+    g.x_start = n.quantity_in("chainage", dim::length, 0.0, length, false, false);
+    g.delta = read_displacement(n, "displacement");
+  } else if (type == "fault_crossing") {
+    n.expect_keys(
+        {"type", "chainage", "offset", "crossing_angle", "width", "vertical_offset", "notes"});
+    g.kind = Kind::fault;
+    g.x_start = n.quantity_in("chainage", dim::length, 0.0, length, false, false);
+    g.delta = n.quantity_in("offset", dim::length, -100.0, 100.0);
+    g.angle = n.quantity_in("crossing_angle", dim::angle, 0.0, M_PI, false, false);
+    g.width = n.quantity_in("width", dim::length, 0.0, length, false, true);
+    g.vertical = n.has("vertical_offset")
+                     ? n.quantity_in("vertical_offset", dim::length, -100.0, 100.0)
+                     : 0.0;
+    if (g.delta == 0.0 && g.vertical == 0.0)
+      n.fail("offset", "the fault needs an offset (or a vertical_offset) other than 0");
+    if (g.x_start - 0.5 * g.width < 0.0 || g.x_start + 0.5 * g.width > length * (1.0 + 1e-12))
+      n.fail("width", "the fault zone (chainage +- width/2) must lie inside the pipe");
+  } else {
+    g = read_table(n, length);
+  }
+  try {
+    g.validate(length);
+  } catch (const std::invalid_argument& e) {
+    n.fail("", e.what());
+  }
+  return g;
+}
+
+/// Reads the CSV file of a history table: a header line, then `label, temperature change,
+/// pressure` per line, each value with its unit ("2 h, 60 K, 10 MPa").
+std::vector<pipeline::LoadHistoryRow> read_history_csv(const io::InputNode& table) {
+  const std::filesystem::path file = table.path("file");
+  std::ifstream in(file);
+  if (!in) table.fail("file", "cannot read " + file.string());
+  std::vector<pipeline::LoadHistoryRow> rows;
+  std::string line;
+  int line_no = 0;
+  auto trim = [](std::string s) {
+    const auto a = s.find_first_not_of(" \t\r");
+    const auto b = s.find_last_not_of(" \t\r");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line_no == 1 || trim(line).empty() || trim(line)[0] == '#') continue;  // header
+    std::vector<std::string> cells;
+    std::vector<int> columns;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', start);
+      cells.push_back(trim(line.substr(start, comma - start)));
+      columns.push_back(static_cast<int>(start) + 1);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    const core::SourceLocation where{file.string(), line_no, 1};
+    if (cells.size() != 3)
+      throw core::InputError(where, table.key_path() + ".file",
+                             "a history row needs 3 values (label, temperature_change, "
+                             "pressure); got " +
+                                 std::to_string(cells.size()));
+    pipeline::LoadHistoryRow r;
+    r.label = cells[0];
+    const char* what[2] = {"temperature_change", "pressure"};
+    const core::Dimension dims[2] = {dim::temperature_difference, dim::pressure};
+    double v[2];
+    for (int k = 0; k < 2; ++k) {
+      try {
+        v[k] = core::parse_quantity(cells[1 + k], dims[k]);
+      } catch (const core::QuantityError& e) {
+        throw core::InputError({file.string(), line_no, columns[1 + k]}, table.key_path() + ".file",
+                               std::string(what[k]) + ": " + e.what());
+      }
+    }
+    r.dT = v[0];
+    r.pressure = v[1];
+    if (!(r.pressure >= 0.0))
+      throw core::InputError({file.string(), line_no, columns[2]}, table.key_path() + ".file",
+                             "pressure must be >= 0");
+    rows.push_back(r);
+  }
+  if (rows.empty()) table.fail("file", "holds no history rows");
+  return rows;
+}
+
+std::vector<pipeline::LoadHistoryRow> read_history_rows(const io::InputNode& table) {
+  if (table.has("file")) {
+    if (table.has("rows")) table.fail("rows", "give either rows or file, not both");
+    return read_history_csv(table);
+  }
+  const io::InputNode rows = table.at("rows");
+  if (!rows.is_sequence() || rows.size() == 0)
+    table.fail("rows", "must be a non-empty list of [label, temperature_change, pressure]");
+  std::vector<pipeline::LoadHistoryRow> out;
+  out.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const io::InputNode row = rows[i];
+    if (!row.is_sequence() || row.size() != 3)
+      row.fail("",
+               "a history row is [label, temperature_change, pressure], e.g. "
+               "[2 h, 60 K, 10 MPa]");
+    pipeline::LoadHistoryRow r;
+    r.label = row[0].as_text();
+    r.dT = row[1].as_quantity(dim::temperature_difference);
+    r.pressure = row[2].as_quantity(dim::pressure);
+    if (!(r.pressure >= 0.0)) row[2].fail("", "pressure must be >= 0");
+    if (std::abs(r.dT) > 500.0) row[1].fail("", "temperature_change must be in [-500, 500] K");
+    out.push_back(r);
+  }
+  return out;
+}
+
+/// Appends the stages of `loads.history` after `previous` (the last stage's targets).
+void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
+                  std::vector<pipeline::LoadStage>& stages) {
+  h.expect_keys({"cycles", "table", "notes"});
+  if (h.has("cycles") == h.has("table"))
+    h.fail("", "history needs exactly one of `cycles` or `table`");
+  std::vector<pipeline::LoadStage> more;
+  if (h.has("cycles")) {
+    const io::InputNode c = h.at("cycles");
+    c.expect_keys({"count", "temperature_low", "temperature_high", "pressure", "pressure_low",
+                   "pressure_high", "steps_heat", "steps_cool", "steps_hold"});
+    pipeline::ThermalCycles tc;
+    tc.count = c.integer("count");
+    if (tc.count < 1 || tc.count > 1000000)
+      c.fail("count", "must be an integer in [1, 1000000]; got " + c.text("count"));
+    tc.dT_low = c.has("temperature_low")
+                    ? c.quantity_in("temperature_low", dim::temperature_difference, -500.0, 500.0)
+                    : 0.0;
+    tc.dT_high = c.quantity_in("temperature_high", dim::temperature_difference, -500.0, 500.0);
+    if (!(tc.dT_high > tc.dT_low))
+      c.fail("temperature_high",
+             "must be above temperature_low (" + core::format_quantity(tc.dT_low, "K") + ")");
+    if (c.has("pressure")) {
+      if (c.has("pressure_low") || c.has("pressure_high"))
+        c.fail("pressure", "give either pressure or pressure_low and pressure_high");
+      tc.pressure_low = tc.pressure_high = c.quantity_in("pressure", dim::pressure, 0.0, 1e9);
+    } else {
+      tc.pressure_low = c.has("pressure_low")
+                            ? c.quantity_in("pressure_low", dim::pressure, 0.0, 1e9)
+                            : previous.pressure;
+      tc.pressure_high = c.has("pressure_high")
+                             ? c.quantity_in("pressure_high", dim::pressure, 0.0, 1e9)
+                             : tc.pressure_low;
+    }
+    auto steps = [&](const char* key, int lo, int fallback) {
+      const int v = c.integer_or(key, fallback);
+      if (v < lo || v > 100000)
+        c.fail(key,
+               "must be an integer in [" + std::to_string(lo) + ", 100000]; got " + c.text(key));
+      return v;
+    };
+    tc.steps_heat = steps("steps_heat", 1, 10);
+    tc.steps_cool = steps("steps_cool", 1, 10);
+    tc.steps_hold = steps("steps_hold", 0, 0);
+    more = pipeline::cycle_stages(tc, previous);
+  } else {
+    const io::InputNode t = h.at("table");
+    t.expect_keys({"rows", "file", "steps", "notes"});
+    const int steps = t.integer_or("steps", 10);
+    if (steps < 1 || steps > 100000)
+      t.fail("steps", "must be an integer in [1, 100000]; got " + t.text("steps"));
+    more = pipeline::table_stages(read_history_rows(t), steps, previous);
+    if (more.empty()) t.fail("", "the table changes neither temperature nor pressure");
+    // Cycles continue the numbering of the stages before (none of which are in cycles).
+  }
+  stages.insert(stages.end(), more.begin(), more.end());
+}
+
+}  // namespace
+
 pipeline::GroundMovement read_ground(const io::InputNode& loads, double length) {
   pipeline::GroundMovement g;
   const auto node = loads.find("ground_movement");
   if (!node) return g;
-  const io::InputNode& n = *node;
-  const std::string type = n.choice("type", {"longitudinal_block", "transverse_step"});
-  if (type == "longitudinal_block") {
-    n.expect_keys({"type", "start", "length", "displacement"});
-    g.kind = pipeline::GroundMovement::Kind::block;
-    g.component = 0;
-    g.x_start = n.quantity_in("start", dim::length, 0.0, length, true, false);
-    const double l = n.quantity_in("length", dim::length, 0.0, length, false, true);
-    g.x_end = g.x_start + l;
-    if (g.x_end > length * (1.0 + 1e-12))
-      n.fail("length", "the block ends at " + core::format_quantity(g.x_end, "m") +
-                           ", beyond the pipe's length " + core::format_quantity(length, "m"));
+  if (node->is_sequence()) {
+    if (node->size() == 0) loads.fail("ground_movement", "must not be an empty list");
+    for (std::size_t i = 0; i < node->size(); ++i) g.add(read_pattern((*node)[i], length));
   } else {
-    n.expect_keys({"type", "chainage", "direction", "displacement"});
-    g.kind = pipeline::GroundMovement::Kind::step;
-    g.component = n.choice("direction", {"lateral", "vertical"}) == "lateral" ? 1 : 2;
-    g.x_start = n.quantity_in("chainage", dim::length, 0.0, length, false, false);
+    g.add(read_pattern(*node, length));
   }
-  g.delta = n.quantity_in("displacement", dim::length, -100.0, 100.0);
-  if (g.delta == 0.0) n.fail("displacement", "must not be 0 (leave ground_movement out)");
   return g;
 }
 
 std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
                                              const pipeline::GroundMovement& ground) {
-  const io::InputNode list = loads.at("stages");
-  if (!list.is_sequence() || list.size() == 0)
-    loads.fail("stages", "must be a non-empty list of load stages");
   std::vector<pipeline::LoadStage> stages;
   pipeline::LoadStage previous;  // targets carry over from stage to stage
   bool moves_ground = false;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const io::InputNode s = list[i];
-    if (!s.is_map()) list[i].fail("", "a load stage must be a mapping");
-    s.expect_keys({"name", "temperature_change", "pressure", "ground_factor", "steps"});
-    if (!s.has("temperature_change") && !s.has("pressure") && !s.has("ground_factor"))
-      s.fail("", "a load stage needs temperature_change, pressure or ground_factor");
-    pipeline::LoadStage stage = previous;
-    stage.name = s.text_or("name", "stage " + std::to_string(i + 1));
-    if (s.has("temperature_change"))
-      stage.dT = s.quantity_in("temperature_change", dim::temperature_difference, -500.0, 500.0);
-    if (s.has("pressure")) stage.pressure = s.quantity_in("pressure", dim::pressure, 0.0, 1e9);
-    if (s.has("ground_factor")) {
-      if (ground.kind == pipeline::GroundMovement::Kind::none)
-        s.fail("ground_factor", "there is no loads.ground_movement to scale");
-      stage.ground_factor = s.number_in("ground_factor", -10.0, 10.0);
+  if (!loads.has("stages") && !loads.has("history"))
+    loads.fail("stages", "give load stages, a history, or both (stages run first)");
+  if (loads.has("stages")) {
+    const io::InputNode list = loads.at("stages");
+    if (!list.is_sequence() || list.size() == 0)
+      loads.fail("stages", "must be a non-empty list of load stages");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const io::InputNode s = list[i];
+      if (!s.is_map()) list[i].fail("", "a load stage must be a mapping");
+      s.expect_keys({"name", "temperature_change", "pressure", "ground_factor", "steps"});
+      if (!s.has("temperature_change") && !s.has("pressure") && !s.has("ground_factor"))
+        s.fail("", "a load stage needs temperature_change, pressure or ground_factor");
+      pipeline::LoadStage stage = previous;
+      stage.name = s.text_or("name", "stage " + std::to_string(i + 1));
+      if (s.has("temperature_change"))
+        stage.dT = s.quantity_in("temperature_change", dim::temperature_difference, -500.0, 500.0);
+      if (s.has("pressure")) stage.pressure = s.quantity_in("pressure", dim::pressure, 0.0, 1e9);
+      if (s.has("ground_factor")) {
+        if (ground.empty()) s.fail("ground_factor", "there is no loads.ground_movement to scale");
+        stage.ground_factor = s.number_in("ground_factor", -10.0, 10.0);
+      }
+      stage.steps = s.integer_or("steps", 10);
+      if (stage.steps < 1 || stage.steps > 100000)
+        s.fail("steps", "must be an integer in [1, 100000]; got " + s.text("steps"));
+      moves_ground = moves_ground || stage.ground_factor != 0.0;
+      stages.push_back(stage);
+      previous = stage;
     }
-    stage.steps = s.integer_or("steps", 10);
-    if (stage.steps < 1 || stage.steps > 100000)
-      s.fail("steps", "must be an integer in [1, 100000]; got " + s.text("steps"));
-    moves_ground = moves_ground || stage.ground_factor != 0.0;
-    stages.push_back(stage);
-    previous = stage;
   }
-  if (ground.kind != pipeline::GroundMovement::Kind::none && !moves_ground)
+  if (const auto h = loads.find("history")) read_history(*h, previous, stages);
+  if (!ground.empty() && !moves_ground)
     loads.fail("ground_movement", "no stage applies it (give a stage `ground_factor: 1`)");
   return stages;
 }

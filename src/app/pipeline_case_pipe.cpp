@@ -1,5 +1,9 @@
-// Pipeline case reader, the pipe: section, elastic constants, density and contents.
+// Pipeline case reader, the pipe: section, elastic constants, density and contents, steel law,
+// alignment and geometric nonlinearity.
+#include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "app/pipeline_case_parts.hpp"
 #include "core/dimension.hpp"
@@ -8,10 +12,78 @@ namespace aspi::app {
 
 namespace dim = core::dim;
 
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+pipeline::SteelLaw read_steel(const io::InputNode& p, const pipeline::PipeProperties& pp,
+                              int& fibres) {
+  pipeline::SteelLaw steel;
+  steel.E = pp.E;
+  const auto node = p.find("steel");
+  if (!node) return steel;
+  const io::InputNode& st = *node;
+  if (!st.is_map()) p.fail("steel", "must be a mapping with `law:` and the grade");
+  const std::string law = st.choice("law", {"elastic", "bilinear", "ramberg_osgood"});
+  if (law == "elastic") {
+    st.expect_keys({"law"});
+    return steel;
+  }
+  if (law == "bilinear") {
+    st.expect_keys({"law", "yield_strength", "ultimate_strength", "uniform_strain", "fibres"});
+    steel.kind = pipeline::SteelLaw::Kind::bilinear;
+  } else {
+    st.expect_keys({"law", "yield_strength", "ultimate_strength", "exponent", "fibres"});
+    steel.kind = pipeline::SteelLaw::Kind::ramberg_osgood;
+  }
+  // Yield is the stress at 0.5 % total strain, so it must lie below E * 0.5 %.
+  steel.sigma_y = st.quantity_in("yield_strength", dim::pressure, 0.0, 0.005 * pp.E, false, false);
+  steel.sigma_u = st.quantity_in("ultimate_strength", dim::pressure, steel.sigma_y, kInf);
+  if (steel.kind == pipeline::SteelLaw::Kind::bilinear) {
+    steel.eps_u = st.has("uniform_strain")
+                      ? st.number_in("uniform_strain", steel.sigma_y / pp.E, 1.0, false, true)
+                      : 0.05;
+    if (!(steel.eps_u > steel.sigma_y / pp.E))
+      st.fail("uniform_strain", "must exceed the yield strain yield_strength / youngs_modulus");
+  } else {
+    steel.n = st.number_in("exponent", 1.0, 1000.0, false, true);
+  }
+  if (st.has("fibres")) {
+    fibres = st.integer("fibres");
+    if (fibres < 8 || fibres > 256) st.fail("fibres", "must be in [8, 256]");
+  }
+  return steel;
+}
+
+pipeline::AlignmentVertex read_vertex(const io::InputNode& v, bool interior) {
+  pipeline::AlignmentVertex out;
+  if (v.is_sequence()) {
+    if (v.size() != 3)
+      v.fail("", "a vertex is [x, y, z] with units (e.g. [0 m, 0 m, -1.2 m]) or a mapping");
+    out.x = v[0].as_quantity(dim::length);
+    out.y = v[1].as_quantity(dim::length);
+    out.z = v[2].as_quantity(dim::length);
+    return out;
+  }
+  if (!v.is_map())
+    v.fail("", "a vertex is [x, y, z] with units (e.g. [0 m, 0 m, -1.2 m]) or {x: , y: , z: }");
+  if (interior)
+    v.expect_keys({"x", "y", "z", "bend_radius"});
+  else
+    v.expect_keys({"x", "y", "z"});
+  out.x = v.quantity("x", dim::length);
+  out.y = v.quantity("y", dim::length);
+  out.z = v.quantity("z", dim::length);
+  if (v.has("bend_radius")) out.bend_radius = v.quantity_in("bend_radius", dim::length, 0.0, kInf);
+  return out;
+}
+
+}  // namespace
+
 PipeInput read_pipe(const io::InputNode& root) {
   const io::InputNode p = root.at("pipe");
   p.expect_keys({"diameter", "wall_thickness", "youngs_modulus", "poisson_ratio",
-                 "thermal_expansion", "density", "contents_weight"});
+                 "thermal_expansion", "density", "contents_weight", "steel"});
   PipeInput pipe;
   pipeline::PipeProperties& pp = pipe.properties;
   pp.D = p.quantity_in("diameter", dim::length, 0.0, 10.0, false, true);
@@ -22,11 +94,41 @@ PipeInput read_pipe(const io::InputNode& root) {
   pipe.geometry.D = pp.D;
   pipe.geometry.wall = pp.t;
   pipe.geometry.density = p.quantity_in("density", dim::density, 0.0, 1e5, false, true);
-  pipe.geometry.contents_weight = p.has("contents_weight")
-                                      ? p.quantity_in("contents_weight", dim::force_per_length, 0.0,
-                                                      std::numeric_limits<double>::infinity())
-                                      : 0.0;
+  pipe.geometry.contents_weight =
+      p.has("contents_weight") ? p.quantity_in("contents_weight", dim::force_per_length, 0.0, kInf)
+                               : 0.0;
+  pipe.steel = read_steel(p, pp, pipe.fibres);
   return pipe;
+}
+
+void read_alignment(const io::InputNode& root, pipeline::PipelineSetup& s) {
+  if (root.has("geometry"))
+    s.geometry = root.choice("geometry", {"linear", "nonlinear"}) == "nonlinear"
+                     ? pipeline::PipelineSetup::Geometry::nonlinear
+                     : pipeline::PipelineSetup::Geometry::linear;
+  const auto node = root.find("alignment");
+  if (!node) return;
+  const io::InputNode& a = *node;
+  if (!a.is_sequence() || a.size() < 2)
+    root.fail("alignment", "must be a list of at least two vertices, e.g. [0 m, 0 m, -1.2 m]");
+  std::vector<pipeline::AlignmentVertex> vertices;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    vertices.push_back(read_vertex(a[i], i > 0 && i + 1 < a.size()));
+  try {
+    s.alignment = pipeline::Alignment(std::move(vertices));
+  } catch (const std::invalid_argument& e) {
+    root.fail("alignment", e.what());
+  }
+}
+
+double read_pipe_length(const io::InputNode& root, const pipeline::Alignment& alignment) {
+  if (!root.has("length") && !alignment.empty()) return alignment.length();
+  const double length = root.quantity_in("length", dim::length, 0.0, 1e7, false, true);
+  if (!alignment.empty() && std::abs(length - alignment.length()) > 1e-3)
+    root.fail("length", "differs from the alignment's path length " +
+                            std::to_string(alignment.length()) +
+                            " m; leave `length:` out to take the alignment's");
+  return alignment.empty() ? length : alignment.length();
 }
 
 }  // namespace aspi::app

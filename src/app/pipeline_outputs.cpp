@@ -1,12 +1,16 @@
-// Pipeline outputs: SI results converted to kN, mm and kN/m, named with their units.
+// Pipeline outputs: observer-fed accumulators turned into summary.json, history.csv,
+// profiles.csv, envelopes.csv and VTU/PVD files, SI converted to kN, mm, MPa and kN/m.
 #include "app/pipeline_outputs.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <vector>
+#include <cstdio>
+#include <utility>
 
 #include "app/summary_header.hpp"
+#include "core/quantity.hpp"
+#include "guidelines/csa_z662.hpp"
 #include "io/csv_writer.hpp"
 #include "io/json_number.hpp"
 
@@ -19,41 +23,220 @@ namespace {
 constexpr double kN = 1e3;   // N in one kN
 constexpr double MPa = 1e6;  // Pa in one MPa
 
-/// The extreme of one nodal field over the ends of all stages.
-struct Extreme {
-  double value = 0.0;
-  double x = 0.0;
-  std::string stage;
-  bool set = false;
-};
-
-/// Extreme of value(profile, node, stage) over the nodes of every stage-end profile.
-template <class Value, class Better>
-Extreme envelope(const pipeline::PipelineAnalysis& a, const std::vector<pipeline::LoadStage>& st,
-                 Value value, Better better) {
-  Extreme e;
-  const auto& profiles = a.stage_profiles();
-  for (std::size_t s = 0; s < profiles.size(); ++s) {
-    const pipeline::Profile& p = profiles[s];
-    for (std::size_t i = 0; i < p.x.size(); ++i) {
-      const double v = value(p, i, s);
-      if (!e.set || better(v, e.value)) e = Extreme{v, p.x[i], st[s].name, true};
-    }
-  }
-  return e;
+/// key, key_chainage_m, key_step, key_stage (name) and key_cycle of an extreme.
+void put_extreme(nlohmann::json& s, const std::string& key, const Extreme& e, double unit,
+                 const std::vector<pipeline::LoadStage>& stages) {
+  io::put_number(s, key, e.set ? e.value / unit : 0.0);
+  io::put_number(s, key + "_chainage_m", e.x);
+  s[key + "_step"] = e.at.step;
+  s[key + "_stage"] = e.at.stage < static_cast<int>(stages.size()) ? stages[e.at.stage].name : "";
+  s[key + "_cycle"] = e.at.cycle;
 }
 
-void put_extreme(nlohmann::json& s, const std::string& key, const Extreme& e, double unit) {
-  io::put_number(s, key, e.value / unit);
-  io::put_number(s, key + "_chainage_m", e.x);
-  s[key + "_stage"] = e.stage;
+/// Strips the header line of a CsvWriter's text.
+std::string rows_of(const io::CsvWriter& csv) {
+  const std::string text = csv.str();
+  const std::size_t eol = text.find('\n');
+  return eol == std::string::npos ? std::string() : text.substr(eol + 1);
+}
+
+std::string header_of(const std::vector<std::string>& columns) {
+  std::string h;
+  for (const std::string& c : columns) h += (h.empty() ? "" : ",") + c;
+  return h + "\n";
+}
+
+nlohmann::json strain_checks(const PipelineCase& c, const PipelineEnvelopes& e) {
+  const pipeline::PipeProperties& pipe = c.setup.pipe;
+  const StrainLimits& lim = e.limits();
+  const std::vector<pipeline::LoadStage>& st = c.setup.stages;
+  nlohmann::json j = nlohmann::json::object();
+  j["strain_definition"] = "mechanical (total less alpha dT - nu sigma_h / E), extreme fibre";
+  if (lim.tensile > 0.0) {
+    io::put_number(j, "tensile_strain_limit", lim.tensile);
+    j["tensile_strain_limit_source"] = "case (strain_limits.tensile)";
+    put_extreme(j, "tensile_utilisation", e.tensile_utilisation, 1.0, st);
+  } else {
+    j["tensile_strain_limit_source"] = "not given (strain_limits.tensile): no tensile check";
+  }
+  io::put_number(j, "compressive_strain_limit", e.compressive_limit_used);
+  if (lim.csa_compressive()) {
+    j["compressive_strain_limit_source"] =
+        "CSA Z662 Annex C: eps_c = 0.5 t/D - 0.0025 + 3000 (p D / (2 t E))^2 at the governing "
+        "step's pressure";
+    io::put_number(j, "compressive_strain_limit_unpressurised",
+                   guidelines::csa_z662_compressive_strain_limit(pipe.t, pipe.D, 0.0, pipe.E,
+                                                                 lim.yield_strength));
+  } else {
+    j["compressive_strain_limit_source"] = "case (strain_limits.compressive)";
+  }
+  put_extreme(j, "compressive_utilisation", e.compressive_utilisation, 1.0, st);
+  double worst = e.compressive_utilisation.value;
+  if (lim.tensile > 0.0) worst = std::max(worst, e.tensile_utilisation.value);
+  io::put_number(j, "max_utilisation", worst);
+  j["strain_checks_pass"] = worst <= 1.0;
+  return j;
 }
 
 }  // namespace
 
-nlohmann::json pipeline_summary(const PipelineCase& c, const pipeline::PipelineAnalysis& a,
-                                double wall_s) {
+const std::vector<std::string>& pipeline_profile_columns() {
+  static const std::vector<std::string> columns = {"step",
+                                                   "stage",
+                                                   "cycle",
+                                                   "load_factor",
+                                                   "chainage_m",
+                                                   "ux_mm",
+                                                   "uy_mm",
+                                                   "uz_mm",
+                                                   "rx_rad",
+                                                   "ry_rad",
+                                                   "rz_rad",
+                                                   "ground_ux_mm",
+                                                   "ground_uy_mm",
+                                                   "ground_uz_mm",
+                                                   "axial_force_kN",
+                                                   "axial_strain",
+                                                   "mechanical_axial_strain",
+                                                   "max_fibre_strain",
+                                                   "min_fibre_strain",
+                                                   "bending_strain",
+                                                   "von_mises_stress_MPa",
+                                                   "curvature_y_1_per_m",
+                                                   "curvature_z_1_per_m",
+                                                   "soil_axial_kN_per_m",
+                                                   "soil_lateral_kN_per_m",
+                                                   "soil_vertical_kN_per_m"};
+  return columns;
+}
+
+PipelineOutputs::PipelineOutputs(const PipelineCase& c,
+                                 std::optional<io::RunDirectory> vtu_directory)
+    : case_(c),
+      vtu_directory_(std::move(vtu_directory)),
+      envelopes_(c.setup.pipe, c.outputs.strain_limits),
+      cycles_(c.setup.pipe) {}
+
+void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Profile& p) {
+  ++steps_;
+  if (p.x.empty()) return;  // ranks other than 0 hold no profile
+  const StepTag at{steps_, r.stage, r.cycle};
+  envelopes_.add(at, r, p);
+  cycles_.add(at, r, p);
+  last_ends_ = {p.u.front().ux, p.u.front().uy, p.u.front().uz,
+                p.u.back().ux,  p.u.back().uy,  p.u.back().uz};
+  const StepPlace place = step_place(r, case_.setup.stages);
+  if (output_due(case_.outputs.profiles, steps_, place)) add_profile_rows(at, r, p);
+  if (vtu_directory_ && output_due(case_.outputs.vtu, steps_, place)) write_vtu(at, r, p);
+}
+
+void PipelineOutputs::finish() { cycles_.finish(); }
+
+void PipelineOutputs::add_profile_rows(const StepTag& at, const pipeline::StepRecord& r,
+                                       const pipeline::Profile& p) {
+  io::CsvWriter csv(pipeline_profile_columns());
+  const double eps0 = case_.setup.pipe.free_strain(r.dT, r.pressure);
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const pipeline::NodeDofs& u = p.u[i];
+    const std::array<double, 3> g = i < p.ground.size() ? p.ground[i] : std::array<double, 3>{};
+    const double eps_c = 0.5 * (p.eps_max[i] + p.eps_min[i]);
+    csv.add_row({static_cast<double>(at.step),
+                 static_cast<double>(r.stage + 1),
+                 static_cast<double>(r.cycle),
+                 r.lambda,
+                 p.x[i],
+                 u.ux / mm,
+                 u.uy / mm,
+                 u.uz / mm,
+                 u.rx,
+                 u.ry,
+                 u.rz,
+                 g[0] / mm,
+                 g[1] / mm,
+                 g[2] / mm,
+                 p.N[i] / kN,
+                 eps_c,
+                 eps_c - eps0,
+                 p.eps_max[i],
+                 p.eps_min[i],
+                 i < p.eps_bending.size() ? p.eps_bending[i] : 0.0,
+                 i < p.sigma_vm.size() ? p.sigma_vm[i] / MPa : 0.0,
+                 p.kappa_y[i],
+                 p.kappa_z[i],
+                 p.r_x[i] / kN_per_m,
+                 p.r_y[i] / kN_per_m,
+                 p.r_z[i] / kN_per_m});
+  }
+  profile_rows_ += rows_of(csv);
+}
+
+std::string PipelineOutputs::profiles_csv() const {
+  return header_of(pipeline_profile_columns()) + profile_rows_;
+}
+
+void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r,
+                                const pipeline::Profile& p) {
+  const std::size_t n = p.x.size();
+  const double eps0 = case_.setup.pipe.free_strain(r.dT, r.pressure);
+  io::VtuArray displacement{"displacement_m", 3, {}}, rotation{"rotation_rad", 3, {}},
+      ground{"ground_displacement_m", 3, {}}, relative{"relative_displacement_m", 3, {}},
+      reaction{"soil_reaction_kN_per_m", 3, {}}, force{"axial_force_kN", 1, {}},
+      eps_max{"max_fibre_strain", 1, {}}, eps_min{"min_fibre_strain", 1, {}},
+      mech_max{"mechanical_max_strain", 1, {}}, mech_min{"mechanical_min_strain", 1, {}},
+      bending{"bending_strain", 1, {}}, vm{"von_mises_stress_MPa", 1, {}},
+      chainage{"chainage_m", 1, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const pipeline::NodeDofs& u = p.u[i];
+    const std::array<double, 3> g = i < p.ground.size() ? p.ground[i] : std::array<double, 3>{};
+    displacement.values.insert(displacement.values.end(), {u.ux, u.uy, u.uz});
+    rotation.values.insert(rotation.values.end(), {u.rx, u.ry, u.rz});
+    ground.values.insert(ground.values.end(), {g[0], g[1], g[2]});
+    relative.values.insert(relative.values.end(), {u.ux - g[0], u.uy - g[1], u.uz - g[2]});
+    reaction.values.insert(reaction.values.end(),
+                           {p.r_x[i] / kN_per_m, p.r_y[i] / kN_per_m, p.r_z[i] / kN_per_m});
+    force.values.push_back(p.N[i] / kN);
+    eps_max.values.push_back(p.eps_max[i]);
+    eps_min.values.push_back(p.eps_min[i]);
+    mech_max.values.push_back(p.eps_max[i] - eps0);
+    mech_min.values.push_back(p.eps_min[i] - eps0);
+    bending.values.push_back(i < p.eps_bending.size() ? p.eps_bending[i] : 0.0);
+    vm.values.push_back(i < p.sigma_vm.size() ? p.sigma_vm[i] / MPa : 0.0);
+    chainage.values.push_back(p.x[i]);
+  }
+  std::vector<std::array<double, 3>> points = p.position;
+  if (points.size() != n) {
+    points.assign(n, {0.0, 0.0, 0.0});
+    for (std::size_t i = 0; i < n; ++i) points[i][0] = p.x[i];
+  }
+  char name[48];
+  std::snprintf(name, sizeof name, "vtu/step_%06d.vtu", at.step);
+  vtu_directory_->write(
+      name, io::vtu_polyline(points,
+                             {displacement, rotation, ground, relative, reaction, force, eps_max,
+                              eps_min, mech_max, mech_min, bending, vm, chainage},
+                             "displacement_m"));
+  vtu_files_.push_back({static_cast<double>(at.step), name});
+}
+
+std::string PipelineOutputs::envelopes_csv() const {
+  io::CsvWriter csv({"chainage_m", "max_axial_force_kN", "min_axial_force_kN",
+                     "max_mechanical_strain", "min_mechanical_strain", "max_von_mises_stress_MPa",
+                     "max_axial_displacement_mm", "min_axial_displacement_mm",
+                     "tensile_utilisation", "compressive_utilisation"});
+  const PipelineEnvelopes& e = envelopes_;
+  for (std::size_t i = 0; i < e.x_m.size(); ++i)
+    csv.add_row({e.x_m[i], e.N_max_node[i] / kN, e.N_min_node[i] / kN, e.eps_max_node[i],
+                 e.eps_min_node[i], e.sigma_vm_node[i] / MPa, e.ux_max_node[i] / mm,
+                 e.ux_min_node[i] / mm, e.tensile_utilisation_node[i],
+                 e.compressive_utilisation_node[i]});
+  return csv.str();
+}
+
+nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>& history,
+                                        double wall_s) const {
+  const PipelineCase& c = case_;
   const pipeline::PipelineSetup& setup = c.setup;
+  const auto& st = setup.stages;
   nlohmann::json s = nlohmann::json::object();
   s["case"] = c.name;
   s["case_file"] = c.file.string();
@@ -61,7 +244,7 @@ nlohmann::json pipeline_summary(const PipelineCase& c, const pipeline::PipelineA
   s["kind"] = "pipeline";
   io::put_number(s, "length_m", setup.length);
   s["elements"] = setup.elements;
-  io::put_number(s, "element_size_m", a.element_length());
+  io::put_number(s, "element_size_m", setup.length / setup.elements);
   io::put_number(s, "diameter_mm", setup.pipe.D / mm);
   io::put_number(s, "wall_thickness_mm", setup.pipe.t / mm);
   nlohmann::json zones = nlohmann::json::array();
@@ -80,125 +263,194 @@ nlohmann::json pipeline_summary(const PipelineCase& c, const pipeline::PipelineA
   }
   s["soil_zones"] = zones;
 
-  const auto& st = setup.stages;
-  auto greater = [](double v, double best) { return v > best; };
-  auto less = [](double v, double best) { return v < best; };
-  // Stress-producing strain: the total strain less the free strain alpha dT - nu sigma_h / E
-  // of the stage's loads (a restrained hot pipe is in compression, its free end is not).
-  auto free_strain = [&](std::size_t stage) {
-    return setup.pipe.free_strain(st[stage].dT, st[stage].pressure);
-  };
+  const PipelineEnvelopes& e = envelopes_;
   s["axial_strain_definition"] =
       "extreme fibre with bending, mechanical (total less alpha dT - nu sigma_h / E), tension +";
-  put_extreme(s, "max_tensile_axial_strain",
-              envelope(
-                  a, st,
-                  [&](const pipeline::Profile& p, std::size_t i, std::size_t k) {
-                    return p.eps_max[i] - free_strain(k);
-                  },
-                  greater),
-              1.0);
-  put_extreme(s, "max_compressive_axial_strain",
-              envelope(
-                  a, st,
-                  [&](const pipeline::Profile& p, std::size_t i, std::size_t k) {
-                    return p.eps_min[i] - free_strain(k);
-                  },
-                  less),
-              1.0);
-  auto force = [](const pipeline::Profile& p, std::size_t i, std::size_t) { return p.N[i]; };
-  const Extreme tension = envelope(a, st, force, greater);
-  const Extreme compression = envelope(a, st, force, less);
-  put_extreme(s, "max_axial_force_kN", tension, kN);
-  put_extreme(s, "min_axial_force_kN", compression, kN);
+  s["envelopes_over"] = "every converged increment";
+  put_extreme(s, "max_tensile_axial_strain", e.tensile_strain, 1.0, st);
+  put_extreme(s, "max_compressive_axial_strain", e.compressive_strain, 1.0, st);
+  put_extreme(s, "max_axial_force_kN", e.N_max, kN, st);
+  put_extreme(s, "min_axial_force_kN", e.N_min, kN, st);
   io::put_number(s, "max_abs_axial_force_kN",
-                 std::max(std::abs(tension.value), std::abs(compression.value)) / kN);
+                 std::max(std::abs(e.N_max.value), std::abs(e.N_min.value)) / kN);
+  put_extreme(s, "max_von_mises_stress_MPa", e.sigma_vm, MPa, st);
+  put_extreme(s, "max_bending_strain", e.eps_bending, 1.0, st);
 
-  const pipeline::Profile& last = a.profile();
-  io::put_number(s, "start_axial_displacement_mm", last.u.front().ux / mm);
-  io::put_number(s, "end_axial_displacement_mm", last.u.back().ux / mm);
+  // End displacements: the final state, and the largest magnitude over the run.
+  io::put_number(s, "start_axial_displacement_mm", last_ends_[0] / mm);
+  io::put_number(s, "end_axial_displacement_mm", last_ends_[3] / mm);
+  io::put_number(s, "start_lateral_displacement_mm", last_ends_[1] / mm);
+  io::put_number(s, "end_lateral_displacement_mm", last_ends_[4] / mm);
+  io::put_number(s, "start_vertical_displacement_mm", last_ends_[2] / mm);
+  io::put_number(s, "end_vertical_displacement_mm", last_ends_[5] / mm);
+  put_extreme(s, "max_abs_start_axial_displacement_mm", e.start_ux, mm, st);
+  put_extreme(s, "max_abs_end_axial_displacement_mm", e.end_ux, mm, st);
+
+  s["strain_checks"] = strain_checks(c, e);
+
+  const std::vector<CycleEnvelope>& cycles = cycles_.cycles();
+  if (!cycles.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const CycleEnvelope& k : cycles) {
+      nlohmann::json j = nlohmann::json::object();
+      j["cycle"] = k.cycle;
+      j["first_step"] = k.first_step;
+      j["last_step"] = k.last_step;
+      io::put_number(j, "max_tensile_axial_strain", k.eps_max);
+      io::put_number(j, "max_compressive_axial_strain", k.eps_min);
+      io::put_number(j, "max_axial_force_kN", k.N_max / kN);
+      io::put_number(j, "min_axial_force_kN", k.N_min / kN);
+      io::put_number(j, "max_von_mises_stress_MPa", k.sigma_vm_max / MPa);
+      io::put_number(j, "max_bending_strain", k.eps_bending_max);
+      io::put_number(j, "start_axial_displacement_mm", k.ux_start / mm);
+      io::put_number(j, "end_axial_displacement_mm", k.ux_end / mm);
+      io::put_number(j, "start_walking_mm", k.walk_start / mm);
+      io::put_number(j, "end_walking_mm", k.walk_end / mm);
+      io::put_number(j, "max_displacement_change_mm", k.du_max / mm);
+      list.push_back(j);
+    }
+    s["cycles"] = list;
+    s["cycle_count"] = cycles.size();
+    const CyclicCriterion& crit = c.outputs.cyclic;
+    s["cyclic_response"] = cyclic_response(cycles, crit);
+    s["cyclic_response_criterion"] =
+        "ratcheting when the last cycle's largest displacement change d_N (any node, from one "
+        "cycle end to the next) exceeds " +
+        core::format_number(100.0 * crit.ratio, 3) + " % of the first cycle's d_1 and " +
+        core::format_number(crit.floor / mm, 3) + " mm; shakedown otherwise";
+    const CycleEnvelope& last = cycles.back();
+    const double walk =
+        std::abs(last.walk_end) >= std::abs(last.walk_start) ? last.walk_end : last.walk_start;
+    io::put_number(s, "walking_per_cycle_mm", walk / mm);
+    io::put_number(s, "start_walking_last_cycle_mm", last.walk_start / mm);
+    io::put_number(s, "end_walking_last_cycle_mm", last.walk_end / mm);
+    io::put_number(s, "displacement_change_first_cycle_mm", cycles.front().du_max / mm);
+    io::put_number(s, "displacement_change_last_cycle_mm", last.du_max / mm);
+  }
+
   int iterations = 0, cuts = 0;
-  for (const pipeline::StepRecord& r : a.history()) {
+  for (const pipeline::StepRecord& r : history) {
     iterations += r.newton_iterations;
     cuts += r.cuts;
   }
   s["stages"] = st.size();
-  s["steps"] = a.history().size();
+  s["steps"] = history.size();
   s["newton_iterations"] = iterations;
   s["step_cuts"] = cuts;
+  s["vtu_files"] = vtu_files_.size();
   io::put_number(s, "wall_time_s", wall_s);
   return s;
 }
 
-std::string pipeline_history_csv(const pipeline::PipelineAnalysis& a) {
-  io::CsvWriter csv({"step", "stage", "stage_step", "load_factor", "temperature_change_K",
+std::string PipelineOutputs::save() const {
+  nlohmann::json j;
+  j["steps"] = steps_;
+  j["envelopes"] = envelopes_.save();
+  j["cycles"] = cycles_.save();
+  j["profile_rows"] = profile_rows_;
+  nlohmann::json files = nlohmann::json::array();
+  for (const io::PvdEntry& f : vtu_files_) files.push_back({f.time, f.file});
+  j["vtu_files"] = files;
+  j["last_ends"] = last_ends_;
+  return j.dump();
+}
+
+void PipelineOutputs::load(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  steps_ = j.at("steps").get<int>();
+  envelopes_.load(j.at("envelopes"));
+  cycles_.load(j.at("cycles"));
+  profile_rows_ = j.at("profile_rows").get<std::string>();
+  vtu_files_.clear();
+  for (const auto& f : j.at("vtu_files"))
+    vtu_files_.push_back({f.at(0).get<double>(), f.at(1).get<std::string>()});
+  last_ends_ = j.at("last_ends").get<std::array<double, 6>>();
+}
+
+nlohmann::json pipeline_inputs_json(const PipelineCase& c) {
+  const pipeline::PipelineSetup& setup = c.setup;
+  const pipeline::PipeProperties& pipe = setup.pipe;
+  nlohmann::json j = nlohmann::json::object();
+  j["case"] = c.name;
+  j["title"] = c.title;
+  j["aspi_version"] = ASPI_VERSION;
+  nlohmann::json p = nlohmann::json::object();
+  io::put_number(p, "diameter_mm", pipe.D / mm);
+  io::put_number(p, "wall_thickness_mm", pipe.t / mm);
+  io::put_number(p, "youngs_modulus_GPa", pipe.E / 1e9);
+  io::put_number(p, "poisson_ratio", pipe.nu);
+  io::put_number(p, "thermal_expansion_per_K", pipe.alpha);
+  j["pipe"] = p;
+  io::put_number(j, "length_m", setup.length);
+  j["elements"] = setup.elements;
+  io::put_number(j, "element_size_m", setup.length / setup.elements);
+  nlohmann::json zones = nlohmann::json::object();
+  for (std::size_t k = 0; k < c.zones.size(); ++k) {
+    const PipelineSoilZone& z = c.zones[k];
+    nlohmann::json zj = nlohmann::json::object();
+    io::put_number(zj, "from_m", z.from);
+    io::put_number(zj, "cover_m", z.cover);
+    io::put_number(zj, "unit_weight_kN_per_m3", z.unit_weight / 1e3);
+    zj["axial_law"] = z.axial_law;
+    if (z.axial_capacity > 0.0)
+      io::put_number(zj, "axial_capacity_kN_per_m", z.axial_capacity / kN_per_m);
+    if (!z.interface_model.empty()) zj["interface_model"] = z.interface_model;
+    zj["lateral_law"] = z.lateral_law;
+    zj["vertical_law"] = z.vertical_law;
+    zones["zone_" + std::to_string(k + 1)] = zj;
+  }
+  j["soil_zones"] = zones;
+  // Stages as a table would be long for thousands of cycles: the first few and the count.
+  nlohmann::json stages = nlohmann::json::object();
+  const std::size_t shown = std::min<std::size_t>(setup.stages.size(), 12);
+  for (std::size_t k = 0; k < shown; ++k) {
+    const pipeline::LoadStage& s = setup.stages[k];
+    nlohmann::json sj = nlohmann::json::object();
+    sj["name"] = s.name;
+    io::put_number(sj, "temperature_change_K", s.dT);
+    io::put_number(sj, "pressure_MPa", s.pressure / MPa);
+    io::put_number(sj, "ground_factor", s.ground_factor);
+    sj["steps"] = s.steps;
+    sj["cycle"] = s.cycle;
+    stages["stage_" + std::to_string(k + 1)] = sj;
+  }
+  j["stages"] = stages;
+  j["stage_count"] = setup.stages.size();
+  const StrainLimits& lim = c.outputs.strain_limits;
+  nlohmann::json l = nlohmann::json::object();
+  if (lim.tensile > 0.0) io::put_number(l, "tensile", lim.tensile);
+  if (lim.csa_compressive())
+    l["compressive"] = "csa_z662";
+  else
+    io::put_number(l, "compressive", lim.compressive);
+  if (lim.yield_strength > 0.0) io::put_number(l, "yield_strength_MPa", lim.yield_strength / MPa);
+  j["strain_limits"] = l;
+  nlohmann::json o = nlohmann::json::object();
+  o["profiles"] = OutputSchedule::names()[static_cast<int>(c.outputs.profiles.kind)];
+  o["vtu"] = OutputSchedule::names()[static_cast<int>(c.outputs.vtu.kind)];
+  if (c.outputs.profiles.kind == OutputSchedule::Kind::every_n_steps)
+    o["profiles_every"] = c.outputs.profiles.every;
+  if (c.outputs.vtu.kind == OutputSchedule::Kind::every_n_steps)
+    o["vtu_every"] = c.outputs.vtu.every;
+  io::put_number(o, "ratcheting_ratio", c.outputs.cyclic.ratio);
+  io::put_number(o, "ratcheting_floor_mm", c.outputs.cyclic.floor / mm);
+  j["output"] = o;
+  return j;
+}
+
+std::string pipeline_history_csv(const std::vector<pipeline::StepRecord>& h) {
+  io::CsvWriter csv({"step", "stage", "stage_step", "cycle", "load_factor", "temperature_change_K",
                      "pressure_MPa", "ground_factor", "newton_iterations", "step_cuts",
                      "max_axial_force_kN", "min_axial_force_kN", "max_axial_strain",
-                     "min_axial_strain", "start_axial_displacement_mm",
-                     "end_axial_displacement_mm"});
-  const auto& h = a.history();
+                     "min_axial_strain", "max_von_mises_stress_MPa", "max_bending_strain",
+                     "start_axial_displacement_mm", "end_axial_displacement_mm"});
   for (std::size_t i = 0; i < h.size(); ++i) {
     const pipeline::StepRecord& r = h[i];
     csv.add_row({static_cast<double>(i + 1), static_cast<double>(r.stage + 1),
-                 static_cast<double>(r.step), r.lambda, r.dT, r.pressure / MPa, r.ground_factor,
-                 static_cast<double>(r.newton_iterations), static_cast<double>(r.cuts),
-                 r.N_max / kN, r.N_min / kN, r.eps_max, r.eps_min, r.ux_start / mm, r.ux_end / mm});
-  }
-  return csv.str();
-}
-
-std::string pipeline_profiles_csv(const PipelineCase& c, const pipeline::PipelineAnalysis& a) {
-  io::CsvWriter csv({"chainage_m",
-                     "ux_mm",
-                     "uy_mm",
-                     "uz_mm",
-                     "rx_rad",
-                     "ry_rad",
-                     "rz_rad",
-                     "ground_ux_mm",
-                     "ground_uy_mm",
-                     "ground_uz_mm",
-                     "axial_force_kN",
-                     "axial_strain",
-                     "mechanical_axial_strain",
-                     "max_fibre_strain",
-                     "min_fibre_strain",
-                     "curvature_y_1_per_m",
-                     "curvature_z_1_per_m",
-                     "soil_axial_kN_per_m",
-                     "soil_lateral_kN_per_m",
-                     "soil_vertical_kN_per_m"});
-  const pipeline::Profile& p = a.profile();
-  const double gf = a.history().empty() ? 0.0 : a.history().back().ground_factor;
-  const pipeline::GroundMovement& g = c.setup.ground;
-  const double eps0 = a.history().empty() ? 0.0
-                                          : c.setup.pipe.free_strain(a.history().back().dT,
-                                                                     a.history().back().pressure);
-  for (std::size_t i = 0; i < p.x.size(); ++i) {
-    double ground[3] = {0.0, 0.0, 0.0};
-    if (g.kind != pipeline::GroundMovement::Kind::none)
-      ground[g.component] = gf * g.at(p.x[i])[g.component];
-    const pipeline::NodeDofs& u = p.u[i];
-    csv.add_row({p.x[i],
-                 u.ux / mm,
-                 u.uy / mm,
-                 u.uz / mm,
-                 u.rx,
-                 u.ry,
-                 u.rz,
-                 ground[0] / mm,
-                 ground[1] / mm,
-                 ground[2] / mm,
-                 p.N[i] / kN,
-                 0.5 * (p.eps_max[i] + p.eps_min[i]),
-                 0.5 * (p.eps_max[i] + p.eps_min[i]) - eps0,
-                 p.eps_max[i],
-                 p.eps_min[i],
-                 p.kappa_y[i],
-                 p.kappa_z[i],
-                 p.r_x[i] / kN_per_m,
-                 p.r_y[i] / kN_per_m,
-                 p.r_z[i] / kN_per_m});
+                 static_cast<double>(r.step), static_cast<double>(r.cycle), r.lambda, r.dT,
+                 r.pressure / MPa, r.ground_factor, static_cast<double>(r.newton_iterations),
+                 static_cast<double>(r.cuts), r.N_max / kN, r.N_min / kN, r.eps_max, r.eps_min,
+                 r.sigma_vm_max / MPa, r.eps_bending_max, r.ux_start / mm, r.ux_end / mm});
   }
   return csv.str();
 }

@@ -1,31 +1,85 @@
-// Pipeline outputs: summary.json, history.csv and profiles.csv of a finished pipeline analysis.
+// Pipeline outputs fed step by step by the analysis' observer: summary.json, history.csv,
+// profiles.csv at chosen steps, envelopes.csv, and the VTU/PVD time series for ParaView.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "app/pipeline_case.hpp"
+#include "app/pipeline_cycles.hpp"
+#include "app/pipeline_envelopes.hpp"
+#include "io/run_directory.hpp"
+#include "io/vtu_writer.hpp"
 #include "pipeline/pipeline_analysis.hpp"
 
 namespace aspi::app {
 
-/// summary.json of a pipeline run: case identity, mesh, zones, then the envelopes over the ends
-/// of all stages (extreme-fibre axial strain with bending, mechanical: the total strain less the
-/// free strain alpha dT - nu sigma_h / E, tension +; axial force, tension +)
-/// with chainage and stage, the final axial displacements of both pipe ends, and the step,
-/// Newton-iteration and step-cut counts. Units in the keys (`_kN`, `_m`, `_mm`); strains in m/m.
-/// Call on rank 0 (the profiles are gathered there).
-nlohmann::json pipeline_summary(const PipelineCase& c, const pipeline::PipelineAnalysis& a,
-                                double wall_s);
+/// Everything a pipeline run writes, accumulated from the observer so that no profile is kept
+/// per step or stage (thousands of cycles stay in constant memory, apart from the rows of
+/// profiles.csv that the case asks for). observe() runs on every rank and does nothing where the
+/// profile is empty (ranks other than 0). VTU files are written as the run goes (each one
+/// atomically, to DIR/vtu/step_NNNNNN.vtu); the other documents are built at the end.
+///
+/// Units: SI inside; the documents use kN, mm, MPa and m/m with the unit in each key or column.
+/// Strains of the envelopes and checks are mechanical (mechanical_strain: extreme fibre with
+/// bending, less the free strain alpha dT - nu sigma_h / E, tension +).
+class PipelineOutputs {
+ public:
+  /// `vtu_directory` is where VTU files go (none are written when empty).
+  PipelineOutputs(const PipelineCase& c, std::optional<io::RunDirectory> vtu_directory);
+
+  /// The observer: record, envelopes, cycles, profiles.csv rows and VTU files that are due.
+  void observe(const pipeline::StepRecord& r, const pipeline::Profile& p);
+  /// Closes the open cycle after the last increment.
+  void finish();
+
+  /// summary.json: case identity, mesh and zones, then the envelopes with chainage, step, stage
+  /// and cycle, the end displacements, the strain checks, the cycles and the counts.
+  nlohmann::json summary(const std::vector<pipeline::StepRecord>& history, double wall_s) const;
+  /// profiles.csv: one row per node at every step the `output.profiles` schedule chose.
+  std::string profiles_csv() const;
+  /// envelopes.csv: per node, the extremes over the run.
+  std::string envelopes_csv() const;
+  /// pipeline.pvd: the VTU files written, time = the step number.
+  std::string pvd() const { return io::pvd_collection(vtu_files_); }
+  int vtu_files() const { return static_cast<int>(vtu_files_.size()); }
+  int steps() const { return steps_; }
+
+  const PipelineEnvelopes& envelopes() const { return envelopes_; }
+  const PipelineCycles& cycles() const { return cycles_; }
+
+  /// The accumulators as text for a checkpoint, and back (same case).
+  std::string save() const;
+  void load(const std::string& text);
+
+ private:
+  void add_profile_rows(const StepTag& at, const pipeline::StepRecord& r,
+                        const pipeline::Profile& p);
+  void write_vtu(const StepTag& at, const pipeline::StepRecord& r, const pipeline::Profile& p);
+
+  const PipelineCase& case_;
+  std::optional<io::RunDirectory> vtu_directory_;
+  int steps_ = 0;
+  PipelineEnvelopes envelopes_;
+  PipelineCycles cycles_;
+  std::string profile_rows_;  // rows of profiles.csv without the header
+  std::vector<io::PvdEntry> vtu_files_;
+  // The final state's end-node translations (m): start ux uy uz, end ux uy uz.
+  std::array<double, 6> last_ends_{};
+};
+
+/// inputs.json of a pipeline run, in report units with the unit in each key: pipe, mesh, soil
+/// zones, load stages, strain limits and output schedules as the run used them.
+nlohmann::json pipeline_inputs_json(const PipelineCase& c);
 
 /// history.csv: one row per converged load increment.
-std::string pipeline_history_csv(const pipeline::PipelineAnalysis& a);
+std::string pipeline_history_csv(const std::vector<pipeline::StepRecord>& history);
 
-/// profiles.csv: one row per node at the final state: chainage, displacements and rotations,
-/// ground displacement, axial force, centreline axial strain (total and mechanical), total
-/// extreme-fibre strains, curvatures and
-/// soil resistances (same sign as the pipe's displacement relative to the ground).
-std::string pipeline_profiles_csv(const PipelineCase& c, const pipeline::PipelineAnalysis& a);
+/// The columns of profiles.csv, in order.
+const std::vector<std::string>& pipeline_profile_columns();
 
 }  // namespace aspi::app

@@ -1,6 +1,8 @@
-// The pipeline branch of `aspi run`: input phase (exit 2), PETSc solve (exit 1), atomic outputs.
+// The pipeline branch of `aspi run`: input phase (exit 2), PETSc solve with observer-fed outputs
+// and progress (exit 1), atomic outputs, and the report on request.
 #include "app/pipeline_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -9,12 +11,17 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/error_report.hpp"
+#include "app/petsc_session.hpp"
 #include "app/pipeline_case.hpp"
 #include "app/pipeline_outputs.hpp"
+#include "app/report_command.hpp"
+#include "app/stop_signals.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
+#include "core/progress.hpp"
 #include "core/quantity.hpp"
 #include "io/json_number.hpp"
 #include "io/run_directory.hpp"
@@ -24,27 +31,10 @@ namespace aspi::app {
 
 namespace {
 
-/// PetscInitialize for the lifetime of a pipeline run, unless the process already did it (then
-/// PetscFinalize is left to whoever initialised). Other subcommands never start PETSc or MPI.
-class PetscSession {
- public:
-  PetscSession() {
-    PetscBool done = PETSC_FALSE;
-    PetscInitialized(&done);
-    if (done) return;
-    if (PetscInitializeNoArguments() != 0)
-      throw core::ComputationError("PETSc", "PetscInitialize failed");
-    owner_ = true;
-  }
-  ~PetscSession() {
-    if (owner_) PetscFinalize();
-  }
-  PetscSession(const PetscSession&) = delete;
-  PetscSession& operator=(const PetscSession&) = delete;
+using Clock = std::chrono::steady_clock;
 
- private:
-  bool owner_ = false;
-};
+/// Exit code of a run paused by --max-steps (EX_TEMPFAIL: not finished, continue later).
+constexpr int kExitPaused = 75;
 
 std::string file_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -53,26 +43,71 @@ std::string file_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-}  // namespace
-
-int run_pipeline_command(const RunOptions& options) {
-  namespace fs = std::filesystem;
-  // 1. Input: the whole case (interface models included) and the output folder.
-  std::optional<PipelineCase> c;
-  try {
-    c = read_pipeline_case_file(options.case_file);
-    if (options.report)
-      throw core::InputError({}, "--report", "no report exists for pipeline cases yet");
-    check_out_folder(options.out);
-  } catch (...) {
-    return report_failure(std::current_exception(), Phase::input);
+/// Progress of the load programme: the share of the stages' nominal increments done (a cut
+/// step does not move it back), the cycle k/N inside cycles.
+class RunProgress {
+ public:
+  RunProgress(const PipelineCase& c, bool quiet)
+      : stages_(c.setup.stages), progress_(core::Progress::mode_for(quiet)), start_(Clock::now()) {
+    double sum = 0.0;
+    for (const pipeline::LoadStage& s : stages_) {
+      before_.push_back(sum);
+      sum += s.steps;
+      cycles_ = std::max(cycles_, s.cycle);
+    }
+    total_ = sum > 0.0 ? sum : 1.0;
   }
-  core::log_info("running " + c->name + ": " + c->title);
-  core::log_verbose("  " + std::to_string(c->setup.elements) + " elements of " +
-                    core::format_quantity(c->setup.length / c->setup.elements, "m", 4) + ", " +
-                    std::to_string(c->setup.stages.size()) + " load stages, " +
-                    std::to_string(c->zones.size()) + " soil zones");
-  for (const PipelineSoilZone& z : c->zones) {
+  void update(const pipeline::StepRecord& r) {
+    core::ProgressState st;
+    st.step = ++steps_;
+    st.stage = r.stage + 1;
+    st.stages = static_cast<int>(stages_.size());
+    if (r.stage >= 0 && r.stage < st.stages) {
+      st.stage_name = stages_[r.stage].name;
+      st.fraction = (before_[r.stage] + r.lambda * stages_[r.stage].steps) / total_;
+    }
+    st.lambda = r.lambda;
+    st.cycle = r.cycle;
+    st.cycles = cycles_;
+    st.newton_iterations = r.newton_iterations;
+    st.elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    progress_.update(st);
+  }
+  void finish() { progress_.finish(); }
+
+ private:
+  const std::vector<pipeline::LoadStage>& stages_;
+  std::vector<double> before_;
+  double total_ = 1.0;
+  int cycles_ = 0, steps_ = 0;
+  core::Progress progress_;
+  Clock::time_point start_;
+};
+
+/// The checkpoint of a run in DIR: the committed state after the last checkpointed increment.
+std::filesystem::path checkpoint_file(const RunOptions& options) {
+  return std::filesystem::path(options.out) / "checkpoint.bin";
+}
+
+/// 1. Input: the whole case (interface models included) and the output folder; --resume needs
+/// the folder's checkpoint.
+PipelineCase read_input(const RunOptions& options) {
+  PipelineCase c = read_pipeline_case_file(options.case_file);
+  check_out_folder(options.out);
+  if (options.resume && !std::filesystem::exists(checkpoint_file(options)))
+    throw core::InputError({}, "--resume",
+                           "there is no checkpoint " + checkpoint_file(options).string() +
+                               " to continue from; run without --resume to start");
+  return c;
+}
+
+void log_case(const PipelineCase& c) {
+  core::log_info("running " + c.name + ": " + c.title);
+  core::log_verbose("  " + std::to_string(c.setup.elements) + " elements of " +
+                    core::format_quantity(c.setup.length / c.setup.elements, "m", 4) + ", " +
+                    std::to_string(c.setup.stages.size()) + " load stages, " +
+                    std::to_string(c.zones.size()) + " soil zones");
+  for (const PipelineSoilZone& z : c.zones) {
     std::string line =
         "  zone from " + core::format_quantity(z.from, "m", 6) + ": axial " + z.axial_law;
     if (z.axial_capacity > 0.0)
@@ -80,61 +115,160 @@ int run_pipeline_command(const RunOptions& options) {
     if (!z.interface_model.empty()) line += " (" + z.interface_model + ")";
     core::log_verbose(line + ", lateral " + z.lateral_law + ", vertical " + z.vertical_law);
   }
+}
 
-  // 2. Computation and 3. output, inside one PETSc session.
+/// 2. The solve: every converged increment goes to the outputs and the progress report. The
+/// analysis checkpoints to DIR/checkpoint.bin (with the outputs' accumulators as its caller
+/// block) every --checkpoint-interval seconds, at the end and on SIGINT/SIGTERM.
+void solve(pipeline::PipelineAnalysis& analysis, PipelineOutputs& outputs, RunProgress* progress,
+           const PipelineCase& c, const RunOptions& options) {
+  analysis.set_observer(
+      [&outputs, progress](const pipeline::StepRecord& r, const pipeline::Profile& p) {
+        outputs.observe(r, p);
+        if (progress) progress->update(r);
+      });
+  analysis.set_checkpoint(checkpoint_file(options).string(), options.checkpoint_interval_s);
+  analysis.set_checkpoint_extra([&outputs] { return outputs.save(); },
+                                [&outputs](const std::string& text) { outputs.load(text); });
+  if (options.resume) analysis.resume_from(checkpoint_file(options).string());
+  if (options.max_steps > 0) analysis.set_max_increments(options.max_steps);
+  const StopSignals signals;
+  analysis.set_stop_request([] { return StopSignals::requested(); });
+  try {
+    analysis.run();
+  } catch (const pipeline::PipelineAnalysis::Interrupted&) {
+    throw;
+  } catch (const core::ComputationError&) {
+    throw;
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw core::ComputationError(c.file.string() + " (pipeline)", e.what());
+  }
+  outputs.finish();
+}
+
+/// Every document of a finished run, built before the first write (a NaN stops them all).
+struct PipelineDocuments {
+  std::string history, profiles, envelopes, pvd, case_text;
+  nlohmann::json inputs, summary;
+};
+
+PipelineDocuments build_documents(const PipelineCase& c, const PipelineOutputs& outputs,
+                                  const std::vector<pipeline::StepRecord>& history, double wall_s) {
+  PipelineDocuments d;
+  d.history = pipeline_history_csv(history);
+  d.profiles = outputs.profiles_csv();
+  d.envelopes = outputs.envelopes_csv();
+  if (outputs.vtu_files() > 0) d.pvd = outputs.pvd();
+  d.case_text = file_text(c.file);
+  d.inputs = pipeline_inputs_json(c);
+  io::require_finite(d.inputs, "inputs");
+  d.summary = outputs.summary(history, wall_s);
+  io::require_finite(d.summary, "summary");
+  return d;
+}
+
+/// 3. Output: summary.json last, so its presence means the run is complete.
+void write_documents(const io::RunDirectory& directory, const PipelineDocuments& d) {
+  directory.write("history.csv", d.history);
+  directory.write("profiles.csv", d.profiles);
+  directory.write("envelopes.csv", d.envelopes);
+  if (!d.pvd.empty()) directory.write("pipeline.pvd", d.pvd);
+  directory.write("case.yaml", d.case_text);
+  directory.write_json("inputs.json", d.inputs);
+  directory.write_json("summary.json", d.summary);
+}
+
+void log_results(const nlohmann::json& s, double wall_s) {
+  core::log_info("axial strain " + core::format_number(s["max_tensile_axial_strain"], 4) + " to " +
+                 core::format_number(s["max_compressive_axial_strain"], 4) + ", axial force " +
+                 core::format_number(s["min_axial_force_kN"], 4) + " to " +
+                 core::format_number(s["max_axial_force_kN"], 4) + " kN, " +
+                 std::to_string(s["steps"].get<int>()) + " steps, " +
+                 std::to_string(s["newton_iterations"].get<int>()) + " Newton iterations");
+  const nlohmann::json& checks = s["strain_checks"];
+  core::log_info("strain utilisation " + core::format_number(checks["max_utilisation"], 3) +
+                 (checks["strain_checks_pass"].get<bool>() ? " (pass)" : " (FAILS)"));
+  if (s.contains("cyclic_response"))
+    core::log_info(std::to_string(s["cycle_count"].get<int>()) +
+                   " cycles: " + s["cyclic_response"].get<std::string>() + ", walking " +
+                   core::format_number(s["walking_per_cycle_mm"], 3) + " mm in the last cycle");
+  core::log_verbose("  " + std::to_string(wall_s) + " s");
+}
+
+}  // namespace
+
+int run_pipeline_command(const RunOptions& options) {
+  std::optional<PipelineCase> c;
+  try {
+    c = read_input(options);
+  } catch (...) {
+    return report_failure(std::current_exception(), Phase::input);
+  }
+  log_case(*c);
+
+  std::string report_file;
   try {
     PetscSession petsc;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     std::optional<pipeline::PipelineAnalysis> analysis;
     try {
       analysis.emplace(c->setup);
-      analysis->run();
-    } catch (const core::ComputationError&) {
-      throw;
     } catch (const std::invalid_argument&) {
       throw;
     } catch (const std::exception& e) {
       throw core::ComputationError(c->file.string() + " (pipeline)", e.what());
     }
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (analysis->rank() != 0) return core::kExitOk;  // rank 0 holds the gathered results
-    const pipeline::PipelineAnalysis& a = *analysis;
-    // Every document is built before the first write (a NaN stops them all); summary.json goes
-    // last, so its presence means the run is complete.
-    std::string history, profiles;
-    nlohmann::json summary;
+    const bool root = analysis->rank() == 0;
+    const io::RunDirectory directory(options.out);
+    PipelineOutputs outputs(*c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
+    std::optional<RunProgress> progress;
+    if (root) progress.emplace(*c, options.quiet);
+    if (root) std::filesystem::create_directories(options.out);
+    MPI_Barrier(PETSC_COMM_WORLD);
     try {
-      history = pipeline_history_csv(a);
-      profiles = pipeline_profiles_csv(*c, a);
-      summary = pipeline_summary(*c, a, wall_s);
-      io::require_finite(summary, "summary");
+      solve(*analysis, outputs, progress ? &*progress : nullptr, *c, options);
+    } catch (const pipeline::PipelineAnalysis::Interrupted& e) {
+      if (progress) progress->finish();
+      const int sig = StopSignals::signal_number();
+      const std::string how =
+          "; continue with `aspi run " + options.case_file + " --out " + options.out + " --resume`";
+      if (sig == 0) {  // --max-steps
+        core::log_info(std::string("paused: ") + e.what() + how);
+        return kExitPaused;
+      }
+      core::log_error(std::string("interrupted: ") + e.what() + how);
+      return 128 + sig;
+    }
+    if (analysis->resumed())
+      core::log_verbose("  continued from " + checkpoint_file(options).string());
+    if (progress) progress->finish();
+    const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!root) return core::kExitOk;  // rank 0 holds the gathered results
+    PipelineDocuments documents;
+    try {
+      documents = build_documents(*c, outputs, analysis->history(), wall_s);
     } catch (...) {
       return report_failure(std::current_exception(), Phase::computation);
     }
     try {
-      const io::RunDirectory directory(options.out);
-      directory.write("history.csv", history);
-      directory.write("profiles.csv", profiles);
-      directory.write("case.yaml", file_text(c->file));
-      directory.write_json("summary.json", summary);
+      write_documents(directory, documents);
+      if (options.report) report_file = write_report(options.out).string();
     } catch (...) {
       return report_failure(std::current_exception(), Phase::output);
     }
-    core::log_info("axial strain " + core::format_number(summary["max_tensile_axial_strain"], 4) +
-                   " to " + core::format_number(summary["max_compressive_axial_strain"], 4) +
-                   ", axial force " + core::format_number(summary["min_axial_force_kN"], 4) +
-                   " to " + core::format_number(summary["max_axial_force_kN"], 4) + " kN, " +
-                   std::to_string(a.history().size()) + " steps, " +
-                   std::to_string(summary["newton_iterations"].get<int>()) + " Newton iterations");
-    core::log_verbose("  " + std::to_string(wall_s) + " s");
+    log_results(documents.summary, wall_s);
   } catch (...) {
     return report_failure(std::current_exception(), Phase::computation);
   }
   if (!options.quiet) {
-    const fs::path dir(options.out);
+    const std::filesystem::path dir(options.out);
     std::printf("results: %s, %s and %s\n", (dir / "summary.json").string().c_str(),
                 (dir / "history.csv").string().c_str(), (dir / "profiles.csv").string().c_str());
+    if (std::filesystem::exists(dir / "pipeline.pvd"))
+      std::printf("ParaView: %s\n", (dir / "pipeline.pvd").string().c_str());
+    if (!report_file.empty()) std::printf("report: %s\n", report_file.c_str());
   }
   return core::kExitOk;
 }

@@ -31,11 +31,11 @@ std::vector<double> scaled(const std::vector<double>& v, double s) {
 double pct(double model, double dem) { return dem != 0.0 ? 100.0 * (model / dem - 1.0) : 0.0; }
 
 /// One plot of a curve kind: DEM seeds (thin), DEM mean, start model (dashed), fitted model.
-std::string plot(const TestOutcome& t, const std::string& kind) {
+std::string plot(const TestOutcome& t, const std::string& kind, double f_s) {
   const bool tau = kind == "tau", dil = kind == "dilation";
   const double s = dil ? 1e3 : 1e-3;
-  const std::string ylabel = tau ? "shear stress tau (kPa)"
-                                 : (dil ? "dilation v (mm)" : "normal stress sigma_n (kPa)");
+  const std::string ylabel =
+      tau ? "shear stress tau (kPa)" : (dil ? "dilation v (mm)" : "normal stress sigma_n (kPa)");
   SvgPlot p("cal_" + t.test.name + "_" + kind, t.test.name + ": " + ylabel, "travel (mm)", ylabel);
   p.x_include_zero().y_include_zero();
   auto pick = [&](const calibration::ShearCurve& c) {
@@ -46,11 +46,12 @@ std::string plot(const TestOutcome& t, const std::string& kind) {
     std::vector<double> x, y;
     double travel = 0.0;
     for (std::size_t i = 0; i < d.rows.size(); ++i) {
-      if (i > 0) travel += std::abs(d.rows[i].displacement - d.rows[i - 1].displacement);
+      if (i > 0) travel += std::abs(d.rows[i].displacement - d.rows[i - 1].displacement) / f_s;
       x.push_back(travel * 1e3);
       const auto& r = d.rows[i];
-      const double tau_v = !t.test.cns && r.sigma_n > 0 ? r.tau * t.test.sigma_n / r.sigma_n : r.tau;
-      y.push_back((tau ? tau_v : (dil ? r.dilation : r.sigma_n)) * s);
+      const double tau_v =
+          !t.test.cns && r.sigma_n > 0 ? r.tau * t.test.sigma_n / r.sigma_n : r.tau;
+      y.push_back((tau ? tau_v : (dil ? r.dilation / f_s : r.sigma_n)) * s);
     }
     LineStyle st;
     st.color = "#bbbbbb";
@@ -102,6 +103,11 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
      << f("%.1f", r.dem_seconds) << " s wall), " << r.dem_reused << " reused from `"
      << spec.store.string() << "`. Fit: " << r.fit.evaluations << " model evaluations, "
      << f("%.1f", r.fit_seconds) << " s.\n\n";
+  if (spec.dem.length_scale != 1.0)
+    md << "DEM lengths (slip, dilation) are divided by the length scale f_s = "
+       << spec.dem.length_scale
+       << " of the DEM particles against the model's soil (geometric similarity); CNS "
+          "stiffnesses are multiplied by it. Every length below is at the model's scale.\n\n";
   md << "Curves are binned along the travel (cumulative |slip|) in " << spec.fit.points
      << " bins and averaged over the seeds; CNL shear stresses are referred to the nominal "
         "normal stress (tau sigma_n0/sigma_n) to remove the DEM servo's error. Residuals are "
@@ -154,8 +160,8 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
     const auto& d = t.dem_metrics;
     const auto& m = t.fitted_metrics;
     md << "| " << t.test.name << " | " << (t.test.cns ? "CNS" : "CNL")
-       << (t.test.cycles > 0 ? " cyclic" : "") << " | " << f("%.0f", t.test.sigma_n * 1e-3)
-       << " | " << t.test.weight << " | " << f("%.2f", t.rmse_tau * 1e-3) << " | "
+       << (t.test.cycles > 0 ? " cyclic" : "") << " | " << f("%.0f", t.test.sigma_n * 1e-3) << " | "
+       << t.test.weight << " | " << f("%.2f", t.rmse_tau * 1e-3) << " | "
        << f("%.3f", t.rmse_dilation * 1e3) << " | "
        << (t.test.cns ? f("%.2f", t.rmse_sigma * 1e-3) : "-") << " | "
        << f("%.2f", d.peak_tau * 1e-3) << " | " << f("%.2f", m.peak_tau * 1e-3) << " ("
@@ -170,8 +176,8 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
     for (const auto& l : r.lab)
       md << "| " << l.target.quantity << " | " << f("%.0f", l.target.sigma_n * 1e-3) << " | "
          << f("%.2f", l.target.value * 180 / M_PI) << " | " << l.target.weight << " | "
-         << f("%.2f", l.start_value * 180 / M_PI) << " | "
-         << f("%.2f", l.fitted_value * 180 / M_PI) << " |\n";
+         << f("%.2f", l.start_value * 180 / M_PI) << " | " << f("%.2f", l.fitted_value * 180 / M_PI)
+         << " |\n";
   }
   md << "\n## DEM runs\n\n| test | seed | hash | R_n realised | particles | wall s | commit | "
         "source |\n|---|---|---|---|---|---|---|---|\n";
@@ -189,7 +195,8 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
     if (t.test.cns) kinds.push_back("sigma");
     for (const auto& k : kinds) {
       const std::string name = "plots/" + t.test.name + "_" + k + ".svg";
-      dir.write(name, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + plot(t, k) + "\n");
+      dir.write(name, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" +
+                          plot(t, k, spec.dem.length_scale) + "\n");
       md << "![" << t.test.name << " " << k << "](" << name << ")\n";
     }
     md << '\n';
@@ -215,8 +222,9 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
     p["unit"] = parameter_unit(q.spec.name);
     p["start"] = to_display_unit(q.spec.name, q.spec.start);
     p["fitted"] = to_display_unit(q.spec.name, q.value);
-    p["std_dev"] = std::isfinite(q.std_dev) ? nlohmann::json(to_display_unit(q.spec.name, q.std_dev))
-                                            : nlohmann::json(nullptr);
+    p["std_dev"] = std::isfinite(q.std_dev)
+                       ? nlohmann::json(to_display_unit(q.spec.name, q.std_dev))
+                       : nlohmann::json(nullptr);
     j["parameters"].push_back(p);
   }
   j["correlation"] = r.fit.correlation;

@@ -14,8 +14,7 @@ namespace aspi::app {
 /// errors, lab targets), plots/<test>_{tau,dilation[,sigma]}.svg (DEM seeds, DEM mean, start and
 /// fitted model against travel), curves/<test>.csv and calibration.json. `model_file` is where
 /// the fitted model was written (named in the report).
-void write_calibration_report(const io::RunDirectory& dir,
-                              const calibration::CalibrationSpec& spec,
+void write_calibration_report(const io::RunDirectory& dir, const calibration::CalibrationSpec& spec,
                               const calibration::CalibrationResult& result,
                               const std::string& model_file);
 

@@ -8,6 +8,7 @@
 #include "app/report_common.hpp"
 #include "app/report_element.hpp"
 #include "app/report_html.hpp"
+#include "app/report_pipeline.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
@@ -27,6 +28,7 @@ struct ReportKind {
 const ReportKind kReportKinds[] = {
     {"pullout", "pipe-section pull-out test", add_pullout_sections},
     {"direct_shear", "interface direct shear test", add_direct_shear_sections},
+    {"pipeline", "buried pipeline", add_pipeline_sections},
 };
 
 const ReportKind* find_kind(const std::string& kind) {
@@ -72,7 +74,9 @@ std::string report_html(const RunData& run) {
   const std::string title = text_of(run.summary, "title");
   ReportHtml page("aspi report: " + (name.empty() ? run.dir.filename().string() : name),
                   title + (title.empty() ? "" : " \u2014 ") + k->heading +
-                      ", interface model: " + text_of(run.summary, "interface_model"));
+                      (text_of(run.summary, "interface_model").empty()
+                           ? std::string()
+                           : ", interface model: " + text_of(run.summary, "interface_model")));
   k->add_sections(run, page);
   add_input_sections(run, page);
   add_summary_section(run, page);

@@ -10,9 +10,21 @@ namespace aspi::app {
 std::pair<std::string, std::string> name_and_unit(const std::string& key) {
   // Longest suffixes first, so "_kPa_per_mm" is not read as "_mm".
   static const std::vector<std::pair<std::string, std::string>> suffixes = {
-      {"_kN_per_m3", "kN/m^3"}, {"_kg_per_m3", "kg/m^3"}, {"_kPa_per_mm", "kPa/mm"},
-      {"_kN_per_m", "kN/m"},    {"_kPa", "kPa"},          {"_mm", "mm"},
-      {"_deg", "deg"},          {"_HRA", "HRA"},          {"_s", "s"}};
+      {"_kN_per_m3", "kN/m^3"},
+      {"_kg_per_m3", "kg/m^3"},
+      {"_kPa_per_mm", "kPa/mm"},
+      {"_kN_per_m", "kN/m"},
+      {"_per_K", "1/K"},
+      {"_kPa", "kPa"},
+      {"_MPa", "MPa"},
+      {"_GPa", "GPa"},
+      {"_kN", "kN"},
+      {"_mm", "mm"},
+      {"_deg", "deg"},
+      {"_HRA", "HRA"},
+      {"_s", "s"},
+      {"_K", "K"},
+      {"_m", "m"}};
   std::string name = key, unit;
   for (const auto& [suffix, u] : suffixes) {
     if (key.size() > suffix.size() &&

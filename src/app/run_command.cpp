@@ -33,6 +33,16 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
   run->add_flag("--verbose,-v", options.verbose, "Print details of the input and the results")
       ->excludes(quiet);
   run->add_flag("--report", options.report, "Also write DIR/report.html (see `aspi report`)");
+  run->add_flag("--resume", options.resume,
+                "Pipeline: continue from DIR/checkpoint.bin after an interruption (SIGINT, "
+                "SIGTERM or a kill); element tests take seconds and simply run again");
+  run->add_option("--checkpoint-interval", options.checkpoint_interval_s,
+                  "Pipeline: seconds of wall time between checkpoints (0: every increment)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--max-steps", options.max_steps,
+                  "Pipeline: stop after this many increments with a checkpoint (exit 75), to "
+                  "continue later with --resume (e.g. batch-queue time slots)")
+      ->check(CLI::PositiveNumber);
   run->footer(
       "Example:\n  aspi run cases/thesis/pullout_rough_34.yaml --out runs/pullout_rough_34 "
       "--report\n\n"
@@ -42,8 +52,11 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
       "DIR/report.html. Exit codes: 0 ok, "
       "1 the\ncomputation failed, 2 bad input (nothing is written). A pipeline case "
       "(kind: pipeline,\ne.g. cases/pipeline/hot_pipeline_1km.yaml) writes summary.json, "
-      "history.csv (per load step),\nprofiles.csv (fields along the chainage at the end) and "
-      "case.yaml.");
+      "history.csv (per load step),\nprofiles.csv and envelopes.csv (fields along the chainage), "
+      "pipeline.pvd with vtu/ (ParaView),\ncase.yaml and checkpoint.bin. An interrupted pipeline "
+      "run (Ctrl-C, SIGTERM: exit 128 + signal)\ncontinues with --resume:\n"
+      "  aspi run cases/pipeline/hot_pipeline_2km_cycles.yaml --out runs/hot2 --resume\n"
+      "Several MPI ranks: mpirun -n 2 aspi run CASE --out DIR (same results as one rank).");
   return run;
 }
 
@@ -61,6 +74,8 @@ int run_command(const RunOptions& options) {
                                         : core::LogLevel::normal);
   // A pipeline case has its own reader, solver (PETSc) and outputs.
   if (is_pipeline_case_file(options.case_file)) return run_pipeline_command(options);
+  if (options.resume)
+    core::log_info("--resume: an element test has no checkpoint (it takes seconds); running it");
   namespace fs = std::filesystem;
   // 1. Input: the whole case, its model and its setup, and the output folder.
   std::optional<PreparedCase> prepared;

@@ -14,7 +14,10 @@ struct RunOptions {
   std::string out;        ///< output directory
   bool quiet = false;
   bool verbose = false;
-  bool report = false;  ///< also write DIR/report.html
+  bool report = false;                  ///< also write DIR/report.html
+  bool resume = false;                  ///< continue a pipeline run from DIR/checkpoint.bin
+  double checkpoint_interval_s = 60.0;  ///< wall time between pipeline checkpoints (s)
+  int max_steps = -1;  ///< pipeline: stop (checkpointed) after this many increments, -1: none
 };
 
 /// Registers the `run` subcommand on `app`, filling `options`; returns it.

@@ -54,9 +54,8 @@ void fill_errors(TestOutcome& o) {
 }  // namespace
 
 std::vector<std::vector<DemCurve>> dem_curves(const CalibrationSpec& spec,
-                                              const DemTestStore& store, bool run_missing,
-                                              int jobs, const Progress& progress,
-                                              CalibrationResult* counts) {
+                                              const DemTestStore& store, bool run_missing, int jobs,
+                                              const Progress& progress, CalibrationResult* counts) {
   struct Job {
     std::size_t test, seed;
     dem::DirectShearSpec input;
@@ -76,9 +75,8 @@ std::vector<std::vector<DemCurve>> dem_curves(const CalibrationSpec& spec,
         if (progress) progress("DEM " + j.label + ": stored (" + j.hash + ")");
       } else if (!run_missing) {
         throw core::InputError({spec.file.string(), 0, 0}, "tests",
-                               "DEM " + j.label + " is not in the store " +
-                                   store.root().string() + " (hash " + j.hash +
-                                   "); run `aspi calibrate` to make it");
+                               "DEM " + j.label + " is not in the store " + store.root().string() +
+                                   " (hash " + j.hash + "); run `aspi calibrate` to make it");
       } else {
         missing.push_back(j);
       }
@@ -140,8 +138,13 @@ std::vector<double> calibration_residuals(const CalibrationSpec& spec,
     } catch (const std::exception&) {
       ok = false;
     }
+    double level = 1.0;  // compare: shape scales the model to the DEM's critical tau
+    if (ok && f.shear_stress.shape_only) {
+      const double own = curve_metrics(m).critical_tau;
+      level = own > 0.0 ? o.dem_metrics.critical_tau / own : 1.0;
+    }
     for (int k = 0; k < f.points; ++k) {
-      r.push_back(ok ? w_tau * (m.tau[k] - o.dem_mean.tau[k]) / o.scale_tau : w_tau);
+      r.push_back(ok ? w_tau * (level * m.tau[k] - o.dem_mean.tau[k]) / o.scale_tau : w_tau);
       r.push_back(ok ? w_v * (m.dilation[k] - o.dem_mean.dilation[k]) / o.scale_dilation : w_v);
       if (o.test.cns)
         r.push_back(ok ? w_s * (m.sigma_n[k] - o.dem_mean.sigma_n[k]) / o.scale_sigma : w_s);
@@ -167,9 +170,9 @@ std::vector<TestOutcome> evaluate_tests(const CalibrationSpec& spec,
   std::vector<TestOutcome> tests;
   for (std::size_t t = 0; t < spec.tests.size(); ++t) {
     TestOutcome o;
-    o.test = spec.tests[t];
+    o.test = model_scale(spec.tests[t], spec.dem.length_scale);
     o.dem = curves[t];
-    o.dem_mean = dem_mean_curve(o.dem, o.test, spec.fit.points);
+    o.dem_mean = dem_mean_curve(o.dem, o.test, spec.fit.points, spec.dem.length_scale);
     o.dem_metrics = curve_metrics(o.dem_mean);
     set_scales(o);
     try {
@@ -215,9 +218,8 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, const DemTestStor
   options.starts = spec.fit.starts;
   options.max_iterations = spec.fit.max_iterations;
   if (progress)
-    progress("fitting " + std::to_string(bounded.size()) + " parameters to " +
-             std::to_string(n) + " residuals from " + std::to_string(options.starts) +
-             " start(s)");
+    progress("fitting " + std::to_string(bounded.size()) + " parameters to " + std::to_string(n) +
+             " residuals from " + std::to_string(options.starts) + " start(s)");
   const auto t0 = std::chrono::steady_clock::now();
   result.fit = fit_least_squares(fn, bounded, options);
   result.fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -14,7 +14,7 @@ namespace aspi::calibration {
 
 /// A test of the matrix with its DEM curves and the model's before and after the fit.
 struct TestOutcome {
-  VirtualTest test;
+  VirtualTest test;           ///< at the model's scale (model_scale of the spec's test)
   std::vector<DemCurve> dem;  ///< one per seed
   ShearCurve dem_mean;        ///< mean over the seeds, binned
   ShearCurve start_model;     ///< the start model's element test
@@ -27,9 +27,9 @@ struct TestOutcome {
 };
 
 struct ParameterOutcome {
-  FitParameter spec;         ///< name, bounds, start (SI)
-  double value = 0.0;        ///< fitted (SI)
-  double std_dev = 0.0;      ///< standard deviation (SI), +inf if unidentifiable
+  FitParameter spec;     ///< name, bounds, start (SI)
+  double value = 0.0;    ///< fitted (SI)
+  double std_dev = 0.0;  ///< standard deviation (SI), +inf if unidentifiable
 };
 
 struct LabOutcome {
@@ -58,12 +58,13 @@ using Progress = std::function<void(const std::string&)>;
 /// threads) and stored unless `run_missing` is false, in which case a missing one is a
 /// core::InputError naming the test, the seed and the hash. result.dem_* counts are filled.
 std::vector<std::vector<DemCurve>> dem_curves(const CalibrationSpec& spec,
-                                              const DemTestStore& store, bool run_missing,
-                                              int jobs, const Progress& progress,
+                                              const DemTestStore& store, bool run_missing, int jobs,
+                                              const Progress& progress,
                                               CalibrationResult* counts = nullptr);
 
 /// The residual vector of a parameter set: per test and curve kind, bins of
-/// sqrt(w_test w_curve / N) (model - DEM) / scale, scale the DEM curve's peak magnitude (with
+/// sqrt(w_test w_curve / N) (model - DEM) / scale (shear stress with compare: shape: the model
+/// scaled by DEM/model critical tau first), scale the DEM curve's peak magnitude (with
 /// floors 0.05 mm for dilation and 0.1 sigma_n0 for the CNS stress change); then per lab target
 /// sqrt(w) (angle - measured)/measured. A model failure counts as a relative error of 1.
 std::vector<double> calibration_residuals(const CalibrationSpec& spec,

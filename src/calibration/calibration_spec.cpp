@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 void read_material(const io::InputNode& m, dem::Material& out) {
   m.expect_keys({"density", "kn_over_r", "ks_over_kn", "friction", "rolling_stiffness",
                  "rolling_strength", "surface_tension"});
-  out.density = m.quantity_in("density", dim::density, 0.0, 1e5, false, true);
+  out.density = m.quantity_or("density", dim::density, out.density);
   out.kn_over_r = m.quantity_in("kn_over_r", dim::pressure, 0.0, 1e13, false, true);
   out.ks_over_kn = m.number_or("ks_over_kn", out.ks_over_kn);
   out.friction_angle = m.quantity_in("friction", dim::angle, 0.0, M_PI / 2, true, false);
@@ -35,7 +35,8 @@ void read_material(const io::InputNode& m, dem::Material& out) {
 }
 
 DemSettings read_dem(const io::InputNode& d) {
-  d.expect_keys({"specimen", "soil", "surface", "loading", "numerics", "seeds", "history_every"});
+  d.expect_keys({"specimen", "soil", "surface", "loading", "numerics", "seeds", "history_every",
+                 "length_scale"});
   DemSettings s;
   dem::DirectShearSpec& b = s.base;
   const io::InputNode g = d.at("specimen");
@@ -45,7 +46,7 @@ DemSettings read_dem(const io::InputNode& d) {
   b.height = g.quantity_in("height", dim::length, 0.0, 1.0, false, true);
   b.d_min = g.quantity_in("d_min", dim::length, 0.0, 0.1, false, true);
   b.d_max = g.quantity_in("d_max", dim::length, b.d_min, 0.1, true, true);
-  b.porosity = g.number_in("porosity", 0.2, 0.9);
+  if (g.has("porosity")) b.porosity = g.number_in("porosity", 0.2, 0.9);
   b.soil.name = "soil";
   b.soil.friction_angle = 22.0 * M_PI / 180.0;
   b.soil.rolling_stiffness = 0.8;
@@ -84,6 +85,7 @@ DemSettings read_dem(const io::InputNode& d) {
     }
   }
   s.history_every = d.integer_or("history_every", 500);
+  if (d.has("length_scale")) s.length_scale = d.number_in("length_scale", 0.0, 1e4, false, true);
   if (s.history_every < 1) d.fail("history_every", "must be >= 1");
   return s;
 }
@@ -121,9 +123,7 @@ FitParameter read_parameter(const io::InputNode& p) {
   f.name = p.choice("name", names);
   const core::Dimension d = parameter_dimension(f.name);
   const bool plain = d == dim::dimensionless;
-  auto value = [&](const std::string& key) {
-    return plain ? p.number(key) : p.quantity(key, d);
-  };
+  auto value = [&](const std::string& key) { return plain ? p.number(key) : p.quantity(key, d); };
   f.lo = value("min");
   f.hi = value("max");
   if (!(f.hi > f.lo)) p.fail("max", "must be above min");
@@ -144,23 +144,24 @@ LabTarget read_lab_target(const io::InputNode& t) {
 }
 
 FitSettings read_fit(const io::InputNode& f) {
-  f.expect_keys({"parameters", "curves", "lab_targets", "points", "starts", "max_iterations",
-                 "model_step"});
+  f.expect_keys(
+      {"parameters", "curves", "lab_targets", "points", "starts", "max_iterations", "model_step"});
   FitSettings s;
   const io::InputNode ps = f.at("parameters");
   if (!ps.is_sequence() || ps.size() == 0) f.fail("parameters", "must be a non-empty list");
   std::set<std::string> seen;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     s.parameters.push_back(read_parameter(ps[i]));
-    if (!seen.insert(s.parameters.back().name).second)
-      ps[i].fail("name", "parameter listed twice");
+    if (!seen.insert(s.parameters.back().name).second) ps[i].fail("name", "parameter listed twice");
   }
   if (auto c = f.find("curves")) {
     c->expect_keys({"shear_stress", "dilation", "normal_stress"});
     auto weight = [&](const std::string& key, CurveWeight& w) {
       if (auto n = c->find(key)) {
-        n->expect_keys({"weight"});
+        n->expect_keys(key == "shear_stress" ? std::vector<std::string>{"weight", "compare"}
+                                             : std::vector<std::string>{"weight"});
         w.weight = n->number_in("weight", 0.0, 1e6);
+        if (n->has("compare")) w.shape_only = n->choice("compare", {"level", "shape"}) == "shape";
       }
     };
     weight("shear_stress", s.shear_stress);
@@ -188,7 +189,8 @@ CalibrationSpec read_calibration_spec(const fs::path& file, const fs::path& defa
   const io::InputNode root = io::InputNode::load_file(file);
   root.expect_keys({"kind", "name", "title", "start_model", "model_out", "store", "dem", "tests",
                     "fit", "notes"});
-  if (root.choice("kind", {"calibration"}) != "calibration") root.fail("kind", "must be calibration");
+  if (root.choice("kind", {"calibration"}) != "calibration")
+    root.fail("kind", "must be calibration");
   CalibrationSpec s;
   s.file = file;
   s.name = root.text("name");

@@ -12,12 +12,12 @@ namespace aspi::calibration {
 
 /// One virtual direct-shear test of the matrix; run once per seed of the spec.
 struct VirtualTest {
-  std::string name;        ///< unique within the spec ("cnl_34")
-  double sigma_n = 34e3;   ///< initial (CNS) or constant (CNL) normal stress [Pa], compression +
-  bool cns = false;        ///< constant normal stiffness instead of constant load
-  double k_cns = 0.0;      ///< CNS stiffness d sigma_n / d v [Pa/m], dilation + raises sigma_n
-  double roughness = 0.0;  ///< requested DEM roughness R_n = R_max / d50 [-]
-  double suction = 0.0;    ///< matric suction [Pa] (0: dry; the DEM shear has no bridges yet)
+  std::string name;           ///< unique within the spec ("cnl_34")
+  double sigma_n = 34e3;      ///< initial (CNS) or constant (CNL) normal stress [Pa], compression +
+  bool cns = false;           ///< constant normal stiffness instead of constant load
+  double k_cns = 0.0;         ///< CNS stiffness d sigma_n / d v [Pa/m], dilation + raises sigma_n
+  double roughness = 0.0;     ///< requested DEM roughness R_n = R_max / d50 [-]
+  double suction = 0.0;       ///< matric suction [Pa] (0: dry; the DEM shear has no bridges yet)
   double displacement = 0.0;  ///< monotonic shear displacement [m]
   int cycles = 0;             ///< two-way cycles (0: monotonic)
   double amplitude = 0.0;     ///< cyclic displacement amplitude [m]
@@ -35,12 +35,17 @@ struct FitParameter {
 /// How one kind of curve enters the residual vector.
 struct CurveWeight {
   double weight = 1.0;  ///< relative weight [-]; 0 leaves the curve out
+  /// Shear stress only: compare shapes, not levels: the model's tau is scaled by the ratio of the
+  /// DEM's critical (last-fifth mean) tau to its own before the comparison. For DEM
+  /// micro-parameters that are not calibrated to the lab's friction (the lab fixes the level
+  /// through delta_cs and lab targets, the DEM the mobilisation, softening and dilation).
+  bool shape_only = false;
 };
 
 /// A lab datum (science.md section 4) the fitted model must also reproduce, in its own CNL
 /// element test at `sigma_n`.
 struct LabTarget {
-  std::string quantity;  ///< "peak_friction_angle" or "critical_friction_angle"
+  std::string quantity;   ///< "peak_friction_angle" or "critical_friction_angle"
   double sigma_n = 34e3;  ///< normal stress of the CNL test [Pa]
   double value = 0.0;     ///< measured angle [rad]
   double weight = 1.0;    ///< weight against one whole DEM curve [-]
@@ -49,8 +54,8 @@ struct LabTarget {
 
 struct FitSettings {
   std::vector<FitParameter> parameters;
-  CurveWeight shear_stress{1.0};  ///< tau vs travel, normalised by the DEM curve's peak |tau|
-  CurveWeight dilation{0.5};      ///< v vs travel, normalised by the DEM curve's peak |v|
+  CurveWeight shear_stress{1.0};   ///< tau vs travel, normalised by the DEM curve's peak |tau|
+  CurveWeight dilation{0.5};       ///< v vs travel, normalised by the DEM curve's peak |v|
   CurveWeight normal_stress{0.5};  ///< sigma_n vs travel (CNS tests only), by its peak
   std::vector<LabTarget> lab_targets;
   int points = 60;            ///< bins per curve along the travel [-]
@@ -64,23 +69,28 @@ struct DemSettings {
   dem::DirectShearSpec base;  ///< specimen, materials, sphere diameter, velocity, numerics
   std::vector<std::uint64_t> seeds{1};
   long history_every = 500;  ///< steps between recorded rows
+  /// Particle-size scale f_s of the DEM soil against the model's soil [-]: DEM lengths (slip,
+  /// dilation) are divided by it before they meet the model (geometric similarity: slip to peak,
+  /// band thickness and dilation scale with d50; stresses do not). 1: no scaling.
+  double length_scale = 1.0;
 };
 
 struct CalibrationSpec {
   std::filesystem::path file;  ///< the spec file
   std::string name;            ///< model name: the output is <name>.yaml
   std::string title;
-  std::filesystem::path start_model;  ///< interface model file the fit starts from
+  std::filesystem::path start_model;   ///< interface model file the fit starts from
   drivers::InterfaceDefinition start;  ///< its contents, read
   std::filesystem::path model_out;     ///< where to write the model ("" = DIR/<name>.yaml)
-  std::filesystem::path store;         ///< DEM result store (default dem_reference/results/calibration)
+  std::filesystem::path store;  ///< DEM result store (default dem_reference/results/calibration)
   DemSettings dem;
   std::vector<VirtualTest> tests;
   FitSettings fit;
 };
 
 /// Names of the model parameters a spec may fit: delta_cs (rad, sets M_c = tan delta_cs), n_b,
-/// n_d, A_d, h_hat (-), k_t, k_n (Pa/m), c_alpha, c_zeta (1/m), A_z, de_zeta, psi_formed (-).
+/// n_d, A_d, h_hat (-), band_thickness (t_s, m; h_hat kept), k_t, k_n (Pa/m), c_alpha, c_zeta
+/// (1/m), A_z, de_zeta, psi_formed (-).
 const std::vector<std::string>& fittable_parameters();
 
 /// Reads a spec; every error is a core::InputError with file, line and column. Relative paths

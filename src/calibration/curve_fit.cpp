@@ -55,6 +55,7 @@ struct Context {
   const ResidualFunction* fn;
   const std::vector<Transform>* tr;
   std::size_t n;
+  double h;  // forward-difference step in z
   int evaluations = 0;
 };
 
@@ -70,6 +71,30 @@ int residual_callback(const gsl_vector* z, void* params, gsl_vector* f) {
   const std::vector<double> r = (*c.fn)(to_x(*c.tr, z));
   if (r.size() != c.n) return GSL_EBADLEN;
   for (std::size_t i = 0; i < c.n; ++i) gsl_vector_set(f, i, std::isfinite(r[i]) ? r[i] : 1e3);
+  return GSL_SUCCESS;
+}
+
+/// Forward-difference Jacobian with an absolute step in z (GSL's own steps relative to |z|,
+/// which is 0 at the centre of a parameter's range).
+int jacobian_callback(const gsl_vector* z, void* params, gsl_matrix* J) {
+  Context& c = *static_cast<Context*>(params);
+  const std::size_t p = c.tr->size();
+  std::vector<double> x = to_x(*c.tr, z);
+  const std::vector<double> r0 = (*c.fn)(x);
+  ++c.evaluations;
+  if (r0.size() != c.n) return GSL_EBADLEN;
+  for (std::size_t j = 0; j < p; ++j) {
+    std::vector<double> xp = x;
+    xp[j] = (*c.tr)[j].x(gsl_vector_get(z, j) + c.h);
+    const std::vector<double> r1 = (*c.fn)(xp);
+    ++c.evaluations;
+    if (r1.size() != c.n) return GSL_EBADLEN;
+    for (std::size_t i = 0; i < c.n; ++i) {
+      const double a = std::isfinite(r0[i]) ? r0[i] : 1e3;
+      const double b = std::isfinite(r1[i]) ? r1[i] : 1e3;
+      gsl_matrix_set(J, i, j, (b - a) / c.h);
+    }
+  }
   return GSL_SUCCESS;
 }
 
@@ -109,13 +134,12 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
   if (n < p) throw std::invalid_argument("fit_least_squares: fewer residuals than parameters");
 
   gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
-  Context ctx{&residuals, &tr, n};
+  Context ctx{&residuals, &tr, n, options.fd_step};
   gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
   fp.trs = gsl_multifit_nlinear_trs_lm;
-  fp.h_df = options.fd_step;
   gsl_multifit_nlinear_fdf fdf;
   fdf.f = residual_callback;
-  fdf.df = nullptr;
+  fdf.df = jacobian_callback;
   fdf.fvv = nullptr;
   fdf.n = n;
   fdf.p = p;
@@ -167,61 +191,79 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
   }
   if (z_best.empty()) {
     gsl_set_error_handler(old_handler);
-    throw core::ComputationError("calibration fit",
-                                 "GSL multifit_nlinear failed at every start: " +
-                                     result.starts.front().status);
+    throw core::ComputationError("calibration fit", "GSL multifit_nlinear failed at every start: " +
+                                                        result.starts.front().status);
   }
 
-  // Jacobian at the optimum with respect to relative parameter changes.
+  // Jacobian at the optimum with respect to relative parameter changes, over the parameters not
+  // pinned at a bound (a pinned one has dx/dz ~ 0 and is reported as such, not as a zero
+  // singular value that would void every other standard deviation).
   std::vector<double> scale(p), slope(p);
-  GslMatrix J(n, p);
+  std::vector<std::size_t> free;
   for (std::size_t j = 0; j < p; ++j) {
-    slope[j] = tr[j].slope(z_best[j]);
-    scale[j] = result.x[j] != 0.0 ? std::abs(result.x[j]) : (tr[j].hi - tr[j].lo);
-    std::vector<double> zp = z_best;
-    zp[j] += options.fd_step;
-    std::vector<double> xp(p);
-    for (std::size_t q = 0; q < p; ++q) xp[q] = tr[q].x(zp[q]);
-    const std::vector<double> rp = residuals(xp);
-    ++ctx.evaluations;
-    // dr/d(dx/x) = dr/dz / (dx/dz) * x
-    for (std::size_t i = 0; i < n; ++i)
-      gsl_matrix_set(J.m, i, j,
-                     (rp[i] - result.residuals[i]) / options.fd_step / slope[j] * scale[j]);
+    const double f = tr[j].fraction(z_best[j]);
+    if (f >= 0.005 && f <= 0.995) free.push_back(j);
+  }
+  const std::size_t q = free.size();
+  result.std_dev.assign(p, std::numeric_limits<double>::infinity());
+  result.correlation.assign(p, std::vector<double>(p, 0.0));
+  for (std::size_t j = 0; j < p; ++j) result.correlation[j][j] = 1.0;
+  result.weakest_direction.assign(p, 0.0);
+  std::vector<std::vector<double>> V_full(p, std::vector<double>(q > 0 ? q : 1, 0.0));
+  if (q > 0) {
+    GslMatrix J(n, q);
+    for (std::size_t c = 0; c < q; ++c) {
+      const std::size_t j = free[c];
+      slope[j] = tr[j].slope(z_best[j]);
+      scale[j] = result.x[j] != 0.0 ? std::abs(result.x[j]) : (tr[j].hi - tr[j].lo);
+      std::vector<double> zp = z_best;
+      zp[j] += options.fd_step;
+      std::vector<double> xp(p);
+      for (std::size_t k = 0; k < p; ++k) xp[k] = tr[k].x(zp[k]);
+      const std::vector<double> rp = residuals(xp);
+      ++ctx.evaluations;
+      // dr/d(dx/x) = dr/dz / (dx/dz) * x
+      for (std::size_t i = 0; i < n; ++i) {
+        const double ri = std::isfinite(rp[i]) ? rp[i] : 1e3;  // as the solver saw it
+        const double dj = (ri - result.residuals[i]) / options.fd_step / slope[j] * scale[j];
+        gsl_matrix_set(J.m, i, c, std::isfinite(dj) ? dj : 0.0);
+      }
+    }
+    GslMatrix V(q, q);
+    GslVector S(q), work(q);
+    gsl_linalg_SV_decomp(J.m, V.m, S.v, work.v);
+    for (std::size_t k = 0; k < q; ++k) result.singular_values.push_back(gsl_vector_get(S.v, k));
+    for (std::size_t c = 0; c < q; ++c) {
+      result.weakest_direction[free[c]] = gsl_matrix_get(V.m, c, q - 1);
+      for (std::size_t k = 0; k < q; ++k) V_full[free[c]][k] = gsl_matrix_get(V.m, c, k);
+    }
+    const double s_max = result.singular_values.front();
+    const double dof = n > q ? static_cast<double>(n - q) : 1.0;
+    const double s2 = 2.0 * result.cost / dof;
+    // Cov_rel = s2 V S^-2 V^T over the free parameters
+    std::vector<std::vector<double>> cov(q, std::vector<double>(q, 0.0));
+    bool singular = false;
+    for (std::size_t k = 0; k < q; ++k) {
+      const double sk = gsl_vector_get(S.v, k);
+      if (!(sk > 1e-12 * s_max)) {
+        singular = true;
+        continue;
+      }
+      for (std::size_t a = 0; a < q; ++a)
+        for (std::size_t b = 0; b < q; ++b)
+          cov[a][b] += s2 * gsl_matrix_get(V.m, a, k) * gsl_matrix_get(V.m, b, k) / (sk * sk);
+    }
+    for (std::size_t a = 0; a < q; ++a) {
+      if (!singular) result.std_dev[free[a]] = std::sqrt(cov[a][a]) * scale[free[a]];
+      for (std::size_t b = 0; b < q; ++b)
+        result.correlation[free[a]][free[b]] = cov[a][a] > 0 && cov[b][b] > 0
+                                                   ? cov[a][b] / std::sqrt(cov[a][a] * cov[b][b])
+                                                   : (a == b ? 1.0 : 0.0);
+    }
   }
   result.evaluations = ctx.evaluations;
-  GslMatrix V(p, p);
-  GslVector S(p), work(p);
-  gsl_linalg_SV_decomp(J.m, V.m, S.v, work.v);
   gsl_set_error_handler(old_handler);
-  for (std::size_t j = 0; j < p; ++j) result.singular_values.push_back(gsl_vector_get(S.v, j));
-  for (std::size_t j = 0; j < p; ++j) result.weakest_direction.push_back(gsl_matrix_get(V.m, j, p - 1));
-  const double s_max = result.singular_values.front();
-  const double dof = n > p ? static_cast<double>(n - p) : 1.0;
-  const double s2 = 2.0 * result.cost / dof;
-  // Cov_rel = s2 V S^-2 V^T
-  std::vector<std::vector<double>> cov(p, std::vector<double>(p, 0.0));
-  bool singular = false;
-  for (std::size_t k = 0; k < p; ++k) {
-    const double sk = gsl_vector_get(S.v, k);
-    if (!(sk > 1e-12 * s_max)) {
-      singular = true;
-      continue;
-    }
-    for (std::size_t a = 0; a < p; ++a)
-      for (std::size_t b = 0; b < p; ++b)
-        cov[a][b] += s2 * gsl_matrix_get(V.m, a, k) * gsl_matrix_get(V.m, b, k) / (sk * sk);
-  }
-  result.std_dev.resize(p);
-  result.correlation.assign(p, std::vector<double>(p, 0.0));
-  for (std::size_t a = 0; a < p; ++a) {
-    result.std_dev[a] =
-        singular ? std::numeric_limits<double>::infinity() : std::sqrt(cov[a][a]) * scale[a];
-    for (std::size_t b = 0; b < p; ++b)
-      result.correlation[a][b] = cov[a][a] > 0 && cov[b][b] > 0
-                                     ? cov[a][b] / std::sqrt(cov[a][a] * cov[b][b])
-                                     : (a == b ? 1.0 : 0.0);
-  }
+  const double s_max = result.singular_values.empty() ? 0.0 : result.singular_values.front();
   char buf[200];
   for (std::size_t j = 0; j < p; ++j) {
     const double f = tr[j].fraction(z_best[j]);
@@ -229,13 +271,15 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
     if (f < 0.005 || f > 0.995) {
       why = f < 0.5 ? "pinned at its lower bound" : "pinned at its upper bound";
     } else if (!(result.std_dev[j] <= 0.5 * scale[j])) {
-      std::snprintf(buf, sizeof buf, "relative standard deviation %.2g", result.std_dev[j] / scale[j]);
+      std::snprintf(buf, sizeof buf, "relative standard deviation %.2g",
+                    result.std_dev[j] / scale[j]);
       why = buf;
     } else {
-      for (std::size_t k = 0; k < p; ++k) {
+      for (std::size_t k = 0; k < result.singular_values.size(); ++k) {
         const double ratio = result.singular_values[k] / s_max;
-        if (ratio < 1e-3 && std::abs(gsl_matrix_get(V.m, j, k)) > 0.5) {
-          std::snprintf(buf, sizeof buf, "dominates a direction with singular value %.2g of the largest", ratio);
+        if (ratio < 1e-3 && std::abs(V_full[j][k]) > 0.5) {
+          std::snprintf(buf, sizeof buf,
+                        "dominates a direction with singular value %.2g of the largest", ratio);
           why = buf;
         }
       }

@@ -45,7 +45,8 @@ struct FitResult {
   std::vector<double> std_dev;
   std::vector<std::vector<double>> correlation;  ///< p x p
   /// Singular values of the Jacobian with respect to the relative parameter changes d x/x (or
-  /// dx/(hi-lo) where x is 0), largest first, and the right singular vector of the smallest.
+  /// dx/(hi-lo) where x is 0) of the parameters not pinned at a bound, largest first, and the
+  /// right singular vector of the smallest (0 for pinned parameters).
   std::vector<double> singular_values;
   std::vector<double> weakest_direction;
   /// Parameters the data do not constrain, each with the reason (relative standard deviation
@@ -56,7 +57,8 @@ struct FitResult {
 
 /// Minimises 0.5 |r(x)|^2 subject to lo < x < hi. Bounds are enforced by a smooth transform
 /// x = lo + (hi - lo) (1 + tanh z)/2 (in log x where 0 < lo and hi/lo >= 10); the solver is GSL's
-/// Levenberg-Marquardt trust region with a forward-difference Jacobian in z. Throws
+/// Levenberg-Marquardt trust region with a forward-difference Jacobian in z (absolute step
+/// fd_step). Throws
 /// std::invalid_argument for bad bounds and core::ComputationError when GSL fails at every start.
 FitResult fit_least_squares(const ResidualFunction& residuals,
                             const std::vector<BoundedParameter>& parameters,

@@ -65,8 +65,8 @@ std::string history_csv(const std::vector<dem::ShearRecord>& rows) {
        "coordination,unbalanced_force_ratio,capillary_stress_zz_kPa\n";
   for (const auto& r : rows)
     h << r.step << ',' << r.time << ',' << r.displacement * 1e3 << ',' << r.tau * 1e-3 << ','
-      << r.sigma_n * 1e-3 << ',' << r.dilation * 1e3 << ',' << r.coordination << ','
-      << r.unbalanced << ',' << r.capillary_zz * 1e-3 << '\n';
+      << r.sigma_n * 1e-3 << ',' << r.dilation * 1e3 << ',' << r.coordination << ',' << r.unbalanced
+      << ',' << r.capillary_zz * 1e-3 << '\n';
   return h.str();
 }
 
@@ -100,11 +100,30 @@ std::string canonical_inputs(const dem::DirectShearSpec& s, long history_every) 
   o << "max_consolidation_steps=" << s.max_consolidation_steps << '\n';
   o << "history_every=" << history_every << '\n';
   o << "threads=1\n";
+  // Inputs the engine gained later enter only when they differ from their defaults, so curves
+  // stored before they existed keep their hashes.
+  if (s.capillary != "none") {
+    o << "capillary=" << s.capillary << '\n';
+    put(o, "suction", s.suction);
+    put(o, "bridge_volume", s.bridge_volume);
+    put(o, "contact_angle", s.contact_angle);
+  }
+  for (std::size_t i = 0; i < s.gradation.diameters.size(); ++i) {
+    put(o, ("gradation.d" + std::to_string(i)).c_str(), s.gradation.diameters[i]);
+    put(o, ("gradation.passing" + std::to_string(i)).c_str(), s.gradation.passing[i]);
+  }
+  for (std::size_t i = 0; i < s.zones.size(); ++i) {
+    const std::string z = "zone" + std::to_string(i);
+    put(o, (z + ".z_lo").c_str(), s.zones[i].z_lo);
+    put(o, (z + ".z_hi").c_str(), s.zones[i].z_hi);
+    put(o, (z + ".f_s").c_str(), s.zones[i].f_s);
+    o << z << ".scale_surface_tension=" << (s.zones[i].scale_surface_tension ? 1 : 0) << '\n';
+  }
   return o.str();
 }
 
 std::string content_hash(const std::string& canonical) {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 14695981039346656037ULL;  // FNV-1a 64-bit offset basis
   for (unsigned char c : canonical) {
     h ^= c;
     h *= 1099511628211ULL;

@@ -15,14 +15,14 @@ inline constexpr const char* kDemStoreFormat = "aspi-dem direct_shear store v1";
 
 /// One stored or freshly run DEM test.
 struct DemCurve {
-  std::string hash;    ///< content hash of the inputs (16 hex digits)
-  std::string label;   ///< test name and seed, "cnl_34 seed 1"
+  std::string hash;   ///< content hash of the inputs (16 hex digits)
+  std::string label;  ///< test name and seed, "cnl_34 seed 1"
   std::uint64_t seed = 0;
-  double roughness = 0.0;   ///< realised R_n [-]
-  int particles = 0;        ///< free particles
-  double wall_seconds = 0.0;  ///< wall time of the run that made it [s]
-  std::string commit;       ///< engine commit of that run
-  bool reused = false;      ///< true when read from the store, false when run now
+  double roughness = 0.0;              ///< realised R_n [-]
+  int particles = 0;                   ///< free particles
+  double wall_seconds = 0.0;           ///< wall time of the run that made it [s]
+  std::string commit;                  ///< engine commit of that run
+  bool reused = false;                 ///< true when read from the store, false when run now
   std::vector<dem::ShearRecord> rows;  ///< shear phase, every history_every steps
 };
 

@@ -47,15 +47,21 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
     soil = e.c_str();
   }
   std::ostringstream o;
-  o << "# " << d.name << ": CNS interface model calibrated by `aspi calibrate` on DEM direct shear.\n";
+  o << "# " << spec.name << ".yaml, " << d.surface
+    << ": CNS interface model calibrated by `aspi calibrate` on DEM direct shear.\n";
   o << "kind: interface\n";
   o << "name: " << quoted(spec.title) << "\n";
   std::ostringstream prov;
   prov << "Calibrated by aspi calibrate " << fs::path(spec.file).filename().string() << " on "
-       << r.date << " with the DEM engine at commit " << r.commit << " (dem_reference/, one thread, "
+       << r.date << " with the DEM engine at commit " << r.commit
+       << " (dem_reference/, one thread, "
        << "seeds";
   for (auto s : spec.dem.seeds) prov << ' ' << s;
-  prov << "). Start model: " << fs::path(spec.start_model).filename().string()
+  prov << ")";
+  if (spec.dem.length_scale != 1.0)
+    prov << ", DEM slips and dilations divided by the particle-size scale f_s = "
+         << num(spec.dem.length_scale) << " (CNS stiffness times f_s)";
+  prov << ". Start model: " << fs::path(spec.start_model).filename().string()
        << ". Fitted by GSL multifit_nlinear (trust region, " << spec.fit.starts
        << " starts) on whole curves (shear stress, dilation";
   if (spec.fit.normal_stress.weight > 0) prov << ", CNS normal stress";
@@ -87,8 +93,8 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
   o << "soil: " << soil << "\n";
   o << "surface:\n  name: " << quoted(d.surface) << "\n  R_max: " << num(d.R_n * d.soil.d50 * 1e3)
     << " mm\n  hardness_HRA: " << num(d.hardness_HRA) << "\n  source: start model\n";
-  o << "friction:\n  delta_peak: " << num(d.delta_peak * 180 / M_PI) << " deg\n  delta_cs: "
-    << num(d.delta_cs * 180 / M_PI) << " deg\n"
+  o << "friction:\n  delta_peak: " << num(d.delta_peak * 180 / M_PI)
+    << " deg\n  delta_cs: " << num(d.delta_cs * 180 / M_PI) << " deg\n"
     << "  source: delta_cs fitted or from the start model; delta_peak the model's CNL peak at "
        "34 kPa\n";
   o << "cns_model:\n";
@@ -106,7 +112,7 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
   o << "  psi_formed: " << num(p.psi_formed) << "\n";
   const double n_band = p.t_s / d.soil.d50;
   o << "  band_thickness_d50: {smooth: " << num(n_band) << ", rough: " << num(n_band)
-    << "}   # t_s of the start model for this surface\n";
+    << "}   # t_s of this model (fitted, or the start model's)\n";
   o << "  unloading_ratio: " << num(d.unloading_ratio) << "\n";
   if (p.c_int != 0.0) o << "  cohesion: " << num(p.c_int * 1e-3) << " kPa\n";
   if (start.has("unsaturated"))

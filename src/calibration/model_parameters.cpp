@@ -12,13 +12,14 @@ namespace dim = core::dim;
 
 const std::vector<std::string>& fittable_parameters() {
   static const std::vector<std::string> names = {
-      "delta_cs", "n_b", "n_d", "A_d", "h_hat", "k_t", "k_n",
-      "c_alpha",  "A_z", "c_zeta", "de_zeta", "psi_formed"};
+      "delta_cs", "n_b",     "n_d", "A_d",    "h_hat",   "band_thickness", "k_t",
+      "k_n",      "c_alpha", "A_z", "c_zeta", "de_zeta", "psi_formed"};
   return names;
 }
 
 core::Dimension parameter_dimension(const std::string& name) {
   if (name == "delta_cs") return dim::angle;
+  if (name == "band_thickness") return dim::length;
   if (name == "k_t" || name == "k_n") return dim::stiffness_per_area;
   if (name == "c_alpha" || name == "c_zeta") return dim::inverse_length;
   for (const auto& n : fittable_parameters())
@@ -29,6 +30,7 @@ core::Dimension parameter_dimension(const std::string& name) {
 std::string parameter_unit(const std::string& name) {
   const core::Dimension d = parameter_dimension(name);
   if (d == dim::angle) return "deg";
+  if (d == dim::length) return "mm";
   if (d == dim::stiffness_per_area) return "kPa/mm";
   if (d == dim::inverse_length) return "1/m";
   return "";
@@ -37,6 +39,7 @@ std::string parameter_unit(const std::string& name) {
 double to_display_unit(const std::string& name, double si) {
   const core::Dimension d = parameter_dimension(name);
   if (d == dim::angle) return si * 180.0 / M_PI;
+  if (d == dim::length) return si * 1e3;
   if (d == dim::stiffness_per_area) return si * 1e-6;  // Pa/m -> kPa/mm
   return si;
 }
@@ -48,6 +51,7 @@ double get_parameter(const drivers::InterfaceDefinition& d, const std::string& n
   if (name == "n_d") return p.n_d;
   if (name == "A_d") return p.A_d;
   if (name == "h_hat") return p.h * p.t_s;
+  if (name == "band_thickness") return p.t_s;
   if (name == "k_t") return p.k_t;
   if (name == "k_n") return p.k_n;
   if (name == "c_alpha") return p.c_alpha;
@@ -71,6 +75,10 @@ void set_parameter(drivers::InterfaceDefinition& d, const std::string& name, dou
     p.A_d = value;
   } else if (name == "h_hat") {
     p.h = value / p.t_s;
+  } else if (name == "band_thickness") {
+    const double h_hat = p.h * p.t_s;  // h_hat is the constant; h follows t_s
+    p.t_s = value;
+    p.h = h_hat / value;
   } else if (name == "k_t") {
     p.k_t = value;
   } else if (name == "k_n") {

@@ -73,7 +73,16 @@ double programme_travel(const VirtualTest& t) {
   return t.cycles > 0 ? 4.0 * t.amplitude * t.cycles : t.displacement;
 }
 
-ShearCurve dem_mean_curve(const std::vector<DemCurve>& seeds, const VirtualTest& t, int points) {
+VirtualTest model_scale(const VirtualTest& dem_test, double f_s) {
+  VirtualTest t = dem_test;
+  t.displacement /= f_s;
+  t.amplitude /= f_s;
+  t.k_cns *= f_s;
+  return t;
+}
+
+ShearCurve dem_mean_curve(const std::vector<DemCurve>& seeds, const VirtualTest& t, int points,
+                          double f_s) {
   if (seeds.empty()) throw std::invalid_argument("dem_mean_curve: no DEM curves");
   const double total = programme_travel(t);
   std::vector<ShearCurve> per_seed;
@@ -82,9 +91,9 @@ ShearCurve dem_mean_curve(const std::vector<DemCurve>& seeds, const VirtualTest&
     double travel = 0.0;
     for (std::size_t i = 0; i < c.rows.size(); ++i) {
       const dem::ShearRecord& r = c.rows[i];
-      if (i > 0) travel += std::abs(r.displacement - c.rows[i - 1].displacement);
+      if (i > 0) travel += std::abs(r.displacement - c.rows[i - 1].displacement) / f_s;
       const double tau = !t.cns && r.sigma_n > 0.0 ? r.tau * t.sigma_n / r.sigma_n : r.tau;
-      b.add(travel, r.displacement, tau, r.sigma_n, r.dilation);
+      b.add(travel, r.displacement / f_s, tau, r.sigma_n, r.dilation / f_s);
     }
     per_seed.push_back(b.curve());
   }
@@ -111,7 +120,8 @@ ShearCurve model_curve(const drivers::InterfaceDefinition& d, const VirtualTest&
   const interface::CnsInterfaceModel model(d.parameters);
   drivers::DirectShearSetup setup;
   setup.sigma_n0 = t.sigma_n;
-  setup.normal = t.cns ? interface::NormalCondition::cns(t.k_cns) : interface::NormalCondition::cnl();
+  setup.normal =
+      t.cns ? interface::NormalCondition::cns(t.k_cns) : interface::NormalCondition::cnl();
   if (t.cycles > 0) {
     setup.protocol.amplitude = t.amplitude;
     setup.protocol.cycles = t.cycles;

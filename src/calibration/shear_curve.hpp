@@ -21,20 +21,26 @@ struct ShearCurve {
 
 /// Peak and critical state of a (monotonic) curve.
 struct CurveMetrics {
-  double peak_tau = 0.0;      ///< largest tau [Pa]
-  double peak_travel = 0.0;   ///< travel at the peak [m]
-  double critical_tau = 0.0;  ///< mean tau over the last fifth of the bins [Pa]
-  double max_dilation = 0.0;  ///< largest |v| with its sign [m], dilation +
+  double peak_tau = 0.0;        ///< largest tau [Pa]
+  double peak_travel = 0.0;     ///< travel at the peak [m]
+  double critical_tau = 0.0;    ///< mean tau over the last fifth of the bins [Pa]
+  double max_dilation = 0.0;    ///< largest |v| with its sign [m], dilation +
   double final_dilation = 0.0;  ///< v in the last bin [m]
 };
 
 /// Total travel of a test's programme [m]: the displacement, or 4 A cycles for cyclic tests.
 double programme_travel(const VirtualTest& t);
 
-/// Mean over the seeds of the DEM curves of one test, in `points` bins. For CNL tests the shear
-/// stress of each sample is referred to the nominal normal stress (tau sigma_n0 / sigma_n), which
-/// removes the servo's small stress error from the comparison with the model's exact CNL.
-ShearCurve dem_mean_curve(const std::vector<DemCurve>& seeds, const VirtualTest& t, int points);
+/// The test at the model's scale: displacement and amplitude divided by the DEM's length scale
+/// f_s, the CNS stiffness multiplied by it (the same stress for the same relative dilation).
+VirtualTest model_scale(const VirtualTest& dem_test, double f_s);
+
+/// Mean over the seeds of the DEM curves of one test (`t` at the model's scale, see
+/// model_scale), in `points` bins, DEM slips and dilations divided by f_s. For CNL tests the
+/// shear stress of each sample is referred to the nominal normal stress (tau sigma_n0 / sigma_n),
+/// which removes the servo's small stress error from the comparison with the model's exact CNL.
+ShearCurve dem_mean_curve(const std::vector<DemCurve>& seeds, const VirtualTest& t, int points,
+                          double f_s = 1.0);
 
 /// The interface model's element test of the same programme (drivers::run_direct_shear, slip
 /// increment `step` [m]) in the same bins. Throws std::runtime_error when the driver fails.

@@ -8,17 +8,19 @@ namespace aspi::guidelines {
 
 namespace {
 
-struct Shape {
-  double c;        // plastic reference displacement as a fraction of z50 [-]
-  double n;        // plastic exponent [-]
-  double elastic;  // elastic stiffness in units of t_ult/z50 [-]
-};
+using Shape = TzSimple1Shape;
 
 Shape shape_of(const TzSimple1Backbone& b) {
   if (!(b.t_ult > 0.0 && std::isfinite(b.t_ult) && b.z50 > 0.0 && std::isfinite(b.z50))) {
     throw std::invalid_argument("tzsimple1: t_ult and z50 must be finite and > 0");
   }
-  switch (b.type) {
+  return tzsimple1_shape(b.type);
+}
+
+}  // namespace
+
+TzSimple1Shape tzsimple1_shape(TzSimple1Type type) {
+  switch (type) {
     case TzSimple1Type::reese_oneill_1987:
       return {0.5, 1.5, 0.70791};
     case TzSimple1Type::mosher_1984:
@@ -26,8 +28,6 @@ Shape shape_of(const TzSimple1Backbone& b) {
   }
   throw std::invalid_argument("tzsimple1: type must be 1 or 2");
 }
-
-}  // namespace
 
 double tzsimple1_t(const TzSimple1Backbone& b, double z) {
   const Shape sh = shape_of(b);

@@ -20,6 +20,18 @@ struct TzSimple1Backbone {
   double z50;          ///< displacement at half the ultimate resistance [m], > 0
 };
 
+/// Shape constants of a TzSimple1 type: t_p = t_ult - (t_ult - t0)*[c*z50/(c*z50 + |z_p - z0|)]^n,
+/// elastic spring k_e = elastic*t_ult/z50.
+struct TzSimple1Shape {
+  double c;        ///< plastic reference displacement as a fraction of z50 [-]
+  double n;        ///< plastic exponent [-]
+  double elastic;  ///< elastic stiffness in units of t_ult/z50 [-]
+};
+
+/// The constants of `type` (type 1: 0.5, 1.5, 0.70791; type 2: 0.6, 0.85, 2.0504).
+/// @throws std::invalid_argument for any other type
+TzSimple1Shape tzsimple1_shape(TzSimple1Type type);
+
 /// Resistance t(z) [N/m] on the monotonic backbone (|t| < t_ult), odd in z.
 /// @param z relative displacement [m]
 double tzsimple1_t(const TzSimple1Backbone& b, double z);

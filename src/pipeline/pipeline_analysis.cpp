@@ -32,6 +32,7 @@ PipelineAnalysis::~PipelineAnalysis() {
   if (X_last_) VecDestroy(&X_last_);
   if (F_) VecDestroy(&F_);
   if (S_) VecDestroy(&S_);
+  if (E_) VecDestroy(&E_);
   if (da_) DMDestroy(&da_);
 }
 
@@ -47,36 +48,44 @@ double PipelineAnalysis::tributary_length(int node) const {
 void PipelineAnalysis::run() {
   setup_mesh();
   setup_system();
-  for (int s = 0; s < static_cast<int>(setup_.stages.size()); ++s) {
-    const LoadStage& stage = setup_.stages[s];
+  LoopState at;
+  if (!resume_file_.empty()) at = read_checkpoint();
+  while (at.stage < static_cast<int>(setup_.stages.size())) {
+    const LoadStage& stage = setup_.stages[at.stage];
     const double dl_nominal = 1.0 / stage.steps;
-    double lambda = 0.0, dl = dl_nominal;
-    int step = 0, cuts = 0;
-    while (lambda < 1.0) {
-      double target = std::min(1.0, lambda + dl);
+    if (!(at.dl > 0.0)) at.dl = dl_nominal;
+    int cuts = 0;
+    while (at.lambda < 1.0) {
+      double target = std::min(1.0, at.lambda + at.dl);
       if (1.0 - target < 1e-9) target = 1.0;
       petsc_check(VecCopy(X_, X_last_), "VecCopy");
-      const int iterations = solve_step(s, target);
+      const int iterations = solve_step(at.stage, target);
       if (iterations >= 0) {
         commit_springs();
-        lambda = target;
-        output_results(s, ++step, lambda, iterations, cuts);
+        at.lambda = target;
+        output_results(at.stage, ++at.step, at.lambda, iterations, cuts);
         cuts = 0;
-        if (iterations <= easy_iterations_) dl = std::min(dl * growth_, dl_nominal);
+        if (iterations <= easy_iterations_) at.dl = std::min(at.dl * growth_, dl_nominal);
+        LoopState next = at;
+        if (at.lambda >= 1.0) next = LoopState{at.stage + 1};
+        if (checkpoint_after_step(next))
+          throw Interrupted("stopped on request after stage '" + stage.name + "' step " +
+                            std::to_string(at.step) + "; the checkpoint is " + checkpoint_file_);
         continue;
       }
       // Not converged: back to the last converged state, half the increment.
       petsc_check(VecCopy(X_last_, X_), "VecCopy");
       revert_springs();
-      dl *= 0.5;
-      if (dl < dlambda_min_ || ++cuts > max_cuts_)
+      at.dl *= 0.5;
+      if (at.dl < dlambda_min_ || ++cuts > max_cuts_)
         throw core::ComputationError(
-            "pipeline stage '" + stage.name + "' at load factor " + std::to_string(lambda),
+            "pipeline stage '" + stage.name + "' at load factor " + std::to_string(at.lambda),
             "no convergence after " + std::to_string(cuts) + " step cuts (increment " +
-                std::to_string(dl) + ")");
+                std::to_string(at.dl) + ")");
     }  // while (lambda < 1)
-    stage_profiles_.push_back(profile_);
-  }  // for stages
+    if (setup_.keep_stage_profiles) stage_profiles_.push_back(profile_);
+    at = LoopState{at.stage + 1};
+  }  // while (stages)
 }
 
 void PipelineAnalysis::setup_mesh() {
@@ -102,6 +111,7 @@ void PipelineAnalysis::setup_mesh() {
     if (setup_.vertical) vertical_[i - xs_] = setup_.vertical(x);
   }
   trial_x_.assign(xm_, NodeDofs{});
+  setup_elements();
 }
 
 void PipelineAnalysis::setup_system() {
@@ -119,6 +129,19 @@ void PipelineAnalysis::setup_system() {
   petsc_check(SNESSetJacobian(snes_, J_, J_, form_jacobian, this), "SNESSetJacobian");
   const char* prefix = setup_.options_prefix.empty() ? nullptr : setup_.options_prefix.c_str();
   if (prefix) petsc_check(SNESSetOptionsPrefix(snes_, prefix), "SNESSetOptionsPrefix");
+  // The case's options enter the global database only while this solver reads it, so that
+  // they never leak into another analysis of the same process.
+  std::vector<std::string> case_options;
+  for (const auto& [name, value] : setup_.petsc_options) {
+    const std::string option = "-" + setup_.options_prefix + name;
+    PetscBool given = PETSC_FALSE;
+    petsc_check(PetscOptionsHasName(nullptr, nullptr, option.c_str(), &given), "options");
+    if (given) continue;
+    petsc_check(
+        PetscOptionsSetValue(nullptr, option.c_str(), value.empty() ? nullptr : value.c_str()),
+        "PetscOptionsSetValue");
+    case_options.push_back(option);
+  }
   // Defaults that suit a banded beam system; every one can be overridden by options.
   petsc_check(SNESSetType(snes_, SNESNEWTONLS), "SNESSetType");
   SNESLineSearch ls;
@@ -144,6 +167,8 @@ void PipelineAnalysis::setup_system() {
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_easy_iterations", &easy_iterations_, &set),
               "options");
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_max_cuts", &max_cuts_, &set), "options");
+  for (const std::string& option : case_options)
+    petsc_check(PetscOptionsClearValue(nullptr, option.c_str()), "PetscOptionsClearValue");
   if (!(dlambda_min_ > 0.0) || !(growth_ >= 1.0))
     throw std::invalid_argument("-aspi_dlambda_min must be > 0 and -aspi_growth >= 1");
 }
@@ -156,9 +181,10 @@ void PipelineAnalysis::set_loads(int stage, double lambda) {
   p_ = a.pressure + lambda * (b.pressure - a.pressure);
   gf_ = a.ground_factor + lambda * (b.ground_factor - a.ground_factor);
   eps0_ = setup_.pipe.free_strain(dT_, p_);
+  sigma_h_ = setup_.pipe.hoop_stress(p_);
   for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
-    const std::array<double, 3> g = setup_.ground.at(i * h_);
-    for (int c = 0; c < 3; ++c) ground_[c][i - xs_] = gf_ * g[c];
+    const std::array<double, 3> g = setup_.ground.at(i * h_, gf_);
+    for (int c = 0; c < 3; ++c) ground_[c][i - xs_] = g[c];
   }
   trial_valid_ = false;
 }
@@ -171,9 +197,11 @@ bool PipelineAnalysis::trial_springs(const NodeDofs* xa, std::string& why) {
   for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
     const PetscInt k = i - xs_;
     SoilSpring* springs[3] = {axial_[k].get(), lateral_[k].get(), vertical_[k].get()};
+    // Springs act in the node's local frame (axial, lateral, vertical), as the ground movement.
+    const Eigen::Vector3d d = node_frame_[i] * Eigen::Vector3d(xa[i].ux, xa[i].uy, xa[i].uz);
     for (int c = 0; c < 3; ++c) {
       if (!springs[c]) continue;
-      if (!springs[c]->trial(dof(xa[i], c) - ground_[c][k], why)) {
+      if (!springs[c]->trial(d[c] - ground_[c][k], why)) {
         why = "node " + std::to_string(i) + ": " + why;
         return false;
       }
@@ -188,6 +216,7 @@ void PipelineAnalysis::commit_springs() {
   for (PetscInt k = 0; k < xm_; ++k)
     for (auto* s : {axial_[k].get(), lateral_[k].get(), vertical_[k].get()})
       if (s) s->update();
+  commit_elements();  // the pipe's fibre states commit with the soil
 }
 
 void PipelineAnalysis::revert_springs() {
@@ -233,48 +262,28 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
 
   // Elements touching an owned node (the ghost element on each side included); each rank adds
   // only to its own rows, so every row is assembled exactly once.
-  const PetscInt e_begin = std::max<PetscInt>(xs_ - 1, 0);
-  const PetscInt e_end = std::min<PetscInt>(xs_ + xm_, n_nodes - 1);
-  for (PetscInt e = e_begin; e < e_end; ++e) {
-    if (fa) {
-      ElementVector ue;
-      for (int c = 0; c < kDofsPerNode; ++c) {
-        ue[c] = dof(xa[e], c);
-        ue[6 + c] = dof(xa[e + 1], c);
-      }
-      const ElementVector fe = beam_internal_force(K_, setup_.pipe, ue, eps0_);
-      for (int a = 0; a < 2; ++a) {
-        const PetscInt node = e + a;
-        if (node < xs_ || node >= xs_ + xm_) continue;
-        for (int c = 0; c < kDofsPerNode; ++c)
-          if (!fixed(node, c)) dof(fa[node], c) += fe[6 * a + c];
-      }
-    }
-    if (P) {
-      MatStencil rows[12], cols[12];
-      PetscScalar values[12 * 12];
-      int n_rows = 0;
-      for (int a = 0; a < 2; ++a)
-        for (int c = 0; c < kDofsPerNode; ++c) {
-          cols[6 * a + c].i = e + a;
-          cols[6 * a + c].c = c;
-        }
-      for (int r = 0; r < 12; ++r) {
-        const PetscInt node = e + r / 6;
-        if (node < xs_ || node >= xs_ + xm_ || fixed(node, r % 6)) continue;
-        rows[n_rows] = cols[r];
-        for (int j = 0; j < 12; ++j) values[n_rows * 12 + j] = K_[r][j];
-        ++n_rows;
-      }
-      if (n_rows > 0) PetscCall(MatSetValuesStencil(P, n_rows, rows, 12, cols, values, ADD_VALUES));
-    }
-  }  // for elements
+  PetscCall(assemble_elements(xa, fa, P));
 
   // Springs (lumped on tributary lengths) and fixed dofs of the owned nodes.
   for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
     const PetscInt k = i - xs_;
     const double l = tributary_length(static_cast<int>(i));
     const SoilSpring* springs[3] = {axial_[k].get(), lateral_[k].get(), vertical_[k].get()};
+    // Local spring forces and tangents rotated to the global dofs: f = R^T r, K = R^T k R.
+    const Frame& R = node_frame_[i];
+    Eigen::Vector3d r_l = Eigen::Vector3d::Zero(), k_l = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 3; ++c)
+      if (springs[c]) {
+        r_l[c] = l * springs[c]->resistance();
+        k_l[c] = l * springs[c]->tangent();
+      }
+    const Eigen::Vector3d r_g = R.transpose() * r_l;
+    const Eigen::Matrix3d k_g = R.transpose() * k_l.asDiagonal() * R;
+    MatStencil cols[3];
+    for (int j = 0; j < 3; ++j) {
+      cols[j].i = i;
+      cols[j].c = j;
+    }
     for (int c = 0; c < kDofsPerNode; ++c) {
       MatStencil row;
       row.i = i;
@@ -287,11 +296,11 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
         }
         continue;
       }
-      if (c >= 3 || !springs[c]) continue;
-      if (fa) dof(fa[i], c) += l * springs[c]->resistance();
+      if (c >= 3) continue;
+      if (fa) dof(fa[i], c) += r_g[c];
       if (P) {
-        const PetscScalar k_t = l * springs[c]->tangent();
-        PetscCall(MatSetValuesStencil(P, 1, &row, 1, &row, &k_t, ADD_VALUES));
+        const PetscScalar k_row[3] = {k_g(c, 0), k_g(c, 1), k_g(c, 2)};
+        PetscCall(MatSetValuesStencil(P, 1, &row, 3, cols, k_row, ADD_VALUES));
       }
     }
   }  // for owned nodes
@@ -357,6 +366,13 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   petsc_check(VecScatterEnd(to_zero, X_, Xz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
   petsc_check(VecScatterBegin(to_zero, S_, Sz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
   petsc_check(VecScatterEnd(to_zero, S_, Sz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  // Element results (section forces, strains, fibre von Mises stress) to rank 0 as well.
+  element_results();
+  VecScatter e_to_zero;
+  Vec Ez;
+  petsc_check(VecScatterCreateToZero(E_, &e_to_zero, &Ez), "VecScatterCreateToZero");
+  petsc_check(VecScatterBegin(e_to_zero, E_, Ez, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  petsc_check(VecScatterEnd(e_to_zero, E_, Ez, INSERT_VALUES, SCATTER_FORWARD), "scatter");
 
   StepRecord rec;
   rec.stage = stage;
@@ -384,40 +400,36 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     p.ground.resize(n);
     for (int i = 0; i < n; ++i) {
       p.x[i] = i * h_;
-      p.position[i] = {p.x[i], 0.0, 0.0};
-      const std::array<double, 3> g = setup_.ground.at(p.x[i]);
-      p.ground[i] = {gf_ * g[0], gf_ * g[1], gf_ * g[2]};
+      p.position[i] = {node_position_[i][0], node_position_[i][1], node_position_[i][2]};
+      const std::array<double, 3> g = setup_.ground.at(p.x[i], gf_);  // local frame
+      const Eigen::Vector3d g_xyz = node_frame_[i].transpose() * Eigen::Vector3d(g[0], g[1], g[2]);
+      p.ground[i] = {g_xyz[0], g_xyz[1], g_xyz[2]};
       std::memcpy(&p.u[i], xz + kDofsPerNode * i, sizeof(NodeDofs));
       p.r_x[i] = sz[kDofsPerNode * i + 0];
       p.r_y[i] = sz[kDofsPerNode * i + 1];
       p.r_z[i] = sz[kDofsPerNode * i + 2];
     }
+    const PetscScalar* ez;
+    petsc_check(VecGetArrayRead(Ez, &ez), "VecGetArrayRead");
     std::vector<double> N_sum(n, 0.0), eps_sum(n, 0.0), ky_sum(n, 0.0), kz_sum(n, 0.0);
+    std::vector<double> vm_max(n, 0.0);
     std::vector<int> count(n, 0);
     for (int e = 0; e < setup_.elements; ++e) {
-      ElementVector ue;
-      for (int c = 0; c < kDofsPerNode; ++c) {
-        ue[c] = xz[kDofsPerNode * e + c];
-        ue[6 + c] = xz[kDofsPerNode * (e + 1) + c];
-      }
-      const BeamSectionResult mid = beam_section(setup_.pipe, ue, h_, 0.5, eps0_);
+      const PetscScalar* r = ez + kElementResults * e;
       p.x_element.push_back((e + 0.5) * h_);
-      p.N_element.push_back(mid.N);
-      p.eps_element.push_back(mid.eps_axial);
+      p.N_element.push_back(r[10]);
+      p.eps_element.push_back(r[11]);
       for (int a = 0; a < 2; ++a) {
-        const BeamSectionResult end = beam_section(setup_.pipe, ue, h_, a, eps0_);
-        N_sum[e + a] += end.N;
-        eps_sum[e + a] += end.eps_axial;
-        ky_sum[e + a] += end.kappa_y;
-        kz_sum[e + a] += end.kappa_z;
+        N_sum[e + a] += r[5 * a + 0];
+        eps_sum[e + a] += r[5 * a + 1];
+        ky_sum[e + a] += r[5 * a + 2];
+        kz_sum[e + a] += r[5 * a + 3];
+        vm_max[e + a] = std::max(vm_max[e + a], r[5 * a + 4]);
         ++count[e + a];
       }
     }
+    petsc_check(VecRestoreArrayRead(Ez, &ez), "VecRestoreArrayRead");
     const double c_out = 0.5 * setup_.pipe.D;
-    const double sigma_h = setup_.pipe.hoop_stress(p_);
-    auto von_mises = [sigma_h](double sigma_a) {
-      return std::sqrt(sigma_a * sigma_a - sigma_a * sigma_h + sigma_h * sigma_h);
-    };
     for (int i = 0; i < n; ++i) {
       p.N.push_back(N_sum[i] / count[i]);
       p.kappa_y.push_back(ky_sum[i] / count[i]);
@@ -427,14 +439,9 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       p.eps_max.push_back(eps_a + c_out * kappa);
       p.eps_min.push_back(eps_a - c_out * kappa);
       p.eps_bending.push_back(c_out * kappa);
-      // Elastic steel: fibre stress E (eps - eps0) with the Poisson part of eps0 excluded
-      // (the hoop stress enters the von Mises stress itself).
-      const double eps_free_thermal = setup_.pipe.alpha * dT_;
-      const double s_max =
-          setup_.pipe.E * (p.eps_max.back() - eps_free_thermal) + setup_.pipe.nu * sigma_h;
-      const double s_min =
-          setup_.pipe.E * (p.eps_min.back() - eps_free_thermal) + setup_.pipe.nu * sigma_h;
-      p.sigma_vm.push_back(std::max(von_mises(s_max), von_mises(s_min)));
+      // Von Mises stress of the fibres (elastic: at the outer surface) with the hoop stress,
+      // the larger of the two element ends at the node.
+      p.sigma_vm.push_back(vm_max[i]);
     }
     extremes[6] = *std::max_element(p.sigma_vm.begin(), p.sigma_vm.end());
     extremes[7] = *std::max_element(p.eps_bending.begin(), p.eps_bending.end());
@@ -462,6 +469,8 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   petsc_check(VecDestroy(&Sz), "VecDestroy");
   petsc_check(VecDestroy(&Xz), "VecDestroy");
   petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
+  petsc_check(VecDestroy(&Ez), "VecDestroy");
+  petsc_check(VecScatterDestroy(&e_to_zero), "VecScatterDestroy");
 }
 
 }  // namespace aspi::pipeline

@@ -4,12 +4,14 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "pipeline/beam_element.hpp"
 #include "pipeline/node_dofs.hpp"
 #include "pipeline/petsc_compat.hpp"  // mpi.h through PETSc, without OpenMPI's C++ bindings
+#include "pipeline/pipe_beam_element.hpp"
 #include "pipeline/pipeline_setup.hpp"
 #include "pipeline/soil_spring.hpp"
 
@@ -20,13 +22,17 @@ struct Profile {
   std::vector<double> x;                        ///< node chainage (m)
   std::vector<std::array<double, 3>> position;  ///< initial node position (m), global x y z
   std::vector<NodeDofs> u;                      ///< node displacements (m) and rotations (rad)
-  std::vector<double> r_x, r_y, r_z;            ///< soil resistance per length at nodes (N/m)
-  std::vector<double> N;                        ///< axial force, mean of adjacent elements (N)
-  std::vector<double> kappa_y, kappa_z;         ///< curvatures, mean of adjacent element ends (1/m)
-  std::vector<double> eps_max, eps_min;         ///< extreme fibre axial strain (m/m), total
-  std::vector<double> x_element;                ///< element midpoint chainage (m)
-  std::vector<double> N_element;                ///< axial force at element midpoints (N)
-  std::vector<double> eps_element;              ///< centreline axial strain of elements (m/m)
+  /// Soil resistance per length at nodes (N/m), in the node's local frame: axial, lateral,
+  /// vertical (x y z of a straight pipe along +x).
+  std::vector<double> r_x, r_y, r_z;
+  std::vector<double> N;  ///< axial force, mean of adjacent elements (N)
+  /// Curvatures v'' (lateral) and w'' (vertical) in the element frames, mean of adjacent
+  /// element ends (1/m).
+  std::vector<double> kappa_y, kappa_z;
+  std::vector<double> eps_max, eps_min;  ///< extreme fibre axial strain (m/m), total
+  std::vector<double> x_element;         ///< element midpoint chainage (m)
+  std::vector<double> N_element;         ///< axial force at element midpoints (N)
+  std::vector<double> eps_element;       ///< centreline axial strain of elements (m/m)
   /// Largest von Mises stress over the section's fibres at the node (Pa): axial fibre stress
   /// with the hoop stress p D / (2 t) of the internal pressure.
   std::vector<double> sigma_vm;
@@ -64,6 +70,18 @@ using StepObserver = std::function<void(const StepRecord&, const Profile&)>;
 /// an easy increment, 1.5), -aspi_easy_iterations (4), -aspi_max_cuts (20).
 class PipelineAnalysis {
  public:
+  /// Thrown by run() after a requested stop (signal), once the checkpoint is written.
+  struct Interrupted : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  /// Position in the load programme: the next increment goes from `lambda` in `stage`.
+  struct LoopState {
+    int stage = 0;        ///< stage index (-)
+    double lambda = 0.0;  ///< load factor reached within the stage (-)
+    double dl = 0.0;      ///< next load-factor increment (-), 0: the stage's nominal
+    int step = 0;         ///< converged increments in the stage (-)
+  };
+
   explicit PipelineAnalysis(PipelineSetup setup, MPI_Comm comm = PETSC_COMM_WORLD);
   ~PipelineAnalysis();
   PipelineAnalysis(const PipelineAnalysis&) = delete;
@@ -74,9 +92,36 @@ class PipelineAnalysis {
   void run();
 
   const Profile& profile() const { return profile_; }  ///< last converged state (rank 0)
+  /// Profiles at the end of every stage (rank 0), kept only with setup.keep_stage_profiles.
   const std::vector<Profile>& stage_profiles() const { return stage_profiles_; }
   /// Sets the observer of converged increments (before run()).
   void set_observer(StepObserver observer) { observer_ = std::move(observer); }
+
+  // Checkpoints (pipeline_checkpoint.cpp). A checkpoint holds the committed state in global
+  // node order (any rank count may resume it), the loop position, the history and an opaque
+  // block of the caller (its own accumulators).
+  /// Writes `file` (atomically) after an increment when `interval_s` of wall time (s) has
+  /// passed since the last one (0: after every increment), at the end, and on a stop request.
+  void set_checkpoint(std::string file, double interval_s);
+  /// Continues from `file` instead of starting (before run()); throws std::invalid_argument
+  /// when it is unreadable or belongs to another mesh or load programme.
+  void resume_from(std::string file);
+  /// Polled after every increment (ranks agree by a reduction); true stops the run: the
+  /// checkpoint is written and run() throws Interrupted.
+  void set_stop_request(std::function<bool()> stop_requested) {
+    stop_requested_ = std::move(stop_requested);
+  }
+  /// The caller's block in the checkpoint: `save` gives it at every write (rank 0), `load`
+  /// receives it on resume (every rank).
+  void set_checkpoint_extra(std::function<std::string()> save,
+                            std::function<void(const std::string&)> load) {
+    extra_save_ = std::move(save);
+    extra_load_ = std::move(load);
+  }
+  bool resumed() const { return resumed_; }  ///< run() continued from a checkpoint
+  /// Stops as on a request after `n` converged increments of this run (n < 0: no limit), e.g.
+  /// to fit a long analysis into batch-queue slots; --resume continues it.
+  void set_max_increments(int n) { max_increments_ = n; }
   const std::vector<StepRecord>& history() const { return history_; }
   const SoilSpring* axial_spring(int node) const;  ///< owned node's axial spring, or nullptr
   double element_length() const { return h_; }
@@ -90,11 +135,33 @@ class PipelineAnalysis {
   /// Solves one increment to the loads of (stage, lambda); returns SNES iterations or -1.
   int solve_step(int stage, double lambda);
   void output_results(int stage, int step, double lambda, int iterations, int cuts);
+  void write_checkpoint(const LoopState& at);
+  LoopState read_checkpoint();
+  /// After a converged increment: checkpoint when due or asked; true when the run must stop.
+  bool checkpoint_after_step(const LoopState& at);
   void set_loads(int stage, double lambda);
   bool trial_springs(const NodeDofs* xa, std::string& why);
   void commit_springs();
   void revert_springs();
   double tributary_length(int node) const;
+  bool is_fixed(PetscInt node, int c) const;  ///< dof c of `node` prescribed (zero)
+
+  // Pipe elements (pipeline_elements.cpp).
+  void setup_elements();  ///< node positions and frames, elements, section, fibre states
+  /// Element internal forces (into fa, if not null) and tangents (into P, if not null) at the
+  /// ghosted iterate xa; computes the trial fibre states from the committed ones.
+  PetscErrorCode assemble_elements(const NodeDofs* xa, NodeDofs* fa, Mat P);
+  void commit_elements();  ///< trial fibre states of the converged iterate become committed
+  /// Results of the owned elements at X_ into E_ (kElementResults per element, at its first
+  /// node's slot): N, eps, kappa_v, kappa_w, sigma_vm at xi = 0 and 1, then N and eps at 1/2.
+  void element_results();
+  static constexpr int kElementResults = 12;
+
+  // Element state for checkpoints: committed fibre states of element e (global index) while e
+  // is held on this rank (e_begin_ <= e < e_end_: the owned elements and the ghost ones).
+  int element_state_size() const;  ///< doubles per element (0 for an elastic section)
+  void save_element(PetscInt e, std::vector<double>& out) const;
+  void restore_element(PetscInt e, const double*& in);
 
   static PetscErrorCode form_function(SNES snes, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES snes, Vec x, Mat A, Mat P, void* ctx);
@@ -104,6 +171,22 @@ class PipelineAnalysis {
   int rank_ = 0;
   double h_ = 0.0;
   ElementMatrix K_{};
+  // Geometry: chainage positions of all nodes, their local frames (rows: axial, lateral,
+  // vertical), the elements e_begin_ <= e < e_end_ that touch owned nodes.
+  std::vector<Eigen::Vector3d> node_position_;
+  std::vector<Frame> node_frame_;
+  PetscInt e_begin_ = 0, e_end_ = 0;
+  std::vector<PipeBeamElement> elements_;
+  FibreSection section_;
+  std::vector<FibreState> fibres_committed_, fibres_trial_;  // kPoints * fibres per element
+  double sigma_h_ = 0.0;                                     // hoop stress (Pa)
+  Vec E_ = nullptr;                                          // element results (owned)
+  // Elastic linear pipe: f = K u + eps0 g with constant K and g per element, shared by
+  // consecutive elements of equal length and frame (a straight run has one).
+  bool constant_stiffness_ = false;
+  std::vector<Matrix12, Eigen::aligned_allocator<Matrix12>> K_table_;
+  std::vector<Vector12, Eigen::aligned_allocator<Vector12>> g_table_;
+  std::vector<int> K_index_;  // per held element
   DM da_ = nullptr;
   SNES snes_ = nullptr;
   Vec X_ = nullptr, X_last_ = nullptr, F_ = nullptr, S_ = nullptr;
@@ -121,6 +204,14 @@ class PipelineAnalysis {
   std::vector<Profile> stage_profiles_;
   std::vector<StepRecord> history_;
   StepObserver observer_;
+  std::string checkpoint_file_, resume_file_;
+  double checkpoint_interval_s_ = 0.0;
+  double last_checkpoint_s_ = 0.0;  // wall-clock seconds (steady) of the last write
+  std::function<bool()> stop_requested_;
+  std::function<std::string()> extra_save_;
+  std::function<void(const std::string&)> extra_load_;
+  bool resumed_ = false;
+  int max_increments_ = -1, increments_ = 0;  // limit and count of this run's increments
   // Solver knobs (PETSc options).
   PetscReal dlambda_min_ = 1e-6, growth_ = 1.5;
   PetscInt easy_iterations_ = 4, max_cuts_ = 20;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace aspi::pipeline {
 
@@ -10,13 +11,19 @@ void PipelineSetup::validate() const {
   if (!(length > 0.0)) throw std::invalid_argument("pipeline length must be > 0");
   if (elements < 2) throw std::invalid_argument("pipeline needs at least 2 elements");
   pipe.validate();
+  SteelLaw st = steel;
+  st.E = pipe.E;  // the fibres use the pipe's modulus
+  st.validate();
+  if (!steel.elastic() && fibres < 8)
+    throw std::invalid_argument("a plastic steel law needs at least 8 fibres around the wall");
+  if (!alignment.empty() && std::abs(alignment.length() - length) > 1e-9 * length)
+    throw std::invalid_argument("pipeline length " + std::to_string(length) +
+                                " m differs from the alignment's path length " +
+                                std::to_string(alignment.length()) + " m");
   if (stages.empty()) throw std::invalid_argument("pipeline needs at least one load stage");
   for (const LoadStage& s : stages)
     if (s.steps < 1) throw std::invalid_argument("load stage '" + s.name + "' needs steps >= 1");
-  if (ground.component < 0 || ground.component > 2)
-    throw std::invalid_argument("ground movement component must be 0 (x), 1 (y) or 2 (z)");
-  if (ground.kind == GroundMovement::Kind::block && !(ground.x_end > ground.x_start))
-    throw std::invalid_argument("ground movement block needs x_end > x_start");
+  ground.validate(length);
 }
 
 }  // namespace aspi::pipeline

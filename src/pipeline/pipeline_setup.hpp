@@ -5,12 +5,15 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "pipeline/alignment.hpp"
 #include "pipeline/beam_element.hpp"
 #include "pipeline/ground_movement.hpp"
 #include "pipeline/load_stage.hpp"
 #include "pipeline/soil_spring.hpp"
+#include "pipeline/steel_law.hpp"
 
 namespace aspi::pipeline {
 
@@ -23,7 +26,16 @@ struct PipelineSetup {
   double length = 100.0;  ///< pipe length (m)
   int elements = 100;     ///< number of beam elements (-)
   PipeProperties pipe;
-  SpringFactory axial, lateral, vertical;  ///< soil springs per station (x, y, z)
+  /// Steel law of the fibres; elastic (the default) uses the closed-form section.
+  SteelLaw steel;
+  int fibres = 16;  ///< fibres around the wall per integration point (-), >= 8 when plastic
+  /// linear: small-strain beam; nonlinear: von Karman membrane strain (PipeBeamElement).
+  enum class Geometry { linear, nonlinear };
+  Geometry geometry = Geometry::linear;
+  /// Centreline; empty: straight along +x. When set, `length` must equal its path length.
+  Alignment alignment;
+  /// Soil springs per station in the node's local frame (axial, lateral, vertical).
+  SpringFactory axial, lateral, vertical;
   GroundMovement ground;
   std::vector<LoadStage> stages;
   /// Fixed dofs (ux uy uz rx ry rz) at the first and last node. Torsion is held at the first
@@ -31,7 +43,14 @@ struct PipelineSetup {
   std::array<bool, 6> fixed_start{false, false, false, true, false, false};
   std::array<bool, 6> fixed_end{false, false, false, false, false, false};
   std::string options_prefix;  ///< PETSc options prefix of the solver (e.g. "pipe_")
-  void validate() const;       ///< throws std::invalid_argument naming the bad input
+  /// Keep the profile at the end of every stage (stage_profiles(); tests and short studies):
+  /// off by default, since thousands of cycles would keep thousands of profiles.
+  bool keep_stage_profiles = false;
+  /// Solver options of the case (name without the leading '-' and the prefix, value; "" for a
+  /// flag). They are defaults: the same option given on the command line or in PETSC_OPTIONS
+  /// wins.
+  std::vector<std::pair<std::string, std::string>> petsc_options;
+  void validate() const;  ///< throws std::invalid_argument naming the bad input
 };
 
 }  // namespace aspi::pipeline

@@ -150,6 +150,262 @@ TEST(PipelineCase, AlaAxialCapacityAndZonesByChainage) {
   EXPECT_NEAR(after->resistance(), T_u, 1e-9 * T_u);
 }
 
+/// valid_case() with its stages replaced by `loads` (the text after "loads:\n").
+std::string with_loads(const std::string& loads) {
+  const std::string base = valid_case();
+  return base.substr(0, base.find("loads:\n")) + "loads:\n" + loads;
+}
+
+TEST(PipelineCase, TzSimple1AxialFromAlaOrGivenTult) {
+  std::string yaml = replaced(valid_case(), "axial: {law: linear, stiffness: 5 MPa}",
+                              "axial: {law: tz_simple1, type: 2, t_ult: 12 kN/m, z50: 2 mm}");
+  yaml = replaced(
+      yaml, "axial: {law: ala_bilinear, coating: fusion_bonded_epoxy, slip_displacement: 3 mm}",
+      "axial: {law: tz_simple1, type: 1, coating: fusion_bonded_epoxy, z50: 1.5 mm}");
+  const PipelineCase c = read(yaml);
+  EXPECT_EQ(c.zones[0].axial_law, "tz_simple1");
+  EXPECT_DOUBLE_EQ(c.zones[0].axial_capacity, 12e3);
+  const double phi = 36.0 * M_PI / 180.0;
+  const double T_u =
+      guidelines::ala2001_axial_T({0.3239, 18e3 * 1.5, 1.0 - std::sin(phi), phi, 0.6, 0.0});
+  EXPECT_NEAR(c.zones[1].axial_capacity, T_u, 1e-9 * T_u);
+  std::string why;
+  auto spring = c.setup.axial(10.0);
+  ASSERT_TRUE(spring->trial(2e-3, why));
+  EXPECT_NEAR(spring->resistance(), 6e3, 0.01 * 6e3);  // z50: half of t_ult
+  auto far = c.setup.axial(60.0);
+  ASSERT_TRUE(far->trial(1.0, why));
+  EXPECT_GT(far->resistance(), 0.99 * T_u);
+  EXPECT_LT(far->resistance(), T_u);
+}
+
+TEST(PipelineCase, TzSimple1BadInputNamesTheKey) {
+  const std::string good = "axial: {law: tz_simple1, type: 2, t_ult: 12 kN/m, z50: 2 mm}";
+  auto bad = [&](const std::string& axial) {
+    return input_error(replaced(valid_case(), "axial: {law: linear, stiffness: 5 MPa}", axial));
+  };
+  EXPECT_NO_THROW(read(replaced(valid_case(), "axial: {law: linear, stiffness: 5 MPa}", good)));
+  EXPECT_EQ(bad("axial: {law: tz_simple1, type: 3, t_ult: 12 kN/m, z50: 2 mm}").key(),
+            "soil_zones[0].axial.type");
+  EXPECT_EQ(bad("axial: {law: tz_simple1, type: 1, t_ult: 12 kN/m, z50: 2}").key(),
+            "soil_zones[0].axial.z50");
+  EXPECT_EQ(bad("axial: {law: tz_simple1, type: 1, t_ult: 12 kPa, z50: 2 mm}").key(),
+            "soil_zones[0].axial.t_ult");
+  EXPECT_EQ(bad("axial: {law: tz_simple1, type: 1, z50: 2 mm}").key(), "soil_zones[0].axial");
+  EXPECT_EQ(
+      bad("axial: {law: tz_simple1, type: 1, t_ult: 1 kN/m, coating: concrete, z50: 2 mm}").key(),
+      "soil_zones[0].axial.coating");
+  const core::InputError e = bad("axial: {law: tz_simple1, type: 1, t_ult: 1 kN/m, z_50: 2 mm}");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'z50'"), std::string::npos) << e.what();
+  EXPECT_EQ(bad("axial: {law: tz_simple, type: 1, t_ult: 1 kN/m, z50: 2 mm}").key(),
+            "soil_zones[0].axial.law");
+}
+
+TEST(PipelineCase, AlaHyperbolicTransverseSprings) {
+  std::string yaml = replaced(valid_case(), "lateral: {law: linear, stiffness: 10 MPa}",
+                              "lateral: {law: ala_hyperbolic}");
+  yaml = replaced(yaml, "vertical: {law: ala_bilinear}", "vertical: {law: ala_hyperbolic}");
+  const PipelineCase c = read(yaml);
+  EXPECT_EQ(c.zones[0].lateral_law, "ala_hyperbolic");
+  EXPECT_EQ(c.zones[0].vertical_law, "ala_hyperbolic");
+  std::string why;
+  auto lateral = c.setup.lateral(10.0);
+  ASSERT_TRUE(lateral->trial(1.0, why));
+  const double P_u = lateral->resistance();
+  EXPECT_GT(P_u, 0.0);
+  auto again = c.setup.lateral(10.0);
+  ASSERT_TRUE(again->trial(0.001, why));
+  EXPECT_LT(again->resistance(), P_u);
+  auto vertical = c.setup.vertical(10.0);  // uplift above, bearing below: different capacities
+  ASSERT_TRUE(vertical->trial(1.0, why));
+  const double Q_u = vertical->resistance();
+  auto down = c.setup.vertical(10.0);
+  ASSERT_TRUE(down->trial(-1.0, why));
+  EXPECT_GT(-down->resistance(), 5.0 * Q_u);
+  EXPECT_EQ(input_error(replaced(valid_case(), "vertical: {law: ala_bilinear}",
+                                 "vertical: {law: ala_hyperbolic, stiffness: 1 MPa}"))
+                .key(),
+            "soil_zones[0].vertical.stiffness");
+}
+
+TEST(PipelineCase, GroundMovementListOfEveryPatternType) {
+  const PipelineCase c = read(with_loads(
+      "  ground_movement:\n"
+      "    - {type: longitudinal_block, start: 10 m, length: 10 m, displacement: 0.1 m}\n"
+      "    - {type: longitudinal_ramp, start: 30 m, length: 20 m, displacement: 0.2 m}\n"
+      "    - {type: longitudinal_sinusoidal, start: 50 m, length: 20 m, displacement: 0.1 m,\n"
+      "       shape: half_sine}\n"
+      "    - {type: transverse_block, start: 10 m, width: 10 m, direction: lateral,\n"
+      "       displacement: 0.3 m}\n"
+      "    - {type: transverse_distributed, start: 40 m, width: 20 m, direction: vertical,\n"
+      "       displacement: -0.2 m}\n"
+      "    - {type: transverse_step, chainage: 80 m, direction: lateral, displacement: 0.1 m}\n"
+      "    - {type: fault_crossing, chainage: 90 m, offset: 1 m, crossing_angle: 60 deg,\n"
+      "       width: 10 m, vertical_offset: 0.2 m}\n"
+      "    - type: table\n"
+      "      direction: vertical\n"
+      "      chainage: [0 m, 100 m]\n"
+      "      load_factor: [0, 1]\n"
+      "      displacement: [[0 m, 0 m], [0 m, 0.1 m]]\n"
+      "  stages:\n"
+      "    - {name: move, ground_factor: 1, steps: 2}\n"));
+  const auto& patterns = c.setup.ground.patterns();
+  ASSERT_EQ(patterns.size(), 8u);
+  using Kind = pipeline::GroundPattern::Kind;
+  EXPECT_EQ(patterns[2].kind, Kind::half_sine);
+  EXPECT_EQ(patterns[4].kind, Kind::cosine);
+  EXPECT_EQ(patterns[4].component, 2);
+  EXPECT_NEAR(patterns[6].angle, M_PI / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(c.setup.ground.at(15.0)[0], 0.1);
+  EXPECT_DOUBLE_EQ(c.setup.ground.at(15.0)[1], 0.3 - 0.05);     // block and the step's -delta/2
+  EXPECT_NEAR(c.setup.ground.at(50.0)[2], -0.2 + 0.05, 1e-12);  // bell crest and the table
+  EXPECT_NEAR(c.setup.ground.at(99.0)[0], std::cos(M_PI / 3), 1e-12);
+}
+
+TEST(PipelineCase, BadGroundMovementNamesTheKey) {
+  auto bad = [](const std::string& pattern) {
+    return input_error(
+        with_loads("  ground_movement:\n" + pattern + "  stages:\n    - {ground_factor: 1}\n"));
+  };
+  EXPECT_EQ(
+      bad("    - {type: longitudinal_ramp, start: 90 m, length: 20 m, displacement: 1 m}\n").key(),
+      "loads.ground_movement[0].length");
+  EXPECT_EQ(bad("    - {type: transverse_block, start: 10 m, width: 0 m, direction: lateral,"
+                " displacement: 1 m}\n")
+                .key(),
+            "loads.ground_movement[0].width");
+  EXPECT_EQ(bad("    - {type: transverse_block, start: 10 m, width: 5 m, direction: axial,"
+                " displacement: 1 m}\n")
+                .key(),
+            "loads.ground_movement[0].direction");
+  EXPECT_EQ(bad("    - {type: fault_crossing, chainage: 98 m, offset: 1 m, crossing_angle: 45 deg,"
+                " width: 10 m}\n")
+                .key(),
+            "loads.ground_movement[0].width");
+  EXPECT_EQ(bad("    - {type: fault_crossing, chainage: 50 m, offset: 1 m, crossing_angle: 45,"
+                " width: 10 m}\n")
+                .key(),
+            "loads.ground_movement[0].crossing_angle");
+  EXPECT_EQ(bad("    - {type: longitudinal_sinusoidal, start: 10 m, length: 20 m,"
+                " displacement: 1 m, shape: square}\n")
+                .key(),
+            "loads.ground_movement[0].shape");
+  EXPECT_EQ(bad("    - {type: table, direction: axial, chainage: [0 m, 50 m],"
+                " load_factor: [0, 1], displacement: [[0 m, 0 m]]}\n")
+                .key(),
+            "loads.ground_movement[0].displacement");
+  EXPECT_EQ(bad("    - {type: table, direction: axial, chainage: [0 m, 50 m],"
+                " load_factor: [1, 0], displacement: [[0 m, 0 m], [0 m, 1 m]]}\n")
+                .key(),
+            "loads.ground_movement[0].load_factor[1]");
+  const core::InputError e =
+      bad("    - {type: longitudinal_block, strat: 10 m, length: 20 m, displacement: 1 m}\n");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'start'"), std::string::npos) << e.what();
+  EXPECT_EQ(bad("    - {type: landslide, start: 10 m}\n").key(), "loads.ground_movement[0].type");
+}
+
+TEST(PipelineCase, HistoryCyclesAfterStages) {
+  const PipelineCase c = read(
+      with_loads("  stages:\n"
+                 "    - {name: pressurise, pressure: 10 MPa, steps: 2}\n"
+                 "  history:\n"
+                 "    cycles: {count: 3, temperature_high: 60 K, steps_heat: 4, steps_cool: 3,\n"
+                 "             steps_hold: 1}\n"));
+  const auto& s = c.setup.stages;
+  ASSERT_EQ(s.size(), 1u + 3u * 3u);
+  EXPECT_EQ(s[0].cycle, 0);
+  EXPECT_EQ(s[1].name, "heat 1");
+  EXPECT_DOUBLE_EQ(s[1].dT, 60.0);
+  EXPECT_DOUBLE_EQ(s[1].pressure, 10e6);  // the pressure carries over
+  EXPECT_EQ(s[1].steps, 4);
+  EXPECT_EQ(s[2].name, "hold 1");
+  EXPECT_EQ(s.back().cycle, 3);
+  EXPECT_DOUBLE_EQ(s.back().dT, 0.0);
+  const PipelineCase p =
+      read(with_loads("  history:\n"
+                      "    cycles: {count: 2, temperature_low: 5 K, temperature_high: 60 K,\n"
+                      "             pressure_low: 0 MPa, pressure_high: 8 MPa}\n"));
+  ASSERT_EQ(p.setup.stages.size(), 5u);  // to the shut-down state first
+  EXPECT_DOUBLE_EQ(p.setup.stages[1].pressure, 8e6);
+  EXPECT_DOUBLE_EQ(p.setup.stages[2].pressure, 0.0);
+}
+
+TEST(PipelineCase, HistoryTableRowsAndCsvFile) {
+  const PipelineCase c =
+      read(with_loads("  history:\n"
+                      "    table:\n"
+                      "      steps: 3\n"
+                      "      rows:\n"
+                      "        - [0 h, 0 K, 0 MPa]\n"
+                      "        - [1 h, 0 K, 10 MPa]\n"
+                      "        - [2 h, 60 K, 10 MPa]\n"
+                      "        - [3 h, 0 K, 10 MPa]\n"
+                      "        - [4 h, 50 K, 10 MPa]\n"));
+  const auto& s = c.setup.stages;
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_EQ(s[0].name, "1 h");
+  EXPECT_EQ(s[0].cycle, 0);
+  EXPECT_EQ(s[1].cycle, 1);
+  EXPECT_EQ(s[3].cycle, 2);
+  EXPECT_DOUBLE_EQ(s[3].dT, 50.0);
+  const fs::path csv =
+      fs::temp_directory_path() / ("aspi_history_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(csv) << "time, temperature_change, pressure\n0 h, 0 K, 0 MPa\n"
+                        "1 h, 40 K, 5 MPa\n2 h, 0 K, 0 MPa\n";
+  const PipelineCase f = read(with_loads("  history:\n    table: {file: " + csv.string() + "}\n"));
+  ASSERT_EQ(f.setup.stages.size(), 2u);
+  EXPECT_DOUBLE_EQ(f.setup.stages[0].pressure, 5e6);
+  EXPECT_EQ(f.setup.stages[0].steps, 10);
+  std::ofstream(csv) << "time, temperature_change, pressure\n0 h, 0 K, 0 MPa\n1 h, 40, 5 MPa\n";
+  const core::InputError e =
+      input_error(with_loads("  history:\n    table: {file: " + csv.string() + "}\n"));
+  EXPECT_EQ(e.location().line, 3);
+  EXPECT_NE(std::string(e.what()).find("temperature_change"), std::string::npos) << e.what();
+  fs::remove(csv);
+}
+
+TEST(PipelineCase, BadHistoryNamesTheKey) {
+  auto bad = [](const std::string& history) {
+    return input_error(with_loads("  history:\n" + history));
+  };
+  EXPECT_EQ(bad("    cycles: {count: 0, temperature_high: 60 K}\n").key(),
+            "loads.history.cycles.count");
+  EXPECT_EQ(bad("    cycles: {count: 2, temperature_high: 60}\n").key(),
+            "loads.history.cycles.temperature_high");
+  EXPECT_EQ(bad("    cycles: {count: 2, temperature_low: 70 K, temperature_high: 60 K}\n").key(),
+            "loads.history.cycles.temperature_high");
+  EXPECT_EQ(bad("    cycles: {count: 2, temperature_high: 60 K, pressure: 1 MPa,"
+                " pressure_high: 2 MPa}\n")
+                .key(),
+            "loads.history.cycles.pressure");
+  EXPECT_EQ(bad("    cycles: {count: 2, temperature_high: 60 K, steps_heat: 0}\n").key(),
+            "loads.history.cycles.steps_heat");
+  const core::InputError e = bad("    cycles: {count: 2, temperature_high: 60 K, step_heat: 3}\n");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'steps_heat'"), std::string::npos) << e.what();
+  EXPECT_EQ(bad("    table: {rows: [[0 h, 10 K]]}\n").key(), "loads.history.table.rows[0]");
+  EXPECT_EQ(bad("    table: {rows: [[0 h, 10 K, -1 MPa]]}\n").key(),
+            "loads.history.table.rows[0][2]");
+  EXPECT_EQ(bad("    table: {rows: [[0 h, 10, 1 MPa]]}\n").key(), "loads.history.table.rows[0][1]");
+  EXPECT_EQ(bad("    cycles: {count: 2, temperature_high: 60 K}\n"
+                "    table: {rows: [[0 h, 10 K, 1 MPa]]}\n")
+                .key(),
+            "loads.history");
+}
+
+TEST(PipelineCase, RepositoryCasesReadWithTheirLoads) {
+  const fs::path dir = fs::path(ASPI_SOURCE_DIR) / "cases" / "pipeline";
+  const PipelineCase cycles = read_pipeline_case_file(dir / "hot_pipeline_2km_cycles.yaml");
+  ASSERT_EQ(cycles.setup.stages.size(), 201u);  // pressurise, then 100 x (heat, cool)
+  EXPECT_EQ(cycles.setup.stages.back().cycle, 100);
+  EXPECT_EQ(cycles.zones[0].axial_law, "tz_simple1");
+  const PipelineCase fault = read_pipeline_case_file(dir / "fault_crossing_1km.yaml");
+  ASSERT_EQ(fault.setup.ground.patterns().size(), 1u);
+  const auto far = fault.setup.ground.at(900.0);
+  EXPECT_NEAR(far[0], 0.5, 1e-12);  // Delta cos(60 deg)
+  EXPECT_NEAR(far[1], std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_NEAR(far[2], 0.1, 1e-12);
+}
+
 /// `aspi run` in-process inside a fresh folder.
 class PipelineRun : public ::testing::Test {
  protected:
@@ -230,6 +486,81 @@ TEST_F(PipelineRun, ShortRunWritesSummaryHistoryAndProfiles) {
   rows = -1;
   while (std::getline(history, line)) ++rows;
   EXPECT_EQ(rows, 2);
+}
+
+// --- pipe steel, alignment and geometry (pipeline_case_pipe.cpp) ----------------------------
+
+TEST(PipelineCase, SteelGradeAlignmentAndGeometry) {
+  std::string yaml = replaced(valid_case(), "  density: 7850 kg/m^3\n",
+                              "  density: 7850 kg/m^3\n"
+                              "  steel:\n"
+                              "    law: ramberg_osgood\n"
+                              "    yield_strength: 448 MPa\n"
+                              "    ultimate_strength: 531 MPa\n"
+                              "    exponent: 15\n"
+                              "    fibres: 24\n");
+  yaml = replaced(yaml, "length: 100 m\n",
+                  "geometry: nonlinear\n"
+                  "alignment:\n"
+                  "  - [0 m, 0 m, -1.2 m]\n"
+                  "  - {x: 60 m, y: 0 m, z: -1.2 m, bend_radius: 20 m}\n"
+                  "  - [60 m, 60 m, -1.2 m]\n");
+  const PipelineCase c = read(yaml);
+  EXPECT_EQ(c.setup.steel.kind, pipeline::SteelLaw::Kind::ramberg_osgood);
+  EXPECT_DOUBLE_EQ(c.setup.steel.sigma_y, 448e6);
+  EXPECT_DOUBLE_EQ(c.setup.steel.sigma_u, 531e6);
+  EXPECT_DOUBLE_EQ(c.setup.steel.n, 15.0);
+  EXPECT_EQ(c.setup.fibres, 24);
+  EXPECT_EQ(c.setup.geometry, pipeline::PipelineSetup::Geometry::nonlinear);
+  // The length comes from the alignment: two legs less the tangent lengths plus the arc.
+  EXPECT_NEAR(c.setup.length, 120.0 - 40.0 + 20.0 * M_PI / 2, 1e-9);
+  EXPECT_NEAR(c.setup.alignment.position(c.setup.length)[1], 60.0, 1e-9);
+
+  const std::string bilinear = replaced(replaced(yaml, "law: ramberg_osgood", "law: bilinear"),
+                                        "    exponent: 15\n", "    uniform_strain: 0.06\n");
+  const PipelineCase b = read(bilinear);
+  EXPECT_EQ(b.setup.steel.kind, pipeline::SteelLaw::Kind::bilinear);
+  EXPECT_DOUBLE_EQ(b.setup.steel.eps_u, 0.06);
+  // Without steel: or geometry:, the elastic linear pipe of before.
+  const PipelineCase d = read(valid_case());
+  EXPECT_TRUE(d.setup.steel.elastic());
+  EXPECT_EQ(d.setup.geometry, pipeline::PipelineSetup::Geometry::linear);
+  EXPECT_TRUE(d.setup.alignment.empty());
+}
+
+TEST(PipelineCase, BadSteelAndAlignmentNameTheKey) {
+  const std::string steel = replaced(valid_case(), "  density: 7850 kg/m^3\n",
+                                     "  density: 7850 kg/m^3\n"
+                                     "  steel:\n"
+                                     "    law: bilinear\n"
+                                     "    yield_strength: 448\n"
+                                     "    ultimate_strength: 531 MPa\n");
+  const core::InputError e = input_error(steel);
+  EXPECT_EQ(e.key(), "pipe.steel.yield_strength");
+  EXPECT_EQ(e.location().line, 12);
+  EXPECT_EQ(input_error(replaced(steel, "448\n", "448 MPa\n    exponent: 15\n")).key(),
+            "pipe.steel.exponent");  // not a key of the bilinear law
+  EXPECT_EQ(
+      input_error(replaced(replaced(steel, "448\n", "448 MPa\n"), "531 MPa", "400 MPa")).key(),
+      "pipe.steel.ultimate_strength");
+  EXPECT_EQ(input_error(replaced(valid_case(), "length: 100 m\n", "geometry: curved\n")).key(),
+            "geometry");
+  const std::string align = replaced(valid_case(), "length: 100 m\n",
+                                     "alignment:\n"
+                                     "  - [0 m, 0 m, -1.2 m]\n"
+                                     "  - [100 m, 0, -1.2 m]\n");
+  const core::InputError a = input_error(align);
+  EXPECT_EQ(a.key(), "alignment[1][1]");
+  EXPECT_EQ(a.location().line, 12);
+  // A length that disagrees with the alignment, and bends that do not fit on their legs.
+  EXPECT_EQ(input_error(replaced(align, "[100 m, 0, -1.2 m]", "[90 m, 0 m, -1.2 m]\nlength: 100 m"))
+                .key(),
+            "length");
+  EXPECT_EQ(input_error(replaced(align, "  - [100 m, 0, -1.2 m]\n",
+                                 "  - {x: 50 m, y: 0 m, z: -1.2 m, bend_radius: 500 m}\n"
+                                 "  - [50 m, 50 m, -1.2 m]\n"))
+                .key(),
+            "alignment");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Renders a pull-out report in headless Chromium, as a person would open it: the PNG must not be
-// blank and the DOM must hold every plot. Skipped (GTEST_SKIP) where /usr/bin/chromium is absent.
+// Renders a pull-out and a pipeline report in headless Chromium, as a person would open them:
+// the PNG must not be blank and the DOM must hold every plot. Skipped (GTEST_SKIP) where
+// /usr/bin/chromium is absent.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -133,6 +134,47 @@ Png decode_png(const std::string& data) {
   return png;
 }
 
+/// Renders `html` in headless Chromium to a 1200 x 2400 PNG and dumps the DOM it built, with
+/// scratch files in `dir`. False (and `error`) when Chromium fails or the PNG cannot be read.
+bool render_in_chromium(const fs::path& html, const fs::path& dir, std::string& dom, Png& png,
+                        std::string& error) {
+  const std::string flags =
+      std::string("timeout 60 ") + kChromium +
+      " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking"
+      " --disable-component-update --disable-sync --hide-scrollbars --user-data-dir=";
+  const fs::path png_file = dir / "report.png", dom_file = dir / "dom.html";
+  const std::string url = "file://" + fs::absolute(html).string();
+  const std::string shot = flags + (dir / "profile-shot").string() +
+                           " --screenshot=" + png_file.string() + " --window-size=1200,2400 " +
+                           url + " > " + (dir / "shot.log").string() + " 2>&1";
+  if (std::system(shot.c_str()) != 0) {
+    error = read(dir / "shot.log");
+    return false;
+  }
+  const std::string dump = flags + (dir / "profile-dom").string() + " --dump-dom " + url + " > " +
+                           dom_file.string() + " 2> " + (dir / "dom.log").string();
+  if (std::system(dump.c_str()) != 0) {
+    error = read(dir / "dom.log");
+    return false;
+  }
+  dom = read(dom_file);
+  png = decode_png(read(png_file));
+  error = png.error;
+  return png.error.empty();
+}
+
+/// Share of pixels darker than the page and plot fills, and the set of colours.
+double ink_share(const Png& png, std::set<std::uint32_t>& colours) {
+  std::size_t ink = 0;
+  const std::size_t n = std::size_t(png.width) * png.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* p = &png.pixels[i * png.channels];
+    colours.insert((std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2]);
+    if (p[0] < 200 || p[1] < 200 || p[2] < 200) ++ink;
+  }
+  return n > 0 ? double(ink) / n : 0.0;
+}
+
 TEST(ReportRender, HeadlessChromiumShowsEveryPlotOfAPullOutReport) {
   if (!fs::exists(kChromium))
     GTEST_SKIP() << kChromium << " is not installed (Debian package `chromium`, installed by "
@@ -159,22 +201,10 @@ TEST(ReportRender, HeadlessChromiumShowsEveryPlotOfAPullOutReport) {
   const fs::path html = out / "report.html";
   ASSERT_TRUE(fs::exists(html));
 
-  const std::string flags =
-      std::string("timeout 60 ") + kChromium +
-      " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking"
-      " --disable-component-update --disable-sync --hide-scrollbars --user-data-dir=";
-  const fs::path png_file = dir / "report.png", dom_file = dir / "dom.html";
-  const std::string url = "file://" + fs::absolute(html).string();
-  const std::string shot = flags + (dir / "profile-shot").string() +
-                           " --screenshot=" + png_file.string() + " --window-size=1200,2400 " +
-                           url + " > " + (dir / "shot.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(shot.c_str()), 0) << read(dir / "shot.log");
-  const std::string dump = flags + (dir / "profile-dom").string() + " --dump-dom " + url + " > " +
-                           dom_file.string() + " 2> " + (dir / "dom.log").string();
-  ASSERT_EQ(std::system(dump.c_str()), 0) << read(dir / "dom.log");
-
+  std::string dom, shot_error;
+  Png png;
+  ASSERT_TRUE(render_in_chromium(html, dir, dom, png, shot_error)) << shot_error;
   // The DOM Chromium built holds every plot, by id and by title.
-  const std::string dom = read(dom_file);
   for (const char* id : {"plot-force-displacement", "plot-stress-path", "plot-contact-pressure",
                          "plot-settlement", "plot-cycle-peaks", "plot-degradation"})
     EXPECT_NE(dom.find("id=\"" + std::string(id) + "\""), std::string::npos) << id;
@@ -183,21 +213,51 @@ TEST(ReportRender, HeadlessChromiumShowsEveryPlotOfAPullOutReport) {
     EXPECT_NE(dom.find("<title>" + std::string(title) + "</title>"), std::string::npos) << title;
 
   // The screenshot is a picture, not a blank page: many colours, much ink.
-  const Png png = decode_png(read(png_file));
-  ASSERT_TRUE(png.error.empty()) << png.error;
   EXPECT_EQ(png.width, 1200u);
   EXPECT_EQ(png.height, 2400u);
   std::set<std::uint32_t> colours;
-  std::size_t ink = 0;
-  const std::size_t n = std::size_t(png.width) * png.height;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* p = &png.pixels[i * png.channels];
-    colours.insert((std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2]);
-    if (p[0] < 200 || p[1] < 200 || p[2] < 200) ++ink;  // darker than the page and plot fills
-  }
+  const double ink = ink_share(png, colours);
   EXPECT_GT(colours.size(), 50u) << "a blank or single-colour screenshot";
-  EXPECT_GT(double(ink) / n, 0.01) << "too little drawn: " << ink << " of " << n << " pixels";
+  EXPECT_GT(ink, 0.01) << "too little drawn: " << ink << " of the pixels";
   // The plot colours are there: the blue of the first series and the red of the second.
+  EXPECT_TRUE(colours.count(0x1f77b4) > 0) << "no pixel of the first series' blue";
+  fs::remove_all(dir);
+}
+
+TEST(ReportRender, HeadlessChromiumShowsEveryPlotOfAPipelineReport) {
+  if (!fs::exists(kChromium))
+    GTEST_SKIP() << kChromium << " is not installed (Debian package `chromium`, installed by "
+                 << "scripts/install-deps): the report is not rendered in a browser here";
+  const fs::path dir =
+      fs::temp_directory_path() / ("aspi_pipeline_render_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "run";
+  {
+    std::vector<std::string> args = {
+        "aspi",   "run",        ASPI_SOURCE_DIR "/cases/pipeline/hot_pipeline_1km.yaml",
+        "--out",  out.string(), "--report",
+        "--quiet"};
+    std::vector<char*> argv;
+    for (auto& s : args) argv.push_back(s.data());
+    ASSERT_EQ(run_cli(static_cast<int>(args.size()), argv.data()), 0);
+  }
+  const fs::path html = out / "report.html";
+  ASSERT_TRUE(fs::exists(html));
+  EXPECT_TRUE(fs::exists(out / "pipeline.pvd"));
+  std::string dom, error;
+  Png png;
+  ASSERT_TRUE(render_in_chromium(html, dir, dom, png, error)) << error;
+  for (const char* id :
+       {"plot-axial-force", "plot-axial-strain", "plot-axial-displacement", "plot-ground-movement",
+        "plot-utilisation", "plot-history", "main-results", "strain-checks-table"})
+    EXPECT_NE(dom.find("id=\"" + std::string(id) + "\""), std::string::npos) << id;
+  for (const char* title : {"Axial force along the pipe", "Axial strain along the pipe",
+                            "Utilisation of the strain limits"})
+    EXPECT_NE(dom.find("<title>" + std::string(title) + "</title>"), std::string::npos) << title;
+  std::set<std::uint32_t> colours;
+  EXPECT_GT(ink_share(png, colours), 0.01);
+  EXPECT_GT(colours.size(), 50u) << "a blank or single-colour screenshot";
   EXPECT_TRUE(colours.count(0x1f77b4) > 0) << "no pixel of the first series' blue";
   fs::remove_all(dir);
 }

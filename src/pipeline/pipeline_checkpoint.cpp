@@ -1,0 +1,241 @@
+// Checkpoints of a pipeline analysis: the committed state in global node order, written
+// atomically on rank 0 and read back by any number of ranks (issue 3, restart).
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pipeline/pipeline_analysis.hpp"
+
+namespace aspi::pipeline {
+
+namespace {
+
+constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '1'};
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Appends raw bytes of trivially copyable values; Reader takes them back in the same order.
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const char* p = reinterpret_cast<const char*>(&v);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  template <class T>
+  void put_array(const T* v, std::size_t n) {
+    put<std::uint64_t>(n);
+    const char* p = reinterpret_cast<const char*>(v);
+    bytes.insert(bytes.end(), p, p + n * sizeof(T));
+  }
+  std::vector<char> bytes;
+};
+
+class Reader {
+ public:
+  Reader(const std::vector<char>& bytes, const std::string& file) : bytes_(bytes), file_(file) {}
+  template <class T>
+  T get() {
+    T v;
+    take(&v, sizeof(T));
+    return v;
+  }
+  template <class T>
+  std::vector<T> get_array() {
+    const auto n = get<std::uint64_t>();
+    if (n > (bytes_.size() - pos_) / sizeof(T)) fail("truncated");
+    std::vector<T> v(n);
+    take(v.data(), n * sizeof(T));
+    return v;
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw std::invalid_argument("checkpoint " + file_ + ": " + why);
+  }
+
+ private:
+  void take(void* out, std::size_t n) {
+    if (n > bytes_.size() - pos_) fail("truncated");
+    std::memcpy(out, bytes_.data() + pos_, n);
+    pos_ += n;
+  }
+  const std::vector<char>& bytes_;
+  std::string file_;
+  std::size_t pos_ = 0;
+};
+
+/// What a checkpoint must agree on with the analysis that resumes it.
+struct Fingerprint {
+  std::int64_t elements = 0, stages = 0;
+  double length = 0.0, load_sum = 0.0;
+  bool operator==(const Fingerprint& o) const {
+    return elements == o.elements && stages == o.stages && length == o.length &&
+           load_sum == o.load_sum;
+  }
+};
+
+Fingerprint fingerprint(const PipelineSetup& s) {
+  Fingerprint f;
+  f.elements = s.elements;
+  f.stages = static_cast<std::int64_t>(s.stages.size());
+  f.length = s.length;
+  for (const LoadStage& st : s.stages)
+    f.load_sum += st.dT + 1e-6 * st.pressure + st.ground_factor + st.steps;
+  return f;
+}
+
+}  // namespace
+
+void PipelineAnalysis::set_checkpoint(std::string file, double interval_s) {
+  if (!(interval_s >= 0.0)) throw std::invalid_argument("checkpoint interval must be >= 0 s");
+  checkpoint_file_ = std::move(file);
+  checkpoint_interval_s_ = interval_s;
+}
+
+void PipelineAnalysis::resume_from(std::string file) { resume_file_ = std::move(file); }
+
+bool PipelineAnalysis::checkpoint_after_step(const LoopState& at) {
+  ++increments_;
+  int stop = (stop_requested_ && stop_requested_()) ||
+                     (max_increments_ >= 0 && increments_ >= max_increments_)
+                 ? 1
+                 : 0;
+  int any_stop = 0;
+  MPI_Allreduce(&stop, &any_stop, 1, MPI_INT, MPI_MAX, comm_);
+  if (checkpoint_file_.empty()) return any_stop != 0;
+  const bool finished = at.stage >= static_cast<int>(setup_.stages.size());
+  // Rank 0's clock decides, so that every rank takes part in the same writes.
+  int due = (wall_seconds() - last_checkpoint_s_ >= checkpoint_interval_s_) ? 1 : 0;
+  MPI_Bcast(&due, 1, MPI_INT, 0, comm_);
+  if (due || finished || any_stop) write_checkpoint(at);
+  return any_stop != 0;
+}
+
+void PipelineAnalysis::write_checkpoint(const LoopState& at) {
+  // One block per owned node, prefixed by its length: the committed state of the element that
+  // starts at the node (its fibres; none for an elastic section or the last node), then the
+  // node's soil springs.
+  std::vector<double> local;
+  std::vector<double> node_state;
+  const bool element_states = element_state_size() > 0;
+  for (PetscInt k = 0; k < xm_; ++k) {
+    node_state.clear();
+    if (element_states && xs_ + k < setup_.elements) save_element(xs_ + k, node_state);
+    for (const auto* s : {axial_[k].get(), lateral_[k].get(), vertical_[k].get()})
+      if (s) s->save_state(node_state);
+    local.push_back(static_cast<double>(node_state.size()));
+    local.insert(local.end(), node_state.begin(), node_state.end());
+  }
+  int size = 1;
+  MPI_Comm_size(comm_, &size);
+  const int n_local = static_cast<int>(local.size());
+  std::vector<int> counts(size), offsets(size, 0);
+  MPI_Gather(&n_local, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  std::vector<double> springs;
+  if (rank_ == 0) {
+    for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    springs.resize(static_cast<std::size_t>(offsets[size - 1] + counts[size - 1]));
+  }
+  MPI_Gatherv(local.data(), n_local, MPI_DOUBLE, springs.data(), counts.data(), offsets.data(),
+              MPI_DOUBLE, 0, comm_);
+  // The solution in global (natural) order.
+  VecScatter to_zero;
+  Vec Xz;
+  petsc_check(VecScatterCreateToZero(X_, &to_zero, &Xz), "VecScatterCreateToZero");
+  petsc_check(VecScatterBegin(to_zero, X_, Xz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  petsc_check(VecScatterEnd(to_zero, X_, Xz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  if (rank_ == 0) {
+    Writer w;
+    w.bytes.insert(w.bytes.end(), kMagic, kMagic + sizeof(kMagic));
+    w.put(fingerprint(setup_));
+    w.put(at);
+    PetscInt n = 0;
+    const PetscScalar* xz;
+    petsc_check(VecGetSize(Xz, &n), "VecGetSize");
+    petsc_check(VecGetArrayRead(Xz, &xz), "VecGetArrayRead");
+    w.put_array(xz, static_cast<std::size_t>(n));
+    petsc_check(VecRestoreArrayRead(Xz, &xz), "VecRestoreArrayRead");
+    w.put_array(springs.data(), springs.size());
+    w.put_array(history_.data(), history_.size());
+    const std::string extra = extra_save_ ? extra_save_() : std::string();
+    w.put_array(extra.data(), extra.size());
+    // Atomic: a reader sees the old checkpoint or the new one, never half of one.
+    const std::string tmp = checkpoint_file_ + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out.write(w.bytes.data(), static_cast<std::streamsize>(w.bytes.size()));
+      if (!out) throw std::runtime_error("cannot write checkpoint " + tmp);
+    }
+    std::filesystem::rename(tmp, checkpoint_file_);
+  }
+  petsc_check(VecDestroy(&Xz), "VecDestroy");
+  petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
+  last_checkpoint_s_ = wall_seconds();
+}
+
+PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
+  std::ifstream in(resume_file_, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot open checkpoint " + resume_file_);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  Reader r(bytes, resume_file_);
+  char magic[sizeof(kMagic)];
+  for (char& c : magic) c = r.get<char>();
+  if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) r.fail("not an aspi pipeline checkpoint");
+  if (!(r.get<Fingerprint>() == fingerprint(setup_)))
+    r.fail("written for another mesh or load programme");
+  const LoopState at = r.get<LoopState>();
+  const std::vector<double> x = r.get_array<double>();
+  const std::vector<double> springs = r.get_array<double>();
+  history_ = r.get_array<StepRecord>();
+  const std::vector<char> extra = r.get_array<char>();
+  const PetscInt n_nodes = setup_.elements + 1;
+  if (static_cast<PetscInt>(x.size()) != n_nodes * kDofsPerNode) r.fail("wrong solution size");
+
+  // The owned part of the solution.
+  NodeDofs* xa;
+  petsc_check(DMDAVecGetArray(da_, X_, &xa), "DMDAVecGetArray");
+  for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+    std::memcpy(&xa[i], x.data() + kDofsPerNode * i, sizeof(NodeDofs));
+  petsc_check(DMDAVecRestoreArray(da_, X_, &xa), "DMDAVecRestoreArray");
+  // Walk the node blocks: element states where the element is held, soil states where the node
+  // is owned.
+  const bool element_states = element_state_size() > 0;
+  std::size_t pos = 0;
+  for (PetscInt i = 0; i < n_nodes; ++i) {
+    if (pos >= springs.size()) r.fail("truncated soil states");
+    const auto n = static_cast<std::size_t>(springs[pos++]);
+    if (n > springs.size() - pos) r.fail("truncated soil states");
+    const double* p = springs.data() + pos;
+    if (element_states && i < setup_.elements) {
+      if (static_cast<std::size_t>(element_state_size()) > n) r.fail("element states missing");
+      if (i >= e_begin_ && i < e_end_) {  // held here: owned or ghost
+        restore_element(i, p);
+      } else {
+        p += element_state_size();
+      }
+    }
+    if (i >= xs_ && i < xs_ + xm_) {
+      const PetscInt k = i - xs_;
+      for (auto* s : {axial_[k].get(), lateral_[k].get(), vertical_[k].get()})
+        if (s) s->restore_state(p);
+      if (p != springs.data() + pos + n) r.fail("soil or element states of another model");
+    }
+    pos += n;
+  }
+  if (extra_load_) extra_load_(std::string(extra.begin(), extra.end()));
+  trial_valid_ = false;
+  resumed_ = true;
+  last_checkpoint_s_ = wall_seconds();
+  return at;
+}
+
+}  // namespace aspi::pipeline

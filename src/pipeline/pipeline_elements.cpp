@@ -1,0 +1,204 @@
+// Pipeline analysis, the pipe elements: geometry from the alignment, element loop for residual
+// and Jacobian, fibre-state commit, element results and element checkpoint state.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "pipeline/pipeline_analysis.hpp"
+
+namespace aspi::pipeline {
+
+namespace {
+
+PetscScalar& dof(NodeDofs& n, int c) { return reinterpret_cast<PetscScalar*>(&n)[c]; }
+PetscScalar dof(const NodeDofs& n, int c) { return reinterpret_cast<const PetscScalar*>(&n)[c]; }
+
+}  // namespace
+
+bool PipelineAnalysis::is_fixed(PetscInt node, int c) const {
+  return (node == 0 && setup_.fixed_start[c]) || (node == setup_.elements && setup_.fixed_end[c]);
+}
+
+void PipelineAnalysis::setup_elements() {
+  const PetscInt n_nodes = setup_.elements + 1;
+  node_position_.resize(n_nodes);
+  for (PetscInt i = 0; i < n_nodes; ++i) {
+    const std::array<double, 3> p = setup_.alignment.position(i * h_);
+    node_position_[i] = Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  // Node frames: the tangent is the mean direction of the adjacent chords (the bisector at a
+  // mitre vertex), so springs act along and across the pipe there.
+  node_frame_.resize(n_nodes);
+  for (PetscInt i = 0; i < n_nodes; ++i) {
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    if (i > 0) t += (node_position_[i] - node_position_[i - 1]).normalized();
+    if (i + 1 < n_nodes) t += (node_position_[i + 1] - node_position_[i]).normalized();
+    if (!(t.norm() > 1e-12))
+      throw std::invalid_argument("the alignment turns back on itself at node " +
+                                  std::to_string(i));
+    node_frame_[i] = local_frame(t);
+  }
+  e_begin_ = std::max<PetscInt>(xs_ - 1, 0);
+  e_end_ = std::min<PetscInt>(xs_ + xm_, n_nodes - 1);
+  elements_.clear();
+  elements_.reserve(static_cast<std::size_t>(e_end_ - e_begin_));
+  for (PetscInt e = e_begin_; e < e_end_; ++e)
+    elements_.emplace_back(node_position_[e], node_position_[e + 1]);
+  section_ = FibreSection(setup_.pipe, setup_.steel, setup_.fibres);
+  const std::size_t n_states = elements_.size() * PipeBeamElement::kPoints * section_.fibres();
+  fibres_committed_.assign(n_states, FibreState{});
+  fibres_trial_.assign(n_states, FibreState{});
+  // The elastic linear element is linear in (u, eps0): tabulate K and g once.
+  constant_stiffness_ =
+      setup_.steel.elastic() && setup_.geometry == PipelineSetup::Geometry::linear;
+  K_table_.clear();
+  g_table_.clear();
+  K_index_.assign(elements_.size(), 0);
+  if (!constant_stiffness_) return;
+  BeamContext ctx;
+  ctx.pipe = &setup_.pipe;
+  ctx.section = &section_;
+  FibreState none;
+  const Vector12 zero = Vector12::Zero();
+  for (std::size_t k = 0; k < elements_.size(); ++k) {
+    const PipeBeamElement& el = elements_[k];
+    if (k > 0 && el.length() == elements_[k - 1].length() &&
+        el.frame() == elements_[k - 1].frame()) {
+      K_index_[k] = K_index_[k - 1];
+      continue;
+    }
+    Matrix12 K;
+    Vector12 g;
+    ctx.eps0 = 1.0;
+    el.compute(ctx, zero, &none, &none, g, &K);
+    K_table_.push_back(K);
+    g_table_.push_back(g);
+    K_index_[k] = static_cast<int>(K_table_.size()) - 1;
+  }
+}
+
+PetscErrorCode PipelineAnalysis::assemble_elements(const NodeDofs* xa, NodeDofs* fa, Mat P) {
+  PetscFunctionBeginUser;
+  BeamContext ctx;
+  ctx.pipe = &setup_.pipe;
+  ctx.section = &section_;
+  ctx.nonlinear = setup_.geometry == PipelineSetup::Geometry::nonlinear;
+  ctx.eps0 = eps0_;
+  ctx.sigma_h = sigma_h_;
+  const int n_state = PipeBeamElement::kPoints * section_.fibres();
+  Vector12 ue, fe;
+  Matrix12 Ke;
+  MatStencil rows[12], cols[12];
+  PetscScalar values[12 * 12];
+  for (PetscInt e = e_begin_; e < e_end_; ++e) {
+    const std::size_t k = static_cast<std::size_t>(e - e_begin_);
+    for (int c = 0; c < kDofsPerNode; ++c) {
+      ue[c] = dof(xa[e], c);
+      ue[6 + c] = dof(xa[e + 1], c);
+    }
+    if (constant_stiffness_) {
+      const Matrix12& K = K_table_[K_index_[k]];
+      if (fa) fe.noalias() = K * ue + eps0_ * g_table_[K_index_[k]];
+      if (P) Ke = K;
+    } else {
+      elements_[k].compute(ctx, ue, fibres_committed_.data() + k * n_state,
+                           fibres_trial_.data() + k * n_state, fe, P ? &Ke : nullptr);
+    }
+    if (fa)
+      for (int a = 0; a < 2; ++a) {
+        const PetscInt node = e + a;
+        if (node < xs_ || node >= xs_ + xm_) continue;
+        for (int c = 0; c < kDofsPerNode; ++c)
+          if (!is_fixed(node, c)) dof(fa[node], c) += fe[6 * a + c];
+      }
+    if (P) {
+      int n_rows = 0;
+      for (int a = 0; a < 2; ++a)
+        for (int c = 0; c < kDofsPerNode; ++c) {
+          cols[6 * a + c].i = e + a;
+          cols[6 * a + c].c = c;
+        }
+      for (int r = 0; r < 12; ++r) {
+        const PetscInt node = e + r / 6;
+        if (node < xs_ || node >= xs_ + xm_ || is_fixed(node, r % 6)) continue;
+        rows[n_rows] = cols[r];
+        for (int j = 0; j < 12; ++j) values[n_rows * 12 + j] = Ke(r, j);
+        ++n_rows;
+      }
+      if (n_rows > 0) PetscCall(MatSetValuesStencil(P, n_rows, rows, 12, cols, values, ADD_VALUES));
+    }
+  }  // for elements
+  PetscFunctionReturn(0);
+}
+
+void PipelineAnalysis::commit_elements() { fibres_committed_ = fibres_trial_; }
+
+void PipelineAnalysis::element_results() {
+  if (!E_)
+    petsc_check(VecCreateMPI(comm_, kElementResults * xm_, PETSC_DETERMINE, &E_), "VecCreate");
+  BeamContext ctx;
+  ctx.pipe = &setup_.pipe;
+  ctx.section = &section_;
+  ctx.nonlinear = setup_.geometry == PipelineSetup::Geometry::nonlinear;
+  ctx.eps0 = eps0_;
+  ctx.sigma_h = sigma_h_;
+  Vec xl;
+  const NodeDofs* xa;
+  petsc_check(DMGetLocalVector(da_, &xl), "DMGetLocalVector");
+  petsc_check(DMGlobalToLocalBegin(da_, X_, INSERT_VALUES, xl), "DMGlobalToLocal");
+  petsc_check(DMGlobalToLocalEnd(da_, X_, INSERT_VALUES, xl), "DMGlobalToLocal");
+  petsc_check(DMDAVecGetArrayRead(da_, xl, &xa), "DMDAVecGetArrayRead");
+  PetscScalar* ea;
+  petsc_check(VecGetArray(E_, &ea), "VecGetArray");
+  std::fill(ea, ea + kElementResults * xm_, 0.0);
+  const int nf = section_.fibres();
+  const int n_state = PipeBeamElement::kPoints * nf;
+  std::vector<FibreState> scratch(static_cast<std::size_t>(std::max(nf, 1)));
+  Vector12 ue;
+  for (PetscInt e = std::max(e_begin_, xs_); e < e_end_; ++e) {
+    const std::size_t k = static_cast<std::size_t>(e - e_begin_);
+    for (int c = 0; c < kDofsPerNode; ++c) {
+      ue[c] = dof(xa[e], c);
+      ue[6 + c] = dof(xa[e + 1], c);
+    }
+    double* out = ea + kElementResults * (e - xs_);
+    const FibreState* c = fibres_committed_.data() + k * n_state;
+    for (int a = 0; a < 2; ++a) {
+      // The committed states are those of X_ after commit; re-evaluating from them (one more
+      // step of zero increment) returns the same stresses.
+      const BeamPointResult r = elements_[k].result(ctx, ue, c, scratch.data(), 2 * a);
+      out[5 * a + 0] = r.N;
+      out[5 * a + 1] = r.eps_axial;
+      out[5 * a + 2] = r.kappa_v;
+      out[5 * a + 3] = r.kappa_w;
+      out[5 * a + 4] = r.sigma_vm;
+    }
+    const BeamPointResult mid = elements_[k].result(ctx, ue, c, scratch.data(), 1);
+    out[10] = mid.N;
+    out[11] = mid.eps_axial;
+  }
+  petsc_check(VecRestoreArray(E_, &ea), "VecRestoreArray");
+  petsc_check(DMDAVecRestoreArrayRead(da_, xl, &xa), "DMDAVecRestoreArrayRead");
+  petsc_check(DMRestoreLocalVector(da_, &xl), "DMRestoreLocalVector");
+}
+
+int PipelineAnalysis::element_state_size() const {
+  return 6 * PipeBeamElement::kPoints * section_.fibres();
+}
+
+void PipelineAnalysis::save_element(PetscInt e, std::vector<double>& out) const {
+  if (e < e_begin_ || e >= e_end_) throw std::out_of_range("element not held on this rank");
+  const int n_state = PipeBeamElement::kPoints * section_.fibres();
+  save_fibres(fibres_committed_.data() + (e - e_begin_) * n_state, n_state, out);
+}
+
+void PipelineAnalysis::restore_element(PetscInt e, const double*& in) {
+  if (e < e_begin_ || e >= e_end_) throw std::out_of_range("element not held on this rank");
+  const int n_state = PipeBeamElement::kPoints * section_.fibres();
+  restore_fibres(fibres_committed_.data() + (e - e_begin_) * n_state, n_state, in);
+  std::copy_n(fibres_committed_.data() + (e - e_begin_) * n_state, n_state,
+              fibres_trial_.data() + (e - e_begin_) * n_state);
+}
+
+}  // namespace aspi::pipeline

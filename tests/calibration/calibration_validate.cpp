@@ -1,0 +1,101 @@
+// Validate: the calibrated rough-interface models against the stored DEM curves and the thesis
+// pull-out programme (issue 5 section 3). Uses stored DEM curves only; never runs the DEM.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "calibration/calibration_run.hpp"
+#include "calibration/calibration_spec.hpp"
+#include "calibration/dem_test_store.hpp"
+#include "drivers/case_file.hpp"
+#include "drivers/case_setup.hpp"
+#include "drivers/pullout.hpp"
+#include "drivers/pullout_metrics.hpp"
+#include "interface/cns_interface_model.hpp"
+#include "io/input_node.hpp"
+
+namespace {
+
+using namespace aspi;
+namespace fs = std::filesystem;
+
+const fs::path kRoot(ASPI_SOURCE_DIR);
+const fs::path kStore = kRoot / "dem_reference" / "results" / "calibration";
+
+/// A spec, its stored DEM curves and its written model, evaluated once per binary.
+struct Calibrated {
+  calibration::CalibrationSpec spec;
+  drivers::InterfaceDefinition model;
+  std::vector<calibration::TestOutcome> tests;
+};
+
+const Calibrated& calibrated(const std::string& spec_name) {
+  static std::map<std::string, Calibrated> cache;
+  auto it = cache.find(spec_name);
+  if (it != cache.end()) return it->second;
+  Calibrated c;
+  c.spec = calibration::read_calibration_spec(kRoot / "cases" / "calibration" / spec_name, kStore);
+  const calibration::DemTestStore store(c.spec.store, "test");
+  const auto curves = calibration::dem_curves(c.spec, store, /*run_missing=*/false, 1, nullptr);
+  c.model = drivers::read_interface_model(io::InputNode::load_file(c.spec.model_out));
+  c.tests = calibration::evaluate_tests(c.spec, curves, c.spec.start, c.model);
+  return cache.emplace(spec_name, std::move(c)).first->second;
+}
+
+double rel(double model, double dem) { return (model - dem) / dem; }
+
+// The model fitted to the DEM (levels included) reproduces every stored monotonic DEM curve:
+// peak and critical (last-fifth mean) shear stress within 10 %, the largest dilation of the same
+// sign and within 25 % of the DEM's (the DEM mean of three seeds scatters by about 10 % in its
+// dilation; 25 % asks the model for the DEM's dilation, not just its sign).
+TEST(CalibrationRoughDem, ReproducesTheStoredDemCurves) {
+  const Calibrated& c = calibrated("fujian_sand_rough.yaml");
+  for (const auto& t : c.tests) {
+    if (t.test.cycles > 0 || t.test.weight == 0.0) continue;
+    const auto& d = t.dem_metrics;
+    const auto& m = t.fitted_metrics;
+    std::printf(
+        "%s: peak %.2f vs DEM %.2f kPa (%+.1f %%), critical %.2f vs %.2f kPa (%+.1f %%), "
+        "max dilation %.3f vs %.3f mm (%+.1f %%)\n",
+        t.test.name.c_str(), m.peak_tau * 1e-3, d.peak_tau * 1e-3,
+        100 * rel(m.peak_tau, d.peak_tau), m.critical_tau * 1e-3, d.critical_tau * 1e-3,
+        100 * rel(m.critical_tau, d.critical_tau), m.max_dilation * 1e3, d.max_dilation * 1e3,
+        100 * rel(m.max_dilation, d.max_dilation));
+    EXPECT_LT(std::abs(rel(m.peak_tau, d.peak_tau)), 0.10) << t.test.name;
+    EXPECT_LT(std::abs(rel(m.critical_tau, d.critical_tau)), 0.10) << t.test.name;
+    EXPECT_GT(m.max_dilation * d.max_dilation, 0.0) << t.test.name << ": sign of dilation";
+    EXPECT_LT(std::abs(rel(m.max_dilation, d.max_dilation)), 0.25) << t.test.name;
+  }
+}
+
+// The lab-friction, DEM-shape set reproduces the lab targets it was given (science.md section 4:
+// peak 37.9 and critical 33.5 deg at 34 kPa) within 0.5 deg in its CNL element test (weight 50
+// each: the lab fixes the level).
+TEST(CalibrationRoughDemShape, ReproducesTheLabFrictionAngles) {
+  const Calibrated& c = calibrated("fujian_sand_rough_lab.yaml");
+  for (const auto& l : c.spec.fit.lab_targets) {
+    const auto a = calibration::model_friction_angles(c.model, l.sigma_n, c.spec.fit.model_step);
+    const double v = l.quantity == "peak_friction_angle" ? a.peak : a.critical;
+    std::printf("%s at %.0f kPa: %.2f deg (lab %.2f)\n", l.quantity.c_str(), l.sigma_n * 1e-3,
+                v * 180 / M_PI, l.value * 180 / M_PI);
+    EXPECT_NEAR(v * 180 / M_PI, l.value * 180 / M_PI, 0.5) << l.quantity;
+  }
+}
+
+// The model file's provenance names every DEM curve it was fitted to, so model and store agree.
+TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
+  for (const char* name : {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml"}) {
+    const Calibrated& c = calibrated(name);
+    const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");
+    for (const auto& t : c.tests)
+      for (const auto& d : t.dem)
+        EXPECT_NE(provenance.find(d.hash), std::string::npos) << name << ": " << d.label;
+  }
+}
+
+}  // namespace

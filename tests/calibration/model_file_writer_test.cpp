@@ -1,0 +1,56 @@
+// Unit tests of the calibrated model file writer: what it writes reads back as the same model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "calibration/model_file_writer.hpp"
+#include "calibration/model_parameters.hpp"
+#include "io/input_node.hpp"
+
+namespace {
+
+using namespace aspi;
+namespace fs = std::filesystem;
+
+TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
+  calibration::CalibrationSpec spec;
+  spec.file = "cases/calibration/test.yaml";
+  spec.name = "test_model";
+  spec.title = "test";
+  spec.start_model = fs::path(ASPI_SOURCE_DIR) / "models/interfaces/fujian_sand_rough.yaml";
+  spec.start = drivers::read_interface_model(io::InputNode::load_file(spec.start_model));
+  calibration::CalibrationResult r;
+  r.commit = "abc123";
+  r.date = "2026-12-13T00:00:00Z";
+  r.fitted = spec.start;
+  calibration::set_parameter(r.fitted, "delta_cs", 36.0 * M_PI / 180.0);
+  calibration::set_parameter(r.fitted, "band_thickness", 4.2e-3);
+  calibration::set_parameter(r.fitted, "h_hat", 12.5);
+  calibration::set_parameter(r.fitted, "k_t", 1234e6);
+  calibration::set_parameter(r.fitted, "n_b", 1.75);
+  r.parameters.push_back({{"n_b", 1.0, 0.0, 10.0}, 1.75, 0.1});
+  const fs::path out = fs::temp_directory_path() / "aspi_model_writer_test" / "m.yaml";
+  fs::create_directories(out.parent_path());
+  std::ofstream(out) << calibration::model_file_text(spec, r, out);
+  const auto d = drivers::read_interface_model(io::InputNode::load_file(out));
+  const auto& p = d.parameters;
+  const auto& q = r.fitted.parameters;
+  EXPECT_NEAR(p.M_c, q.M_c, 1e-5 * q.M_c);
+  EXPECT_NEAR(p.t_s, 4.2e-3, 1e-8);
+  EXPECT_NEAR(p.h * p.t_s, 12.5, 1e-4);
+  EXPECT_NEAR(p.k_t, 1234e6, 1e3);
+  EXPECT_NEAR(p.n_b, 1.75, 1e-6);
+  for (double a :
+       {p.k_n / q.k_n, p.A_d / q.A_d, p.n_d / q.n_d, p.c_alpha / q.c_alpha, p.A_z / q.A_z,
+        p.c_zeta / q.c_zeta, p.de_zeta / q.de_zeta, p.psi_formed / q.psi_formed, p.e_0 / q.e_0})
+    EXPECT_NEAR(a, 1.0, 1e-5);
+  EXPECT_DOUBLE_EQ(d.unloading_ratio, spec.start.unloading_ratio);
+  const std::string provenance = io::InputNode::load_file(out).text("provenance");
+  EXPECT_NE(provenance.find("abc123"), std::string::npos);
+  EXPECT_NE(provenance.find("n_b 1.75 +- 0.1"), std::string::npos) << provenance;
+  fs::remove_all(out.parent_path());
+}
+
+}  // namespace

@@ -1,0 +1,170 @@
+// Checkpoint and restart of a pipeline analysis: an interrupted run resumes to the same answer.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "interface/cns_interface_model.hpp"
+#include "pipeline/pipeline_analysis.hpp"
+
+namespace {
+
+using namespace aspi::pipeline;
+
+/// A heat-cool-heat programme on an interface-section axial law (stateful, path dependent) with
+/// bilinear lateral springs under a transverse step: every kind of committed state matters.
+PipelineSetup cyclic_setup() {
+  auto model = std::make_shared<aspi::interface::CnsInterfaceModel>(
+      aspi::interface::CnsInterfaceParameters{});
+  aspi::interface::PipeSectionSetup section;
+  section.D = PipeProperties{}.D;
+  section.sigma_c = 30e3;
+  section.vertical = {500e3, 0.03, 50e3, 0.02};
+  PipelineSetup s;
+  s.length = 20.0;
+  s.elements = 20;
+  s.axial = [model, section](double) {
+    return std::make_unique<PipeSectionSpring>(model, section);
+  };
+  s.lateral = [](double) { return std::make_unique<BilinearSpring>(2e4, 5e-3, 2e4); };
+  s.vertical = [](double) { return std::make_unique<LinearSpring>(1e6); };
+  s.ground = {GroundMovement::Kind::step, 1, 10.0, 0.0, 0.02};
+  s.stages = {LoadStage{"heat", 40.0, 0.0, 0.5, 3}, LoadStage{"cool", 0.0, 0.0, 1.0, 3},
+              LoadStage{"heat again", 40.0, 0.0, 1.0, 3}};
+  return s;
+}
+
+std::string temp_file(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          (name + "_" + std::to_string(::getpid()) + ".ckpt"))
+      .string();
+}
+
+void expect_same_run(const PipelineAnalysis& a, const PipelineAnalysis& b) {
+  ASSERT_EQ(a.history().size(), b.history().size());
+  for (std::size_t i = 0; i < a.history().size(); ++i) {
+    EXPECT_EQ(a.history()[i].stage, b.history()[i].stage);
+    EXPECT_EQ(a.history()[i].newton_iterations, b.history()[i].newton_iterations);
+    EXPECT_DOUBLE_EQ(a.history()[i].N_min, b.history()[i].N_min);
+    EXPECT_DOUBLE_EQ(a.history()[i].ux_start, b.history()[i].ux_start);
+  }
+  if (a.rank() != 0) return;
+  ASSERT_EQ(a.profile().x.size(), b.profile().x.size());
+  for (std::size_t i = 0; i < a.profile().x.size(); ++i) {
+    EXPECT_DOUBLE_EQ(a.profile().u[i].ux, b.profile().u[i].ux);
+    EXPECT_DOUBLE_EQ(a.profile().u[i].uy, b.profile().u[i].uy);
+    EXPECT_DOUBLE_EQ(a.profile().r_x[i], b.profile().r_x[i]);
+    EXPECT_DOUBLE_EQ(a.profile().r_y[i], b.profile().r_y[i]);
+  }
+}
+
+TEST(PipelineCheckpoint, InterruptedRunResumesToTheSameAnswer) {
+  PipelineAnalysis reference(cyclic_setup());
+  reference.run();
+
+  const std::string file = temp_file("aspi_pipeline_interrupted");
+  std::string extra_seen;
+  {
+    PipelineAnalysis first(cyclic_setup());
+    first.set_checkpoint(file, 1e9);  // only on the stop request
+    int steps = 0;
+    first.set_stop_request([&steps] { return ++steps == 5; });  // inside the second stage
+    first.set_checkpoint_extra([] { return std::string("accumulators"); }, nullptr);
+    EXPECT_THROW(first.run(), PipelineAnalysis::Interrupted);
+    EXPECT_EQ(first.history().size(), 5u);
+  }
+  PipelineAnalysis resumed(cyclic_setup());
+  resumed.resume_from(file);
+  resumed.set_checkpoint_extra(nullptr, [&extra_seen](const std::string& s) { extra_seen = s; });
+  resumed.run();
+  EXPECT_TRUE(resumed.resumed());
+  EXPECT_EQ(extra_seen, "accumulators");
+  expect_same_run(reference, resumed);
+  std::remove(file.c_str());
+}
+
+TEST(PipelineCheckpoint, PeriodicCheckpointOfAKilledRunResumes) {
+  // Interval 0 writes after every increment: the file always holds the last converged state,
+  // as it would when the process is killed. A copy taken after increment 4 stands for the kill.
+  PipelineAnalysis reference(cyclic_setup());
+  reference.run();
+  const std::string file = temp_file("aspi_pipeline_periodic");
+  const std::string killed = temp_file("aspi_pipeline_killed");
+  {
+    PipelineAnalysis first(cyclic_setup());
+    first.set_checkpoint(file, 0.0);
+    int steps = 0;
+    first.set_observer([&](const StepRecord&, const Profile&) {
+      if (++steps == 4 && first.rank() == 0)
+        std::filesystem::copy_file(file, killed, std::filesystem::copy_options::overwrite_existing);
+    });
+    first.run();
+  }
+  PipelineAnalysis resumed(cyclic_setup());
+  resumed.resume_from(killed);
+  resumed.run();
+  expect_same_run(reference, resumed);
+  std::remove(file.c_str());
+  std::remove(killed.c_str());
+}
+
+TEST(PipelineCheckpoint, PlasticSteelAndLargeDisplacementsResume) {
+  // Fibre states (bilinear steel, yielded by a 60 K rise of a restrained pressurised pipe) and
+  // the moderate-rotation geometry under a transverse step travel through the checkpoint too.
+  auto plastic = [] {
+    PipelineSetup s = cyclic_setup();
+    s.steel.kind = SteelLaw::Kind::bilinear;
+    s.steel.sigma_y = 250e6;
+    s.steel.sigma_u = 300e6;
+    s.geometry = PipelineSetup::Geometry::nonlinear;
+    s.fixed_start.fill(true);
+    s.fixed_end.fill(true);
+    s.stages = {LoadStage{"heat", 120.0, 5e6, 0.5, 3}, LoadStage{"cool", 0.0, 5e6, 1.0, 3}};
+    return s;
+  };
+  PipelineAnalysis reference(plastic());
+  reference.run();
+  const std::string file = temp_file("aspi_pipeline_plastic");
+  {
+    PipelineAnalysis first(plastic());
+    first.set_checkpoint(file, 1e9);
+    first.set_max_increments(4);
+    EXPECT_THROW(first.run(), PipelineAnalysis::Interrupted);
+  }
+  PipelineAnalysis resumed(plastic());
+  resumed.resume_from(file);
+  resumed.run();
+  expect_same_run(reference, resumed);
+  if (reference.rank() == 0) {
+    // Yielded: the von Mises stress reached the (hardening) yield surface during the heat-up.
+    double vm = 0.0;
+    for (const StepRecord& r : reference.history()) vm = std::max(vm, r.sigma_vm_max);
+    EXPECT_GT(vm, 250e6);
+    for (std::size_t i = 0; i < reference.profile().N.size(); ++i)
+      EXPECT_DOUBLE_EQ(reference.profile().N[i], resumed.profile().N[i]);
+  }
+  std::remove(file.c_str());
+}
+
+TEST(PipelineCheckpoint, RefusesACheckpointOfAnotherProgramme) {
+  const std::string file = temp_file("aspi_pipeline_other");
+  {
+    PipelineAnalysis first(cyclic_setup());
+    first.set_checkpoint(file, 0.0);
+    first.run();
+  }
+  PipelineSetup other = cyclic_setup();
+  other.elements = 10;
+  PipelineAnalysis resumed(other);
+  resumed.resume_from(file);
+  EXPECT_THROW(resumed.run(), std::invalid_argument);
+  PipelineAnalysis missing(cyclic_setup());
+  missing.resume_from(file + ".missing");
+  EXPECT_THROW(missing.run(), std::invalid_argument);
+  std::remove(file.c_str());
+}
+
+}  // namespace
