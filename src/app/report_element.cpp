@@ -15,16 +15,8 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-LineStyle style(int k, bool dashed = false, double width_px = 1.6) {
-  LineStyle s;
-  s.color = palette(k);
-  s.dashed = dashed;
-  s.width_px = width_px;
-  return s;
-}
-
 LineStyle points_style(int k) {
-  LineStyle s = style(k);
+  LineStyle s = line_style(k);
   s.line = false;
   return s;
 }
@@ -59,9 +51,9 @@ void add_envelope(SvgPlot& plot, const std::string& label, double delta_deg, dou
   plot.add({label + " (" + format_value(delta_deg) + " deg)",
             {0.0, sigma_max},
             {c, c + sigma_max * t},
-            style(colour, true, 1.2)});
+            line_style(colour, true, 1.2)});
   if (both_signs)
-    plot.add({"", {0.0, sigma_max}, {-c, -(c + sigma_max * t)}, style(colour, true, 1.2)});
+    plot.add({"", {0.0, sigma_max}, {-c, -(c + sigma_max * t)}, line_style(colour, true, 1.2)});
 }
 
 /// Stress path in the (sigma, tau) plane with the interface envelopes; the axes cover the path
@@ -94,7 +86,7 @@ std::string stress_path_svg(const std::string& id, const std::string& title,
   plot.x_range(0.0, x_hi);
   const auto y = nice_range(y_lo, y_hi > y_lo ? y_hi : y_lo + 1.0);
   plot.y_range(y.first, y.second);
-  plot.add({"stress path", sigma, tau, style(0)});
+  plot.add({"stress path", sigma, tau, line_style(0)});
   add_envelope(plot, "peak envelope tan(delta_peak)", delta_peak, c_int, x_hi, reverses, 1);
   add_envelope(plot, "critical envelope tan(delta_cs)", delta_cs, c_int, x_hi, reverses, 2);
   return plot.svg();
@@ -157,7 +149,7 @@ std::string pressure_polar_svg(const RunData& run) {
       series.theta_rad.push_back(k * 45.0 * kDeg);
       series.r.push_back((*p[static_cast<std::size_t>(point)])[s.row]);
     }
-    series.style = style(colour++);
+    series.style = line_style(colour++);
     series.style.markers = true;
     plot.add(series);
   }
@@ -190,18 +182,19 @@ void add_pullout_sections(const RunData& run, ReportHtml& page) {
   {
     SvgPlot plot("plot-force-displacement", "Axial resistance against displacement",
                  "pipe displacement u (mm)", "axial resistance T (kN/m)");
-    plot.y_include_zero().add({"aspi", u, T, style(0)});
+    plot.y_include_zero().add({"aspi", u, T, line_style(0)});
     const nlohmann::json measured =
         run.summary.contains("measured") ? run.summary["measured"] : nlohmann::json::object();
     const double T_meas = json_number(measured, "peak_resistance_kN_per_m");
     const double u_min = *std::min_element(u.begin(), u.end());
     const double u_max = *std::max_element(u.begin(), u.end());
     if (std::isfinite(T_meas))
-      plot.add({"measured peak T_1", {u_min, u_max}, {T_meas, T_meas}, style(1, true, 1.2)});
+      plot.add({"measured peak T_1", {u_min, u_max}, {T_meas, T_meas}, line_style(1, true, 1.2)});
     const double u_c = json_number(run.summary, "critical_displacement_mm");
     const double T_1 = json_number(run.summary, "peak_resistance_kN_per_m");
     if (std::isfinite(u_c) && std::isfinite(T_1))
-      plot.add({"aspi u_c (Audibert-Nyman secant)", {0.0, u_c}, {0.0, T_1}, style(3, true, 1.2)});
+      plot.add(
+          {"aspi u_c (Audibert-Nyman secant)", {0.0, u_c}, {0.0, T_1}, line_style(3, true, 1.2)});
     figures.push_back({plot.svg(),
                        "Axial resistance per metre of pipe against the pipe "
                        "displacement (pull +). The secant through 70 % of the peak "
@@ -220,7 +213,7 @@ void add_pullout_sections(const RunData& run, ReportHtml& page) {
   {
     SvgPlot plot("plot-settlement", "Pipe settlement against displacement",
                  "pipe displacement u (mm)", "settlement (mm, down +)");
-    plot.y_include_zero().add({"aspi", u, h.column("settlement_mm"), style(0)});
+    plot.y_include_zero().add({"aspi", u, h.column("settlement_mm"), line_style(0)});
     figures.push_back({plot.svg(), "Vertical movement of the pipe during the test (down +)."});
   }
 
@@ -235,9 +228,9 @@ void add_pullout_sections(const RunData& run, ReportHtml& page) {
       unloading.push_back(json_number(c, "unloading_peak_kN_per_m"));
       ratio.push_back(loading.back() / T_1);
     }
-    LineStyle marked = style(0);
+    LineStyle marked = line_style(0);
     marked.markers = true;
-    LineStyle marked_2 = style(1);
+    LineStyle marked_2 = line_style(1);
     marked_2.markers = true;
     SvgPlot peaks("plot-cycle-peaks", "Peak resistance per cycle", "cycle k",
                   "peak resistance (kN/m)");
@@ -292,13 +285,13 @@ void add_direct_shear_sections(const RunData& run, ReportHtml& page) {
   {
     SvgPlot plot("plot-shear-stress", "Shear stress against slip", "slip u (mm)",
                  "shear stress tau (kPa)");
-    plot.y_include_zero().add({"aspi", u, tau, style(0)});
+    plot.y_include_zero().add({"aspi", u, tau, line_style(0)});
     figures.push_back({plot.svg(), "Interface shear stress against the tangential slip."});
   }
   {
     SvgPlot plot("plot-normal-displacement", "Normal displacement against slip", "slip u (mm)",
                  "normal displacement v (mm, dilation +)");
-    plot.y_include_zero().add({"aspi", u, h.column("normal_displacement_mm"), style(0)});
+    plot.y_include_zero().add({"aspi", u, h.column("normal_displacement_mm"), line_style(0)});
     figures.push_back({plot.svg(), "Opening of the interface: dilation +, contraction -."});
   }
   figures.push_back({stress_path_svg("plot-stress-path", "Stress path at the interface",
@@ -309,7 +302,7 @@ void add_direct_shear_sections(const RunData& run, ReportHtml& page) {
   if (h.has("void_ratio")) {
     SvgPlot plot("plot-void-ratio", "Void ratio of the shear band", "slip u (mm)",
                  "void ratio e (-)");
-    plot.add({"aspi", u, h.column("void_ratio"), style(0)});
+    plot.add({"aspi", u, h.column("void_ratio"), line_style(0)});
     figures.push_back({plot.svg(), "Void ratio of the interface shear band."});
   }
   page.section("plots", "Plots");

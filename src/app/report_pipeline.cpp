@@ -20,16 +20,8 @@ namespace {
 
 constexpr std::size_t kMaxProfileSteps = 6;  // curves per along-the-pipe plot
 
-LineStyle style(int k, bool dashed = false, double width_px = 1.6) {
-  LineStyle s;
-  s.color = palette(k);
-  s.dashed = dashed;
-  s.width_px = width_px;
-  return s;
-}
-
 LineStyle marked(int k) {
-  LineStyle s = style(k);
+  LineStyle s = line_style(k);
   s.markers = true;
   return s;
 }
@@ -98,7 +90,7 @@ SvgPlot along_plot(const std::string& id, const std::string& title, const std::s
   int k = 0;
   for (const ProfileStep& s : steps)
     plot.add({s.label, pick(p.column("chainage_m"), s.rows), pick(p.column(column), s.rows),
-              style(k++)});
+              line_style(k++)});
   return plot;
 }
 
@@ -207,9 +199,9 @@ void add_pipeline_sections(const RunData& run, ReportHtml& page) {
                                 "axial force N (kN, tension +)", p, steps, "axial_force_kN");
       if (envelopes) {
         plot.add({"envelope over the run", envelopes->column("chainage_m"),
-                  envelopes->column("max_axial_force_kN"), style(7, true, 1.2)});
+                  envelopes->column("max_axial_force_kN"), line_style(7, true, 1.2)});
         plot.add({"", envelopes->column("chainage_m"), envelopes->column("min_axial_force_kN"),
-                  style(7, true, 1.2)});
+                  line_style(7, true, 1.2)});
       }
       figures.push_back({plot.svg(),
                          "Axial force along the chainage at the chosen steps (profiles.csv), with "
@@ -221,9 +213,9 @@ void add_pipeline_sections(const RunData& run, ReportHtml& page) {
                                 "mechanical_axial_strain");
       if (envelopes) {
         plot.add({"extreme fibre envelope", envelopes->column("chainage_m"),
-                  envelopes->column("max_mechanical_strain"), style(7, true, 1.2)});
+                  envelopes->column("max_mechanical_strain"), line_style(7, true, 1.2)});
         plot.add({"", envelopes->column("chainage_m"), envelopes->column("min_mechanical_strain"),
-                  style(7, true, 1.2)});
+                  line_style(7, true, 1.2)});
       }
       figures.push_back({plot.svg(),
                          "Centreline axial strain less the free strain alpha dT - nu sigma_h / E "
@@ -240,9 +232,9 @@ void add_pipeline_sections(const RunData& run, ReportHtml& page) {
                    "chainage x (m)", "displacement (mm)");
       plot.y_include_zero()
           .add({"lateral u_y, " + last.label, pick(p.column("chainage_m"), last.rows),
-                pick(p.column("uy_mm"), last.rows), style(0)})
+                pick(p.column("uy_mm"), last.rows), line_style(0)})
           .add({"vertical u_z, " + last.label, pick(p.column("chainage_m"), last.rows),
-                pick(p.column("uz_mm"), last.rows), style(1)});
+                pick(p.column("uz_mm"), last.rows), line_style(1)});
       figures.push_back({plot.svg(), "Transverse pipe displacement at the last chosen step."});
     }
     {
@@ -258,7 +250,7 @@ void add_pipeline_sections(const RunData& run, ReportHtml& page) {
         if (!any_nonzero(g) && !(c == 2 && !any)) continue;
         any = true;
         plot.add({std::string(labels[c]) + ", " + last.label,
-                  pick(p.column("chainage_m"), last.rows), g, style(c)});
+                  pick(p.column("chainage_m"), last.rows), g, line_style(c)});
       }
       figures.push_back(
           {plot.svg(), any_nonzero(p.column("ground_ux_mm")) ||
@@ -275,11 +267,12 @@ void add_pipeline_sections(const RunData& run, ReportHtml& page) {
     SvgPlot plot("plot-utilisation", "Utilisation of the strain limits", "chainage x (m)",
                  "utilisation (-)");
     const std::vector<double>& x = e.column("chainage_m");
-    plot.y_include_zero().add({"compressive", x, e.column("compressive_utilisation"), style(0)});
+    plot.y_include_zero().add(
+        {"compressive", x, e.column("compressive_utilisation"), line_style(0)});
     const bool tensile = run.summary.contains("strain_checks") &&
                          run.summary["strain_checks"].contains("tensile_strain_limit");
-    if (tensile) plot.add({"tensile", x, e.column("tensile_utilisation"), style(1)});
-    plot.add({"limit", {x.front(), x.back()}, {1.0, 1.0}, style(3, true, 1.2)});
+    if (tensile) plot.add({"tensile", x, e.column("tensile_utilisation"), line_style(1)});
+    plot.add({"limit", {x.front(), x.back()}, {1.0, 1.0}, line_style(3, true, 1.2)});
     figures.push_back(
         {plot.svg(), std::string("Largest utilisation of every node over the run: compressive "
                                  "strain over its limit (summary: strain_checks)") +
@@ -291,8 +284,8 @@ void add_pipeline_sections(const RunData& run, ReportHtml& page) {
       SvgPlot plot("plot-history", "Axial force extremes against the step", "step",
                    "axial force (kN)");
       plot.y_include_zero()
-          .add({"largest", h.column("step"), h.column("max_axial_force_kN"), style(1)})
-          .add({"smallest", h.column("step"), h.column("min_axial_force_kN"), style(0)});
+          .add({"largest", h.column("step"), h.column("max_axial_force_kN"), line_style(1)})
+          .add({"smallest", h.column("step"), h.column("min_axial_force_kN"), line_style(0)});
       figures.push_back({plot.svg(),
                          "Largest and smallest axial force of the pipe at every "
                          "converged increment (history.csv)."});

@@ -164,33 +164,6 @@ void open_svg(std::ostringstream& out, const std::string& id, const std::string&
 
 }  // namespace
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 Ticks nice_ticks(double lo, double hi, int target) {
   std::tie(lo, hi) = usable(lo, hi);
   Ticks t;
@@ -230,6 +203,14 @@ const std::string& palette(int k) {
   static const std::vector<std::string> colors = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                                   "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   return colors[static_cast<std::size_t>(std::abs(k)) % colors.size()];
+}
+
+LineStyle line_style(int k, bool dashed, double width_px) {
+  LineStyle s;
+  s.color = palette(k);
+  s.dashed = dashed;
+  s.width_px = width_px;
+  return s;
 }
 
 // --- SvgPlot ----------------------------------------------------------------------------------

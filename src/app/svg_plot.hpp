@@ -5,10 +5,11 @@
 #include <utility>
 #include <vector>
 
+#include "io/xml_escape.hpp"
+
 namespace aspi::app {
 
-/// Text made safe for XML character data and attribute values (& < > " ' escaped).
-std::string xml_escape(const std::string& text);
+using io::xml_escape;  // SVG and HTML text of the reports
 
 /// Tick values at 1, 2 or 5 x 10^k spacing inside [lo, hi] (about `target` of them).
 struct Ticks {
@@ -46,6 +47,8 @@ struct LineStyle {
 
 /// Colour `k` of the report palette (cycles).
 const std::string& palette(int k);
+/// A line in colour palette(k), solid or dashed, of the given width (px).
+LineStyle line_style(int k, bool dashed = false, double width_px = 1.6);
 
 /// One named curve in data units. Non-finite points are skipped and break the line.
 struct Series {

@@ -7,35 +7,13 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/xml_escape.hpp"
 
 namespace aspi::io {
 
 namespace {
 
 constexpr int kVtkLine = 3;  // VTK cell type of a two-node line
-
-std::string attribute_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 void append_number(std::string& out, double v, const std::string& array) {
   if (!std::isfinite(v)) throw core::ComputationError("VTU array '" + array + "'", "NaN or inf");
@@ -76,10 +54,10 @@ std::string vtu_polyline(const std::vector<std::array<double, 3>>& points,
       "    <Piece NumberOfPoints=\"" +
       std::to_string(n) + "\" NumberOfCells=\"" + std::to_string(cells) + "\">\n";
   s += "      <PointData";
-  if (!vectors.empty()) s += " Vectors=\"" + attribute_escape(vectors) + "\"";
+  if (!vectors.empty()) s += " Vectors=\"" + xml_escape(vectors) + "\"";
   s += ">\n";
   for (const VtuArray& a : point_data) {
-    s += "        <DataArray type=\"Float64\" Name=\"" + attribute_escape(a.name) +
+    s += "        <DataArray type=\"Float64\" Name=\"" + xml_escape(a.name) +
          "\" NumberOfComponents=\"" + std::to_string(a.components) + "\" format=\"ascii\">";
     append_values(s, a.values, 6 * a.components, a.name);
     s += "</DataArray>\n";
@@ -117,8 +95,8 @@ std::string pvd_collection(const std::vector<PvdEntry>& entries) {
   for (const PvdEntry& e : entries) {
     std::string t;
     append_number(t, e.time, "pvd timestep");
-    s += "    <DataSet timestep=\"" + t + "\" group=\"\" part=\"0\" file=\"" +
-         attribute_escape(e.file) + "\"/>\n";
+    s += "    <DataSet timestep=\"" + t + "\" group=\"\" part=\"0\" file=\"" + xml_escape(e.file) +
+         "\"/>\n";
   }
   s += "  </Collection>\n</VTKFile>\n";
   return s;
