@@ -110,6 +110,22 @@ TEST(PipelineCase, NegativeLengthIsRejectedAtTheKey) {
   EXPECT_EQ(e.location().line, 10);
 }
 
+TEST(PipelineCase, PetscOptionsAreNamedValuesOrFlags) {
+  const PipelineCase c = read(valid_case() +
+                              "petsc_options:\n  snes_rtol: 1e-8\n  snes_linesearch_type: l2\n"
+                              "  snes_converged_reason:\n");
+  using Option = std::pair<std::string, std::string>;
+  ASSERT_EQ(c.setup.petsc_options.size(), 3u);
+  EXPECT_EQ(c.setup.petsc_options[0], Option("snes_rtol", "1e-8"));
+  EXPECT_EQ(c.setup.petsc_options[1], Option("snes_linesearch_type", "l2"));
+  EXPECT_EQ(c.setup.petsc_options[2], Option("snes_converged_reason", ""));
+  EXPECT_EQ(input_error(valid_case() + "petsc_options:\n  -snes_rtol: 1e-8\n").key(),
+            "petsc_options.-snes_rtol");
+  EXPECT_EQ(input_error(valid_case() + "petsc_options:\n  snes_rtol: [1, 2]\n").key(),
+            "petsc_options.snes_rtol");
+  EXPECT_EQ(input_error(valid_case() + "petsc_options: 3\n").key(), "petsc_options");
+}
+
 TEST(PipelineCase, ZonesMustStartAtZeroAndIncrease) {
   EXPECT_EQ(input_error(replaced(valid_case(), "from: 0 m", "from: 5 m")).key(),
             "soil_zones[0].from");

@@ -127,6 +127,21 @@ TEST(PipelineAnalysis, ReadsItsKnobsFromPetscOptionsUnderThePrefix) {
   PetscOptionsClearValue(nullptr, "-knobtest_aspi_growth");
 }
 
+TEST(PipelineAnalysis, CaseOptionsApplyToItsSolverOnlyAndYieldToTheCommandLine) {
+  PipelineSetup s = thermal(linear(5e6), 2);
+  s.options_prefix = "caseopt_";
+  s.petsc_options = {{"aspi_growth", "0.5"}};  // invalid: the solver must see it
+  PipelineAnalysis bad(s);
+  EXPECT_THROW(bad.run(), std::invalid_argument);
+  PetscBool left = PETSC_TRUE;
+  PetscOptionsHasName(nullptr, nullptr, "-caseopt_aspi_growth", &left);
+  EXPECT_FALSE(left);                                            // cleared after the solver read it
+  PetscOptionsSetValue(nullptr, "-caseopt_aspi_growth", "1.2");  // the command line wins
+  PipelineAnalysis good(s);
+  EXPECT_NO_THROW(good.run());
+  PetscOptionsClearValue(nullptr, "-caseopt_aspi_growth");
+}
+
 TEST(PipelineAnalysis, RejectsBadSetup) {
   PipelineSetup s = thermal(linear(5e6), 2);
   s.stages.clear();
