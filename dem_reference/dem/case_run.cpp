@@ -208,6 +208,25 @@ std::string vtu(const Simulation& sim) {
 
 constexpr double kDeg = 180.0 / M_PI;
 
+/// specimen.gradation: [[diameter, mass fraction passing], ...], e.g. [["1 mm", 0], ["2 mm", 1]]
+/// (absent: `out` stays empty and the uniform [d_min, d_max] applies).
+void read_gradation(Reader& g, SizeDistribution& out) {
+  const YAML::Node grad = g.sequence("gradation");
+  if (!grad) return;
+  for (std::size_t k = 0; k < grad.size(); ++k) {
+    const std::string key = "specimen.gradation[" + std::to_string(k) + "]";
+    if (!grad[k].IsSequence() || grad[k].size() != 2)
+      g.fail(grad[k], key, "expected [diameter, passing fraction]");
+    out.diameters.push_back(g.quantity_of(grad[k][0], key, Dimension::length));
+    out.passing.push_back(g.number_of(grad[k][1], key));
+  }
+  try {
+    out.validate();
+  } catch (const std::invalid_argument& e) {
+    g.fail(grad, "specimen.gradation", e.what());
+  }
+}
+
 void read_capillary(Reader& r, const YAML::Node& root, std::string& model, double& suction,
                     double& volume, double& theta) {
   Reader g = r.child("capillary");
@@ -232,21 +251,7 @@ void read_triaxial(Reader& r, const YAML::Node& root, const std::string& path, C
     g.quantity("d_max", Dimension::length, s.d_max);
     g.number("f_s", s.f_s);
     g.number("porosity", s.porosity);
-    const YAML::Node grad = g.sequence("gradation");
-    for (std::size_t k = 0; grad && k < grad.size(); ++k) {
-      const std::string key = "specimen.gradation[" + std::to_string(k) + "]";
-      if (!grad[k].IsSequence() || grad[k].size() != 2)
-        g.fail(grad[k], key, "expected [diameter, passing fraction]");
-      s.gradation.diameters.push_back(g.quantity_of(grad[k][0], key, Dimension::length));
-      s.gradation.passing.push_back(g.number_of(grad[k][1], key));
-    }
-    if (grad) {
-      try {
-        s.gradation.validate();
-      } catch (const std::invalid_argument& e) {
-        g.fail(grad, "specimen.gradation", e.what());
-      }
-    }
+    read_gradation(g, s.gradation);
     g.finish();
   }
   s.soil.name = "soil";
@@ -400,22 +405,7 @@ CaseSpec read_case(const std::string& path) {
     g.quantity("d_min", Dimension::length, s.d_min, true);
     g.quantity("d_max", Dimension::length, s.d_max, true);
     g.number("porosity", s.porosity);
-    // gradation: [[diameter, mass fraction passing], ...], e.g. [["1 mm", 0], ["2 mm", 1]]
-    const YAML::Node grad = g.sequence("gradation");
-    for (std::size_t k = 0; grad && k < grad.size(); ++k) {
-      const std::string key = "specimen.gradation[" + std::to_string(k) + "]";
-      if (!grad[k].IsSequence() || grad[k].size() != 2)
-        g.fail(grad[k], key, "expected [diameter, passing fraction]");
-      s.gradation.diameters.push_back(g.quantity_of(grad[k][0], key, Dimension::length));
-      s.gradation.passing.push_back(g.number_of(grad[k][1], key));
-    }
-    if (grad) {
-      try {
-        s.gradation.validate();
-      } catch (const std::invalid_argument& e) {
-        g.fail(grad, "specimen.gradation", e.what());
-      }
-    }
+    read_gradation(g, s.gradation);
     // zones: [{from: 0 mm, to: 10 mm, f_s: 1, scale_surface_tension: true}, ...]
     const YAML::Node zones = g.sequence("zones");
     for (std::size_t k = 0; zones && k < zones.size(); ++k) {

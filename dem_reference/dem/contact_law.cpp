@@ -13,6 +13,18 @@
 
 namespace aspi::dem {
 
+void set_capillary(ContactLawSpec& law, const std::string& model, double contact_angle,
+                   double suction, double bridge_volume) {
+  if (model == "none") return;
+  law.capillary = model;
+  law.options["contact_angle"] = contact_angle;
+  if (model == "laplace_young") {
+    law.options["suction"] = suction;
+  } else {
+    law.options["bridge_volume"] = bridge_volume;
+  }
+}
+
 const std::vector<RegistryEntry>& contact_registry() {
   static const std::vector<RegistryEntry> table = {
       {"normal", "linear", {}},

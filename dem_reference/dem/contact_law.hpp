@@ -20,6 +20,12 @@ struct ContactLawSpec {
                                           ///< [rad], suction [Pa]
 };                                        // struct ContactLawSpec
 
+/// Sets the capillary slot of `law` to `model` (`none` leaves it off) with its options:
+/// laplace_young is suction-controlled (suction [Pa]), the closed forms volume-controlled
+/// (bridge_volume [m^3]); contact_angle [rad] for all.
+void set_capillary(ContactLawSpec& law, const std::string& model, double contact_angle,
+                   double suction, double bridge_volume);
+
 /// One row of the registry: slot, variant name, the options it reads.
 struct RegistryEntry {
   std::string slot;

@@ -62,15 +62,7 @@ DirectShear::DirectShear(const DirectShearSpec& s) : spec_(s) {
   bottom.friction_angle = 0.0;  // frictionless plane through the surface spheres' centres
   ContactLawSpec law;
   if (s.soil.rolling_strength > 0.0 || s.surface.rolling_strength > 0.0) law.rolling = "epp";
-  if (s.capillary != "none") {
-    law.capillary = s.capillary;
-    law.options["contact_angle"] = s.contact_angle;
-    if (s.capillary == "laplace_young") {
-      law.options["suction"] = s.suction;
-    } else {
-      law.options["bridge_volume"] = s.bridge_volume;
-    }
-  }
+  set_capillary(law, s.capillary, s.contact_angle, s.suction, s.bridge_volume);
   if (!s.gradation.empty()) s.gradation.validate();
   std::vector<Material> mats{s.soil, s.surface, top, bottom};
   for (std::size_t z = 0; z < s.zones.size(); ++z) {

@@ -33,15 +33,7 @@ Triaxial::Triaxial(const TriaxialSpec& s) : spec_(s) {
           "time_step_factor must be in (0, 1]");
   ContactLawSpec law;
   if (s.soil.rolling_strength > 0.0) law.rolling = "epp";
-  if (s.capillary != "none") {
-    law.capillary = s.capillary;
-    law.options["contact_angle"] = s.contact_angle;
-    if (s.capillary == "laplace_young") {
-      law.options["suction"] = s.suction;
-    } else {
-      law.options["bridge_volume"] = s.bridge_volume;
-    }
-  }
+  set_capillary(law, s.capillary, s.contact_angle, s.suction, s.bridge_volume);
   Material wall = s.soil;
   wall.name = "wall";
   wall.friction_angle = 0.0;  // frictionless platens and sides
