@@ -10,45 +10,92 @@
 
 namespace {
 
-int usage() {
-  std::cerr << "usage: aspi-dem bench [--particles N] [--threads T] [--physics linear|full] "
-               "[--steps S]\n"
-               "                [--skin RATIO]  (Verlet skin / largest radius, default 0.2)\n";
-  std::cerr << "       aspi-dem run CASE.yaml --out DIR [--resume]\n";
-  return 2;
+const char* const kRunUsage =
+    "usage: aspi-dem run CASE.yaml --out DIR [--resume] [--threads N]\n"
+    "  -o, --out DIR    output directory: history.csv, summary.json, snapshots/, checkpoint.bin\n"
+    "  --resume         continue from DIR/checkpoint.bin (direct shear)\n"
+    "  -j, --threads N  threads (replaces the case's `threads:`)\n"
+    "  -h, --help       this help\n"
+    "example:\n"
+    "  aspi-dem run dem_reference/cases/shear_rough_reduced.yaml --out runs/dem_rough\n";
+
+const char* const kBenchUsage =
+    "usage: aspi-dem bench [--particles N] [--threads N] [--physics linear|full] [--steps S]\n"
+    "                      [--skin RATIO]\n"
+    "  --skin RATIO     Verlet skin over the largest radius (default 0.2)\n"
+    "  -h, --help       this help\n"
+    "prints one JSON line (particle_steps_per_second, ...); a benchmark, not a test.\n"
+    "example:\n"
+    "  aspi-dem bench --particles 20000 --threads 2\n";
+
+int usage(int code = 2) {
+  std::fputs("aspi-dem: the embedded DEM engine of aspi (virtual laboratory tests)\n\n",
+             code == 0 ? stdout : stderr);
+  std::fputs(kRunUsage, code == 0 ? stdout : stderr);
+  std::fputs("\n", code == 0 ? stdout : stderr);
+  std::fputs(kBenchUsage, code == 0 ? stdout : stderr);
+  return code;
 }
+
+bool is_help(const std::string& arg) { return arg == "--help" || arg == "-h"; }
 
 int run(int argc, char** argv) {
   std::string case_path;
   std::string out;
   bool resume = false;
+  int threads = 0;
   for (int a = 2; a < argc; ++a) {
     const std::string arg = argv[a];
-    if (arg == "--out" && a + 1 < argc) {
+    if (is_help(arg)) {
+      std::fputs(kRunUsage, stdout);
+      return 0;
+    }
+    if ((arg == "--out" || arg == "-o") && a + 1 < argc) {
       out = argv[++a];
     } else if (arg == "--resume") {
       resume = true;
-    } else if (case_path.empty() && arg.rfind("--", 0) != 0) {
+    } else if ((arg == "--threads" || arg == "-j") && a + 1 < argc) {
+      const std::string val = argv[++a];
+      try {
+        threads = std::stoi(val);
+      } catch (const std::exception&) {
+        threads = 0;
+      }
+      if (threads < 1) {
+        std::cerr << "aspi-dem run: bad value '" << val << "' for --threads (an integer >= 1)\n";
+        return 2;
+      }
+    } else if (case_path.empty() && arg.rfind("-", 0) != 0) {
       case_path = arg;
     } else {
-      std::cerr << "aspi-dem run: unexpected argument " << arg << "\n";
-      return usage();
+      std::cerr << "aspi-dem run: unexpected argument " << arg << "\n" << kRunUsage;
+      return 2;
     }
   }
-  if (case_path.empty() || out.empty()) return usage();
-  return aspi::dem::run_case(case_path, out, resume);
+  if (case_path.empty() || out.empty()) {
+    std::cerr << kRunUsage;
+    return 2;
+  }
+  return aspi::dem::run_case(case_path, out, resume, threads);
 }
 
 int bench(int argc, char** argv) {
   aspi::dem::BenchOptions opt;
   for (int a = 2; a < argc; ++a) {
     const std::string key = argv[a];
-    if (a + 1 >= argc) return usage();
+    if (is_help(key)) {
+      std::fputs(kBenchUsage, stdout);
+      return 0;
+    }
+    if (a + 1 >= argc) {
+      std::cerr << kBenchUsage;
+      return 2;
+    }
     const std::string val = argv[++a];
     try {
       if (key == "--particles") {
         opt.particles = std::stoi(val);
-      } else if (key == "--threads") {
+      } else if (key == "--threads" || key == "-j") {
         opt.threads = std::stoi(val);
       } else if (key == "--physics") {
         opt.physics = val;
@@ -89,7 +136,9 @@ int bench(int argc, char** argv) {
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string cmd = argv[1];
+  if (is_help(cmd)) return usage(0);
   if (cmd == "bench") return bench(argc, argv);
   if (cmd == "run") return run(argc, argv);
+  std::cerr << "aspi-dem: unknown command '" << cmd << "'\n";
   return usage();
 }

@@ -486,7 +486,7 @@ CaseSpec read_case(const std::string& path) {
   return c;
 }
 
-int run_case(const std::string& case_path, const std::string& out_dir, bool resume) {
+int run_case(const std::string& case_path, const std::string& out_dir, bool resume, int threads) {
   CaseSpec c;
   try {
     c = read_case(case_path);
@@ -494,6 +494,7 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
     std::cerr << "aspi-dem run: " << e.what() << "\n";
     return 2;
   }
+  if (threads > 0) c.threads = threads;
   const fs::path out(out_dir);
   if (c.kind == "triaxial") {
     if (resume) {

@@ -37,7 +37,9 @@ CaseSpec read_case(const std::string& path);
 
 /// Runs a case into out_dir (created): history.csv, summary.json, snapshots/*.vtu with a .pvd,
 /// checkpoint.bin. resume: continue from out_dir/checkpoint.bin. Returns the process exit code
-/// (0 ok, 1 numerical failure, 2 bad input) after printing any message to stderr.
-int run_case(const std::string& case_path, const std::string& out_dir, bool resume);
+/// (0 ok, 1 numerical failure, 2 bad input) after printing any message to stderr. threads > 0
+/// replaces the case's `threads:` (the command line's --threads); 0 keeps it.
+int run_case(const std::string& case_path, const std::string& out_dir, bool resume,
+             int threads = 0);
 
 }  // namespace aspi::dem

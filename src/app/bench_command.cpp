@@ -64,6 +64,7 @@ double peak_rss_mb() {
 CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks (not tests): timing and memory");
   bench->require_subcommand(1);
+  bench->footer("Example:\n  aspi bench pipeline --length-km 10 --element-m 0.5 --cycles 50");
   CLI::App* p = bench->add_subcommand(
       "pipeline", "Time a hot pipeline through thermal cycles with the interface axial law");
   p->add_option("--length-km", options.length_km, "Pipeline length (km)")
@@ -77,9 +78,11 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
   p->add_option("--axial", options.axial, "Axial soil law")
       ->check(CLI::IsMember({"interface", "ala_bilinear"}));
   p->add_flag("--print-case", options.print_case, "Print the generated case file and stop");
+  p->add_flag("--quiet,-q", options.quiet, "No progress lines on stderr (the JSON line stays)");
   p->footer(
       "Example:\n  aspi bench pipeline --length-km 10 --element-m 0.5 --cycles 50\n"
       "  mpirun -n 2 aspi bench pipeline --length-km 10 --cycles 50\n\n"
+      "Parallel work is MPI ranks (mpirun), not threads, so there is no --threads.\n"
       "Prints progress on stderr and one JSON object on the last line of stdout: elements,\n"
       "ranks, cycles, steps, newton_iterations, wall_s, setup_s, solve_s, peak_rss_mb (largest\n"
       "rank), us_per_element_step. A benchmark, never part of the test suite.");
@@ -103,7 +106,7 @@ int bench_pipeline_command(const BenchOptions& options) {
     int ranks = 1;
     MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
     analysis.set_observer([&](const pipeline::StepRecord& r, const pipeline::Profile&) {
-      if (analysis.rank() == 0 && r.lambda >= 1.0)
+      if (!options.quiet && analysis.rank() == 0 && r.lambda >= 1.0)
         std::fprintf(stderr, "stage %d/%zu: %zu steps so far\n", r.stage + 1, c.setup.stages.size(),
                      analysis.history().size());
     });

@@ -14,6 +14,7 @@ struct BenchOptions {
   int steps = 2;                    ///< nominal increments per heat-up or cool-down (-)
   std::string axial = "interface";  ///< axial law: interface or ala_bilinear
   bool print_case = false;          ///< print the generated case instead of running it
+  bool quiet = false;               ///< no progress lines on stderr (the JSON line stays)
 };
 
 /// Registers `bench` with its `pipeline` subcommand; returns the `pipeline` subcommand.

@@ -8,6 +8,7 @@
 
 #include "app/error_report.hpp"
 #include "app/report_calibration.hpp"
+#include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "calibration/calibration_run.hpp"
 #include "calibration/calibration_spec.hpp"
@@ -35,25 +36,34 @@ CLI::App* add_calibrate_command(CLI::App& app, CalibrateOptions& options) {
       ->required();
   c->add_option("--out,-o", options.out, "Output directory for calibration.md and its plots")
       ->required();
-  c->add_option("--jobs,-j", options.jobs, "DEM tests run at once, one thread each (default 1)")
+  c->add_option("--threads,-j,--jobs", options.threads,
+                "DEM tests run at once, one thread each (default 1; --jobs is an old name)")
       ->check(CLI::Range(1, 64));
   c->add_flag("--no-run", options.no_run,
               "Use stored DEM curves only (a missing one is an error, exit 2)");
-  c->add_flag("--quiet,-q", options.quiet, "Print errors only");
+  c->add_flag("--report", options.report,
+              "Also write DIR/report.html, the report as one page (see `aspi report`)");
+  auto* quiet = c->add_flag("--quiet,-q", options.quiet, "Print errors only");
+  c->add_flag("--verbose,-v", options.verbose, "Also print the fit quality of each test")
+      ->excludes(quiet);
   c->footer(
-      "Example:\n  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out "
-      "runs/calibration_rough\n\n"
+      "Examples:\n  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out "
+      "runs/cal_rough --no-run --report\n"
+      "  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out runs/cal_rough -j 2\n\n"
       "Runs the DEM tests of the spec that are not in the store (dem_reference/results/"
       "calibration/<hash>/,\nkeyed by a hash of their inputs), fits the listed model parameters "
       "by GSL multifit_nlinear on\nwhole curves, writes the model file (the spec's model_out, or "
       "DIR/<name>.yaml) and DIR/calibration.md\n(plots in DIR/plots, curves in DIR/curves, "
       "numbers in DIR/calibration.json). Exit codes: 0 ok,\n1 the DEM or the fit failed, 2 bad "
-      "input.");
+      "input.\nThere is no --resume: every DEM test is stored as soon as it finishes, so a "
+      "calibration\nthat was stopped reuses the finished ones when run again.");
   return c;
 }
 
 int calibrate_command(const CalibrateOptions& options) {
-  core::set_log_level(options.quiet ? core::LogLevel::quiet : core::LogLevel::normal);
+  core::set_log_level(options.quiet     ? core::LogLevel::quiet
+                      : options.verbose ? core::LogLevel::verbose
+                                        : core::LogLevel::normal);
   std::optional<calibration::CalibrationSpec> spec;
   try {
     spec = calibration::read_calibration_spec(options.spec, default_calibration_store());
@@ -65,12 +75,13 @@ int calibrate_command(const CalibrateOptions& options) {
   const calibration::DemTestStore store(spec->store, calibration::engine_commit(ASPI_SOURCE_DIR));
   std::optional<calibration::CalibrationResult> result;
   try {
-    result = calibration::run_calibration(*spec, store, !options.no_run, options.jobs,
+    result = calibration::run_calibration(*spec, store, !options.no_run, options.threads,
                                           [](const std::string& m) { core::log_info(m); });
   } catch (...) {
     return report_failure(std::current_exception(),
                           options.no_run ? Phase::input : Phase::computation);
   }
+  std::string report_file;
   const fs::path model_file =
       spec->model_out.empty() ? fs::path(options.out) / (spec->name + ".yaml") : spec->model_out;
   try {
@@ -79,6 +90,7 @@ int calibrate_command(const CalibrateOptions& options) {
     const io::RunDirectory model_dir(fs::absolute(model_file).parent_path());
     model_dir.write(model_file.filename().string(), text);
     write_calibration_report(dir, *spec, *result, model_file.string());
+    if (options.report) report_file = write_report(options.out).string();
   } catch (...) {
     return report_failure(std::current_exception(), Phase::output);
   }
@@ -93,11 +105,18 @@ int calibrate_command(const CalibrateOptions& options) {
     core::log_info(buf);
   }
   for (const auto& u : result->fit.unconstrained) core::log_info("  not constrained: " + u);
+  for (const auto& t : result->tests) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "  %-10s RMSE tau %.2f kPa, dilation %.3f mm",
+                  t.test.name.c_str(), t.rmse_tau * 1e-3, t.rmse_dilation * 1e3);
+    core::log_verbose(buf);
+  }
   if (!options.quiet) {
     std::printf("model: %s\nreport: %s (%.1f s: DEM %d run, %d reused; fit %.1f s)\n",
                 model_file.string().c_str(),
                 (fs::path(options.out) / "calibration.md").string().c_str(), seconds,
                 result->dem_runs, result->dem_reused, result->fit_seconds);
+    if (!report_file.empty()) std::printf("report: %s\n", report_file.c_str());
   }
   return core::kExitOk;
 }

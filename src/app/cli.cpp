@@ -1,5 +1,5 @@
-// The `aspi` command line: subcommands run, report and validate, --help, exit codes 0/1/2.
-// 0/1/2.
+// The `aspi` command line: subcommands run, report, validate, calibrate, bench and keys, --help,
+// exit codes 0/1/2.
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -10,6 +10,7 @@
 #include "app/bench_command.hpp"
 #include "app/calibrate_command.hpp"
 #include "app/error_report.hpp"
+#include "app/keys_command.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "app/validate_command.hpp"
@@ -30,7 +31,8 @@ int run_cli(int argc, char** argv) {
       "  aspi report runs/pullout_rough_34\n"
       "  aspi validate --json runs/validation.json\n"
       "  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out runs/calibration_rough\n"
-      "  aspi bench pipeline --length-km 10 --element-m 0.5 --cycles 50\n\n"
+      "  aspi bench pipeline --length-km 10 --element-m 0.5 --cycles 50\n"
+      "  aspi keys pipeline\n\n"
       "Exit codes: 0 success, 1 the computation failed, 2 bad input.\n"
       "Run `aspi <subcommand> --help` for the options of each.");
   RunOptions run_options;
@@ -43,6 +45,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* calibrate = add_calibrate_command(app, calibrate_options);
   BenchOptions bench_options;
   CLI::App* bench_pipeline = add_bench_command(app, bench_options);
+  KeysOptions keys_options;
+  CLI::App* keys = add_keys_command(app, keys_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,6 +60,7 @@ int run_cli(int argc, char** argv) {
     if (report->parsed()) return report_command(report_options);
     if (calibrate->parsed()) return calibrate_command(calibrate_options);
     if (bench_pipeline->parsed()) return bench_pipeline_command(bench_options);
+    if (keys->parsed()) return keys_command(keys_options);
   } catch (...) {
     // The commands map their own errors; this is the last guard against a crash.
     return report_failure(std::current_exception(), Phase::computation);

@@ -2,6 +2,7 @@
 // from ALA 2001 (science.md section 8) or the interface model's hybrid section (section 5).
 #include "app/pipeline_case.hpp"
 #include "app/pipeline_case_parts.hpp"
+#include "app/pipeline_case_schema.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -41,10 +42,9 @@ constexpr double kMaxUndrainedStrength = 230e3;      // ALA alpha(c_u) reaches 0
 constexpr double kUpliftFractionGranular = 0.01;
 constexpr double kUpliftFractionCohesive = 0.1;
 
-const std::vector<std::string>& ala_coatings() {
-  static const std::vector<std::string> names = {
-      "concrete", "coal_tar", "rough_steel", "smooth_steel", "fusion_bonded_epoxy", "polyethylene"};
-  return names;
+/// A section of the pipeline-case schema (pipeline_case_schema.cpp): its keys and choices.
+const io::InputSection& schema(const std::string& path) {
+  return pipeline_case_schema().section(path);
 }
 
 pipeline::SpringFactory linear_factory(double k) {
@@ -90,12 +90,12 @@ struct ZoneSoil {
 pipeline::SpringFactory read_transverse(const io::InputNode& zone, const std::string& key,
                                         const ZoneSoil& soil, double D, std::string& law) {
   const io::InputNode n = zone.at(key);
-  law = n.choice("law", {"ala_bilinear", "ala_hyperbolic", "linear"});
+  const io::InputSection& section = schema("soil_zones[]." + key);
+  law = section.choice(n, "law");
+  section.expect_keys(n, law);
   if (law == "linear") {
-    n.expect_keys({"law", "stiffness"});
     return linear_factory(n.quantity_in("stiffness", dim::pressure, 0.0, 1e13, false, true));
   }
-  n.expect_keys({"law"});
   if (!soil.has_phi && !(soil.c_u > 0.0))
     zone.fail(key, "ala_bilinear needs the zone's friction_angle or undrained_strength");
   const guidelines::Ala2001TransverseInput ala = soil.transverse(D);
@@ -126,8 +126,7 @@ pipeline::SpringFactory read_transverse(const io::InputNode& zone, const std::st
 
 ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, PipelineSoilZone& out,
                         ModelCache& cache) {
-  zone.expect_keys({"from", "cover", "unit_weight", "friction_angle", "undrained_strength", "axial",
-                    "lateral", "vertical", "notes"});
+  schema("soil_zones[]").expect_keys(zone);
   const double D = pipe.properties.D;
   ZoneSoil soil;
   soil.H = zone.quantity_in("cover", dim::length, 0.0, 1e3, false, true);
@@ -142,7 +141,9 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
 
   ZoneFactories f;
   const io::InputNode a = zone.at("axial");
-  out.axial_law = a.choice("law", {"ala_bilinear", "tz_simple1", "linear", "interface"});
+  const io::InputSection& axial = schema("soil_zones[].axial");
+  out.axial_law = axial.choice(a, "law");
+  axial.expect_keys(a, out.axial_law);
   // ALA 2001 T_u of the zone from the axial mapping's coating and optional K0.
   auto ala_T_u = [&]() {
     if (!soil.has_phi && !(soil.c_u > 0.0))
@@ -152,24 +153,21 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     in.sigma_c = sigma_c;
     in.K0 = a.has("K0") ? a.number_in("K0", 0.0, 5.0, false, true) : 1.0 - std::sin(soil.phi);
     in.phi = soil.phi;
-    in.f = guidelines::coating_factor(a.choice("coating", ala_coatings()));
+    in.f = guidelines::coating_factor(axial.choice(a, "coating"));
     in.c_u = soil.c_u;
     const double T_u = guidelines::ala2001_axial_T(in);
     if (!(T_u > 0.0)) zone.fail("axial", "the ALA axial capacity of this zone is 0");
     return T_u;
   };
   if (out.axial_law == "linear") {
-    a.expect_keys({"law", "stiffness"});
     f.axial = linear_factory(a.quantity_in("stiffness", dim::pressure, 0.0, 1e13, false, true));
   } else if (out.axial_law == "ala_bilinear") {
-    a.expect_keys({"law", "coating", "slip_displacement", "K0"});
     const double T_u = ala_T_u();
     const double slip = a.quantity_in("slip_displacement", dim::length, 0.0, 1.0, false, true);
     out.axial_capacity = T_u;
     f.axial = bilinear_factory(T_u, slip, T_u);
   } else if (out.axial_law == "tz_simple1") {
     // t_ult given, or the ALA T_u of the zone (coating and optional K0), never both.
-    a.expect_keys({"law", "type", "t_ult", "z50", "coating", "K0"});
     guidelines::TzSimple1Backbone b{};
     const int type = a.integer("type");
     if (type != 1 && type != 2)
@@ -189,7 +187,6 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     out.axial_capacity = b.t_ult;
     f.axial = [b](double) { return std::make_unique<pipeline::TzSimple1Spring>(b); };
   } else {
-    a.expect_keys({"law", "model", "suction"});
     const double suction =
         a.has("suction") ? a.quantity_in("suction", dim::pressure, 0.0, 1e8) : 0.0;
     const std::string key = a.path("model").lexically_normal().string();
@@ -204,8 +201,13 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     if (suction > 0.0 && !(def.soil.retention.a > 0.0))
       a.fail("suction", "the soil of interface '" + def.name +
                             "' has no retention curve, so it cannot carry suction");
-    const interface::PipeSectionSetup section =
+    interface::PipeSectionSetup section =
         drivers::build_pullout_section(def, pipe.geometry, sigma_c, suction);
+    // A pipeline's Newton iterates move a node by millimetres at once, and its anchored
+    // stretches by round-off: substeps of at most 0.1 mm (the element tests' largest step),
+    // and the committed tangent for increments below 1 nm.
+    section.max_substep = 1e-4;
+    section.linear_slip = 1e-9;
     std::shared_ptr<const interface::InterfaceModel> model = it->second.second;
     out.interface_model = def.name;
     f.axial = [model, section](double) {
@@ -227,14 +229,39 @@ pipeline::SpringFactory by_chainage(std::vector<ZoneFactories> zones,
   };
 }
 
+/// One end: `free`, `anchored` (all six dofs held), or a mapping of dofs (ux uy uz rx ry rz) to
+/// `fixed`, `free` or a prescribed movement at ground factor 1 (a length for ux uy uz, an angle
+/// for rx ry rz, global axes); dofs not listed keep the default (torsion held at the start).
+void read_end(const io::InputNode& ends, const std::string& key, std::array<bool, 6>& fixed,
+              std::array<double, 6>& prescribed) {
+  const io::InputNode n = ends.at(key);
+  if (!n.is_map()) {
+    const std::string how = ends.choice(key, {"free", "anchored"});
+    fixed.fill(how == "anchored");
+    if (key == "start" && how == "free") fixed[3] = true;  // torsion: no soil spring holds it
+    return;
+  }
+  static const std::vector<std::string> dofs = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  schema("ends." + key).expect_keys(n);
+  for (int c = 0; c < 6; ++c) {
+    if (!n.has(dofs[c])) continue;
+    const std::string text = n.text(dofs[c]);
+    if (text == "fixed" || text == "free") {
+      fixed[c] = text == "fixed";
+      continue;
+    }
+    fixed[c] = true;
+    prescribed[c] = c < 3 ? n.quantity_in(dofs[c], dim::length, -100.0, 100.0)
+                          : n.quantity_in(dofs[c], dim::angle, -1.0, 1.0);
+  }
+}
+
 void read_ends(const io::InputNode& root, pipeline::PipelineSetup& s) {
   const auto node = root.find("ends");
   if (!node) return;
-  node->expect_keys({"start", "end"});
-  if (node->has("start") && node->choice("start", {"free", "anchored"}) == "anchored")
-    s.fixed_start.fill(true);
-  if (node->has("end") && node->choice("end", {"free", "anchored"}) == "anchored")
-    s.fixed_end.fill(true);
+  schema("ends").expect_keys(*node);
+  if (node->has("start")) read_end(*node, "start", s.fixed_start, s.prescribed_start);
+  if (node->has("end")) read_end(*node, "end", s.fixed_end, s.prescribed_end);
 }
 
 }  // namespace
@@ -253,10 +280,8 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   PipelineCase c;
   c.file = root.file();
   c.name = root.file().stem().string();
-  root.choice("kind", {"pipeline"});
-  root.expect_keys({"kind", "title", "pipe", "length", "element_size", "ends", "soil_zones",
-                    "loads", "notes", "output", "strain_limits", "alignment", "geometry",
-                    "petsc_options"});
+  schema("").choice(root, "kind");
+  schema("").expect_keys(root);
   c.title = root.text("title");
   const PipeInput pipe = read_pipe(root);
   pipeline::PipelineSetup& s = c.setup;
@@ -276,9 +301,9 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   c.outputs = read_pipeline_outputs(root);  // output: and strain_limits: (pipeline_case_outputs)
 
   const io::InputNode loads = root.at("loads");
-  loads.expect_keys({"stages", "ground_movement", "history"});
+  schema("loads").expect_keys(loads);
   s.ground = read_ground(loads, s.length);
-  s.stages = read_stages(loads, s.ground);
+  s.stages = read_stages(loads, s.ground, s.moves_ends());
 
   // Zones last: an interface model is slow to read (n_b calibration).
   const io::InputNode zones = root.at("soil_zones");

@@ -43,6 +43,9 @@ bool is_pipeline_case_file(const std::filesystem::path& file);
 /// - pipe: 0 < diameter <= 10 m, 0 < wall_thickness < diameter/2, youngs_modulus > 0,
 ///   poisson_ratio in [0, 0.5), thermal_expansion >= 0, density > 0, contents_weight >= 0;
 /// - length > 0, 0 < element_size <= length, at most 10^6 elements;
+/// - ends: `start` and `end` each `free`, `anchored` or a mapping of dofs (ux uy uz rx ry rz) to
+///   `fixed`, `free` or a prescribed movement at ground factor 1 (|ux..uz| <= 100 m, |rx..rz| <=
+///   1 rad, global axes), scaled by the stages' ground_factor; some stage must apply it;
 /// - soil_zones: a non-empty list, the first `from: 0 m`, strictly increasing and < length;
 ///   cover > 0 and unit_weight > 0; axial law `ala_bilinear` (friction_angle or
 ///   undrained_strength, coating, slip_displacement > 0, optional K0), `tz_simple1` (type 1 or

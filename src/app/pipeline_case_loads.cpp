@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/pipeline_case_parts.hpp"
+#include "app/pipeline_case_schema.hpp"
 #include "core/dimension.hpp"
 #include "core/quantity.hpp"
 #include "pipeline/load_history.hpp"
@@ -18,6 +19,11 @@ namespace dim = core::dim;
 namespace {
 
 using Kind = pipeline::GroundPattern::Kind;
+
+/// A section of the pipeline-case schema (pipeline_case_schema.cpp): its keys and choices.
+const io::InputSection& schema(const std::string& path) {
+  return pipeline_case_schema().section(path);
+}
 
 int direction_of(const io::InputNode& n, const std::vector<std::string>& allowed) {
   const std::string d = n.choice("direction", allowed);
@@ -37,8 +43,8 @@ void read_zone_extent(const io::InputNode& n, const std::string& extent, double 
 
 Kind read_shape(const io::InputNode& n) {
   if (!n.has("shape")) return Kind::cosine;
-  return n.choice("shape", {"one_minus_cosine", "half_sine"}) == "half_sine" ? Kind::half_sine
-                                                                             : Kind::cosine;
+  return schema("loads.ground_movement").choice(n, "shape") == "half_sine" ? Kind::half_sine
+                                                                           : Kind::cosine;
 }
 
 double read_displacement(const io::InputNode& n, const std::string& key) {
@@ -62,7 +68,6 @@ std::vector<double> read_axis(const io::InputNode& n, const std::string& key,
 }
 
 pipeline::GroundPattern read_table(const io::InputNode& n, double length) {
-  n.expect_keys({"type", "direction", "chainage", "load_factor", "displacement", "notes"});
   pipeline::GroundPattern g;
   g.kind = Kind::table;
   g.component = direction_of(n, {"axial", "lateral", "vertical"});
@@ -88,23 +93,19 @@ pipeline::GroundPattern read_table(const io::InputNode& n, double length) {
 
 pipeline::GroundPattern read_pattern(const io::InputNode& n, double length) {
   if (!n.is_map()) n.fail("", "a ground movement pattern must be a mapping with a `type:`");
-  const std::string type =
-      n.choice("type", {"longitudinal_block", "longitudinal_ramp", "longitudinal_sinusoidal",
-                        "transverse_block", "transverse_distributed", "transverse_step",
-                        "fault_crossing", "table"});
+  const io::InputSection& section = schema("loads.ground_movement");
+  const std::string type = section.choice(n, "type");
+  section.expect_keys(n, type);
   pipeline::GroundPattern g;
   if (type == "longitudinal_block" || type == "longitudinal_ramp") {
-    n.expect_keys({"type", "start", "length", "displacement", "notes"});
     g.kind = type == "longitudinal_block" ? Kind::block : Kind::ramp;
     read_zone_extent(n, "length", length, g);
     g.delta = read_displacement(n, "displacement");
   } else if (type == "longitudinal_sinusoidal") {
-    n.expect_keys({"type", "start", "length", "displacement", "shape", "notes"});
     g.kind = read_shape(n);
     read_zone_extent(n, "length", length, g);
     g.delta = read_displacement(n, "displacement");
   } else if (type == "transverse_block" || type == "transverse_distributed") {
-    n.expect_keys({"type", "start", "width", "direction", "displacement", "shape", "notes"});
     if (type == "transverse_block" && n.has("shape"))
       n.fail("shape", "a transverse_block is uniform; use transverse_distributed for a shape");
     g.kind = type == "transverse_block" ? Kind::block : read_shape(n);
@@ -112,14 +113,11 @@ pipeline::GroundPattern read_pattern(const io::InputNode& n, double length) {
     read_zone_extent(n, "width", length, g);
     g.delta = read_displacement(n, "displacement");
   } else if (type == "transverse_step") {
-    n.expect_keys({"type", "chainage", "direction", "displacement", "notes"});
     g.kind = Kind::step;
     g.component = direction_of(n, {"lateral", "vertical"});
     g.x_start = n.quantity_in("chainage", dim::length, 0.0, length, false, false);
     g.delta = read_displacement(n, "displacement");
   } else if (type == "fault_crossing") {
-    n.expect_keys(
-        {"type", "chainage", "offset", "crossing_angle", "width", "vertical_offset", "notes"});
     g.kind = Kind::fault;
     g.x_start = n.quantity_in("chainage", dim::length, 0.0, length, false, false);
     g.delta = n.quantity_in("offset", dim::length, -100.0, 100.0);
@@ -230,14 +228,13 @@ std::vector<pipeline::LoadHistoryRow> read_history_rows(const io::InputNode& tab
 /// Appends the stages of `loads.history` after `previous` (the last stage's targets).
 void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
                   std::vector<pipeline::LoadStage>& stages) {
-  h.expect_keys({"cycles", "table", "notes"});
+  schema("loads.history").expect_keys(h);
   if (h.has("cycles") == h.has("table"))
     h.fail("", "history needs exactly one of `cycles` or `table`");
   std::vector<pipeline::LoadStage> more;
   if (h.has("cycles")) {
     const io::InputNode c = h.at("cycles");
-    c.expect_keys({"count", "temperature_low", "temperature_high", "pressure", "pressure_low",
-                   "pressure_high", "steps_heat", "steps_cool", "steps_hold"});
+    schema("loads.history.cycles").expect_keys(c);
     pipeline::ThermalCycles tc;
     tc.count = c.integer("count");
     if (tc.count < 1 || tc.count > 1000000)
@@ -274,7 +271,7 @@ void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
     more = pipeline::cycle_stages(tc, previous);
   } else {
     const io::InputNode t = h.at("table");
-    t.expect_keys({"rows", "file", "steps", "notes"});
+    schema("loads.history.table").expect_keys(t);
     const int steps = t.integer_or("steps", 10);
     if (steps < 1 || steps > 100000)
       t.fail("steps", "must be an integer in [1, 100000]; got " + t.text("steps"));
@@ -301,7 +298,8 @@ pipeline::GroundMovement read_ground(const io::InputNode& loads, double length) 
 }
 
 std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
-                                             const pipeline::GroundMovement& ground) {
+                                             const pipeline::GroundMovement& ground,
+                                             bool moves_ends) {
   std::vector<pipeline::LoadStage> stages;
   pipeline::LoadStage previous;  // targets carry over from stage to stage
   bool moves_ground = false;
@@ -314,7 +312,7 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
     for (std::size_t i = 0; i < list.size(); ++i) {
       const io::InputNode s = list[i];
       if (!s.is_map()) list[i].fail("", "a load stage must be a mapping");
-      s.expect_keys({"name", "temperature_change", "pressure", "ground_factor", "steps"});
+      schema("loads.stages[]").expect_keys(s);
       if (!s.has("temperature_change") && !s.has("pressure") && !s.has("ground_factor"))
         s.fail("", "a load stage needs temperature_change, pressure or ground_factor");
       pipeline::LoadStage stage = previous;
@@ -323,7 +321,9 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
         stage.dT = s.quantity_in("temperature_change", dim::temperature_difference, -500.0, 500.0);
       if (s.has("pressure")) stage.pressure = s.quantity_in("pressure", dim::pressure, 0.0, 1e9);
       if (s.has("ground_factor")) {
-        if (ground.empty()) s.fail("ground_factor", "there is no loads.ground_movement to scale");
+        if (ground.empty() && !moves_ends)
+          s.fail("ground_factor",
+                 "there is no loads.ground_movement nor prescribed end movement (ends:) to scale");
         stage.ground_factor = s.number_in("ground_factor", -10.0, 10.0);
       }
       stage.steps = s.integer_or("steps", 10);
@@ -337,6 +337,10 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
   if (const auto h = loads.find("history")) read_history(*h, previous, stages);
   if (!ground.empty() && !moves_ground)
     loads.fail("ground_movement", "no stage applies it (give a stage `ground_factor: 1`)");
+  if (moves_ends && !moves_ground)
+    loads.fail("stages",
+               "no stage applies the prescribed end movement of `ends:` (it is scaled by the "
+               "stages' ground_factor: give a stage `ground_factor: 1`)");
   return stages;
 }
 

@@ -1,6 +1,7 @@
 // Pipeline case reader, the outputs: `output:` schedules, `strain_limits:` and the cyclic
 // criterion; and where an increment sits in the load programme (stage, cycle and run ends).
 #include "app/pipeline_case_outputs.hpp"
+#include "app/pipeline_case_schema.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -73,8 +74,7 @@ const std::vector<std::string>& OutputSchedule::names() {
 PipelineOutputOptions read_pipeline_outputs(const io::InputNode& root) {
   PipelineOutputOptions o;
   if (const auto out = root.find("output")) {
-    out->expect_keys(
-        {"profiles", "profiles_every", "vtu", "vtu_every", "ratcheting_ratio", "ratcheting_floor"});
+    pipeline_case_schema().section("output").expect_keys(*out);
     o.profiles = read_schedule(*out, "profiles");
     o.vtu = read_schedule(*out, "vtu");
     if (out->has("ratcheting_ratio"))
@@ -83,7 +83,7 @@ PipelineOutputOptions read_pipeline_outputs(const io::InputNode& root) {
       o.cyclic.floor = out->quantity_in("ratcheting_floor", core::dim::length, 0.0, 1.0);
   }
   if (const auto lim = root.find("strain_limits")) {
-    lim->expect_keys({"tensile", "compressive", "yield_strength"});
+    pipeline_case_schema().section("strain_limits").expect_keys(*lim);
     if (lim->has("tensile")) o.strain_limits.tensile = read_strain(*lim, "tensile");
     if (lim->has("compressive") && lim->text("compressive") != "csa_z662")
       o.strain_limits.compressive = read_strain(*lim, "compressive");

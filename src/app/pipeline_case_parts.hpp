@@ -45,10 +45,11 @@ double read_pipe_length(const io::InputNode& root, const pipeline::Alignment& al
 pipeline::GroundMovement read_ground(const io::InputNode& loads, double length);
 
 /// Reads `loads.stages` and then `loads.history` (generated cycles or a table, continuing from
-/// the last stage's targets); a ground_factor needs a ground movement, and a ground movement
-/// needs a stage that applies it.
+/// the last stage's targets); a ground_factor needs a ground movement or a prescribed end
+/// movement (`moves_ends`, which it scales too), and either needs a stage that applies it.
 std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
-                                             const pipeline::GroundMovement& ground);
+                                             const pipeline::GroundMovement& ground,
+                                             bool moves_ends = false);
 
 /// Reads `petsc_options:` (a mapping of option names without '-' to values) into the setup.
 void read_petsc_options(const io::InputNode& root, pipeline::PipelineSetup& s);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/pipeline_case_parts.hpp"
+#include "app/pipeline_case_schema.hpp"
 #include "core/dimension.hpp"
 
 namespace aspi::app {
@@ -16,6 +17,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// A section of the pipeline-case schema (pipeline_case_schema.cpp): its keys and choices.
+const io::InputSection& schema(const std::string& path) {
+  return pipeline_case_schema().section(path);
+}
+
 pipeline::SteelLaw read_steel(const io::InputNode& p, const pipeline::PipeProperties& pp,
                               int& fibres) {
   pipeline::SteelLaw steel;
@@ -24,16 +30,12 @@ pipeline::SteelLaw read_steel(const io::InputNode& p, const pipeline::PipeProper
   if (!node) return steel;
   const io::InputNode& st = *node;
   if (!st.is_map()) p.fail("steel", "must be a mapping with `law:` and the grade");
-  const std::string law = st.choice("law", {"elastic", "bilinear", "ramberg_osgood"});
-  if (law == "elastic") {
-    st.expect_keys({"law"});
-    return steel;
-  }
+  const std::string law = schema("pipe.steel").choice(st, "law");
+  schema("pipe.steel").expect_keys(st, law);
+  if (law == "elastic") return steel;
   if (law == "bilinear") {
-    st.expect_keys({"law", "yield_strength", "ultimate_strength", "uniform_strain", "fibres"});
     steel.kind = pipeline::SteelLaw::Kind::bilinear;
   } else {
-    st.expect_keys({"law", "yield_strength", "ultimate_strength", "exponent", "fibres"});
     steel.kind = pipeline::SteelLaw::Kind::ramberg_osgood;
   }
   // Yield is the stress at 0.5 % total strain, so it must lie below E * 0.5 %.
@@ -67,10 +69,7 @@ pipeline::AlignmentVertex read_vertex(const io::InputNode& v, bool interior) {
   }
   if (!v.is_map())
     v.fail("", "a vertex is [x, y, z] with units (e.g. [0 m, 0 m, -1.2 m]) or {x: , y: , z: }");
-  if (interior)
-    v.expect_keys({"x", "y", "z", "bend_radius"});
-  else
-    v.expect_keys({"x", "y", "z"});
+  schema("alignment[]").expect_keys(v, interior ? "interior" : "");
   out.x = v.quantity("x", dim::length);
   out.y = v.quantity("y", dim::length);
   out.z = v.quantity("z", dim::length);
@@ -82,8 +81,7 @@ pipeline::AlignmentVertex read_vertex(const io::InputNode& v, bool interior) {
 
 PipeInput read_pipe(const io::InputNode& root) {
   const io::InputNode p = root.at("pipe");
-  p.expect_keys({"diameter", "wall_thickness", "youngs_modulus", "poisson_ratio",
-                 "thermal_expansion", "density", "contents_weight", "steel"});
+  schema("pipe").expect_keys(p);
   PipeInput pipe;
   pipeline::PipeProperties& pp = pipe.properties;
   pp.D = p.quantity_in("diameter", dim::length, 0.0, 10.0, false, true);
@@ -103,7 +101,7 @@ PipeInput read_pipe(const io::InputNode& root) {
 
 void read_alignment(const io::InputNode& root, pipeline::PipelineSetup& s) {
   if (root.has("geometry"))
-    s.geometry = root.choice("geometry", {"linear", "nonlinear"}) == "nonlinear"
+    s.geometry = schema("").choice(root, "geometry") == "nonlinear"
                      ? pipeline::PipelineSetup::Geometry::nonlinear
                      : pipeline::PipelineSetup::Geometry::linear;
   const auto node = root.find("alignment");

@@ -6,9 +6,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <functional>
+#include <iterator>
+#include <stdexcept>
 #include <utility>
 
 #include "app/summary_header.hpp"
+#include "core/logger.hpp"
 #include "core/quantity.hpp"
 #include "guidelines/csa_z662.hpp"
 #include "io/csv_writer.hpp"
@@ -44,6 +48,15 @@ std::string header_of(const std::vector<std::string>& columns) {
   std::string h;
   for (const std::string& c : columns) h += (h.empty() ? "" : ",") + c;
   return h + "\n";
+}
+
+/// The warning of an element chord rotation beyond the moderate-rotation element's validity.
+std::string rotation_warning(const Extreme& e) {
+  return "element chord rotation " + core::format_number(e.value, 3) + " rad at chainage " +
+         core::format_quantity(e.x, "m", 6) + " (step " + std::to_string(e.at.step) +
+         ") exceeds the moderate-rotation (von Karman) element's validity of " +
+         core::format_number(pipeline::kChordRotationLimit, 3) +
+         " rad: results from then on are not reliable; refine the mesh or reduce the movement";
 }
 
 nlohmann::json strain_checks(const PipelineCase& c, const PipelineEnvelopes& e) {
@@ -115,7 +128,9 @@ PipelineOutputs::PipelineOutputs(const PipelineCase& c,
     : case_(c),
       vtu_directory_(std::move(vtu_directory)),
       envelopes_(c.setup.pipe, c.outputs.strain_limits),
-      cycles_(c.setup.pipe) {}
+      cycles_(c.setup.pipe) {
+  if (vtu_directory_) profiles_part_ = vtu_directory_->path() / "profiles.csv.part";
+}
 
 void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Profile& p) {
   ++steps_;
@@ -125,6 +140,14 @@ void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Pro
   cycles_.add(at, r, p);
   last_ends_ = {p.u.front().ux, p.u.front().uy, p.u.front().uz,
                 p.u.back().ux,  p.u.back().uy,  p.u.back().uz};
+  std::copy(p.reaction_start.begin(), p.reaction_start.end(), last_reactions_.begin());
+  std::copy(p.reaction_end.begin(), p.reaction_end.end(), last_reactions_.begin() + 6);
+  for (std::size_t e = 0; e < p.chord_rotation.size() && e < p.x_element.size(); ++e)
+    chord_rotation_.offer(p.chord_rotation[e], p.x_element[e], at, std::greater<double>());
+  if (!rotation_warned_ && chord_rotation_.value > pipeline::kChordRotationLimit) {
+    core::log_warning(rotation_warning(chord_rotation_));
+    rotation_warned_ = true;
+  }
   const StepPlace place = step_place(r, case_.setup.stages);
   if (output_due(case_.outputs.profiles, steps_, place)) add_profile_rows(at, r, p);
   if (vtu_directory_ && output_due(case_.outputs.vtu, steps_, place)) write_vtu(at, r, p);
@@ -167,11 +190,59 @@ void PipelineOutputs::add_profile_rows(const StepTag& at, const pipeline::StepRe
                  p.r_y[i] / kN_per_m,
                  p.r_z[i] / kN_per_m});
   }
-  profile_rows_ += rows_of(csv);
+  const std::string rows = rows_of(csv);
+  if (!profiles_part_) {
+    profile_rows_ += rows;
+    return;
+  }
+  open_profiles();
+  profiles_out_ << rows;
+  profiles_out_.flush();  // the rows of a completed step are on disk before the next one
+  if (!profiles_out_) throw std::runtime_error("cannot write " + profiles_part_->string());
+  profiles_bytes_ += rows.size();
+}
+
+void PipelineOutputs::open_profiles() {
+  if (profiles_out_.is_open()) return;
+  namespace fs = std::filesystem;
+  const fs::path& part = *profiles_part_;
+  fs::create_directories(part.parent_path());
+  // Resuming a run that had finished (and renamed its part file) continues that file.
+  const fs::path done = part.parent_path() / "profiles.csv";
+  if (profiles_bytes_ > 0 && !fs::exists(part) && fs::exists(done)) fs::rename(done, part);
+  if (fs::exists(part)) {
+    if (fs::file_size(part) < profiles_bytes_)
+      throw std::runtime_error(part.string() + " is shorter than its checkpoint says (" +
+                               std::to_string(profiles_bytes_) + " bytes): rows are missing");
+    fs::resize_file(part, profiles_bytes_);  // drop rows of steps after the checkpoint
+  } else if (profiles_bytes_ > 0) {
+    throw std::runtime_error(part.string() + " is missing: the checkpoint's rows are lost");
+  }
+  profiles_out_.open(part, std::ios::binary | std::ios::app);
+  if (!profiles_out_) throw std::runtime_error("cannot open " + part.string());
+  if (profiles_bytes_ == 0) {
+    const std::string header = header_of(pipeline_profile_columns());
+    profiles_out_ << header;
+    profiles_bytes_ = header.size();
+  }
+}
+
+void PipelineOutputs::finish_profiles() {
+  if (!profiles_part_) return;
+  open_profiles();
+  profiles_out_.close();
+  if (!profiles_out_) throw std::runtime_error("cannot write " + profiles_part_->string());
+  std::filesystem::rename(*profiles_part_, profiles_part_->parent_path() / "profiles.csv");
 }
 
 std::string PipelineOutputs::profiles_csv() const {
-  return header_of(pipeline_profile_columns()) + profile_rows_;
+  if (!profiles_part_) return header_of(pipeline_profile_columns()) + profile_rows_;
+  std::filesystem::path file = *profiles_part_;
+  if (!std::filesystem::exists(file)) file = file.parent_path() / "profiles.csv";
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return header_of(pipeline_profile_columns());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.substr(0, std::min<std::size_t>(text.size(), profiles_bytes_));
 }
 
 void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r,
@@ -184,7 +255,7 @@ void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r
       eps_max{"max_fibre_strain", 1, {}}, eps_min{"min_fibre_strain", 1, {}},
       mech_max{"mechanical_max_strain", 1, {}}, mech_min{"mechanical_min_strain", 1, {}},
       bending{"bending_strain", 1, {}}, vm{"von_mises_stress_MPa", 1, {}},
-      chainage{"chainage_m", 1, {}};
+      chainage{"chainage_m", 1, {}}, rotation_chord{"chord_rotation_rad", 1, {}};
   for (std::size_t i = 0; i < n; ++i) {
     const pipeline::NodeDofs& u = p.u[i];
     const std::array<double, 3> g = i < p.ground.size() ? p.ground[i] : std::array<double, 3>{};
@@ -202,6 +273,31 @@ void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r
     bending.values.push_back(i < p.eps_bending.size() ? p.eps_bending[i] : 0.0);
     vm.values.push_back(i < p.sigma_vm.size() ? p.sigma_vm[i] / MPa : 0.0);
     chainage.values.push_back(p.x[i]);
+    // The larger chord rotation of the elements beside the node.
+    double chord = 0.0;
+    const std::size_t m = p.chord_rotation.size();
+    if (i < m) chord = p.chord_rotation[i];
+    if (i > 0 && i - 1 < m) chord = std::max(chord, p.chord_rotation[i - 1]);
+    rotation_chord.values.push_back(chord);
+  }
+  std::vector<io::VtuArray> arrays = {displacement, rotation, ground,   relative,      reaction,
+                                      force,        eps_max,  eps_min,  mech_max,      mech_min,
+                                      bending,      vm,       chainage, rotation_chord};
+  // The interface model's state where it is the axial law (0 elsewhere, interface_law = 0).
+  if (p.interface_shear_stress.size() == n) {
+    io::VtuArray law{"interface_law", 1, {}}, tau{"interface_shear_stress_kPa", 1, {}},
+        sigma{"interface_contact_pressure_kPa", 1, {}}, e{"interface_void_ratio", 1, {}},
+        slip{"interface_plastic_slip_mm", 1, {}}, w{"interface_settlement_mm", 1, {}};
+    auto value = [](double v, double unit) { return std::isfinite(v) ? v / unit : 0.0; };
+    for (std::size_t i = 0; i < n; ++i) {
+      law.values.push_back(std::isfinite(p.interface_shear_stress[i]) ? 1.0 : 0.0);
+      tau.values.push_back(value(p.interface_shear_stress[i], kPa));
+      sigma.values.push_back(value(p.interface_contact_pressure[i], kPa));
+      e.values.push_back(value(p.interface_void_ratio[i], 1.0));
+      slip.values.push_back(value(p.interface_plastic_slip[i], mm));
+      w.values.push_back(value(p.interface_settlement[i], mm));
+    }
+    arrays.insert(arrays.end(), {law, tau, sigma, e, slip, w});
   }
   std::vector<std::array<double, 3>> points = p.position;
   if (points.size() != n) {
@@ -210,11 +306,7 @@ void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r
   }
   char name[48];
   std::snprintf(name, sizeof name, "vtu/step_%06d.vtu", at.step);
-  vtu_directory_->write(
-      name, io::vtu_polyline(points,
-                             {displacement, rotation, ground, relative, reaction, force, eps_max,
-                              eps_min, mech_max, mech_min, bending, vm, chainage},
-                             "displacement_m"));
+  vtu_directory_->write(name, io::vtu_polyline(points, arrays, "displacement_m"));
   vtu_files_.push_back({static_cast<double>(at.step), name});
 }
 
@@ -285,6 +377,25 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
   io::put_number(s, "end_vertical_displacement_mm", last_ends_[5] / mm);
   put_extreme(s, "max_abs_start_axial_displacement_mm", e.start_ux, mm, st);
   put_extreme(s, "max_abs_end_axial_displacement_mm", e.end_ux, mm, st);
+  // Support reactions of the final state on the held end dofs (0 on free ones).
+  nlohmann::json reactions = nlohmann::json::object();
+  reactions["axes"] = "global x y z of the dofs; the support's force on the pipe, + along the axis";
+  const char* ends[2] = {"start", "end"};
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 2; ++k)
+    for (int c = 0; c < 3; ++c) {
+      const std::string end = ends[k], axis = axes[c];
+      io::put_number(reactions, end + "_force_" + axis + "_kN", last_reactions_[6 * k + c] / kN);
+      io::put_number(reactions, end + "_moment_" + axis + "_kN_m",
+                     last_reactions_[6 * k + 3 + c] / kN);
+    }
+  s["end_reactions"] = reactions;
+  // Validity of the moderate-rotation element.
+  put_extreme(s, "max_element_chord_rotation_rad", chord_rotation_, 1.0, st);
+  io::put_number(s, "element_chord_rotation_limit_rad", pipeline::kChordRotationLimit);
+  nlohmann::json warnings = nlohmann::json::array();
+  if (chord_rotation_.set && chord_rotation_.value > pipeline::kChordRotationLimit)
+    warnings.push_back(rotation_warning(chord_rotation_));
 
   s["strain_checks"] = strain_checks(c, e);
 
@@ -339,6 +450,7 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
   s["step_cuts"] = cuts;
   s["vtu_files"] = vtu_files_.size();
   io::put_number(s, "wall_time_s", wall_s);
+  s["warnings"] = warnings;
   return s;
 }
 
@@ -348,10 +460,14 @@ std::string PipelineOutputs::save() const {
   j["envelopes"] = envelopes_.save();
   j["cycles"] = cycles_.save();
   j["profile_rows"] = profile_rows_;
+  j["profiles_bytes"] = profiles_bytes_;
   nlohmann::json files = nlohmann::json::array();
   for (const io::PvdEntry& f : vtu_files_) files.push_back({f.time, f.file});
   j["vtu_files"] = files;
   j["last_ends"] = last_ends_;
+  j["last_reactions"] = last_reactions_;
+  j["chord_rotation"] = chord_rotation_.save();
+  j["rotation_warned"] = rotation_warned_;
   return j.dump();
 }
 
@@ -361,10 +477,15 @@ void PipelineOutputs::load(const std::string& text) {
   envelopes_.load(j.at("envelopes"));
   cycles_.load(j.at("cycles"));
   profile_rows_ = j.at("profile_rows").get<std::string>();
+  profiles_bytes_ = j.at("profiles_bytes").get<std::uintmax_t>();
+  if (profiles_out_.is_open()) profiles_out_.close();  // reopened, cut back, at the next row
   vtu_files_.clear();
   for (const auto& f : j.at("vtu_files"))
     vtu_files_.push_back({f.at(0).get<double>(), f.at(1).get<std::string>()});
   last_ends_ = j.at("last_ends").get<std::array<double, 6>>();
+  last_reactions_ = j.at("last_reactions").get<std::array<double, 12>>();
+  chord_rotation_ = Extreme::load(j.at("chord_rotation"));
+  rotation_warned_ = j.at("rotation_warned").get<bool>();
 }
 
 nlohmann::json pipeline_inputs_json(const PipelineCase& c) {
@@ -400,6 +521,23 @@ nlohmann::json pipeline_inputs_json(const PipelineCase& c) {
     zones["zone_" + std::to_string(k + 1)] = zj;
   }
   j["soil_zones"] = zones;
+  // End conditions: per dof held or free, and the prescribed movement at ground factor 1.
+  nlohmann::json ends = nlohmann::json::object();
+  const char* dofs[6] = {"ux_mm", "uy_mm", "uz_mm", "rx_rad", "ry_rad", "rz_rad"};
+  for (int k = 0; k < 2; ++k) {
+    const std::array<bool, 6>& held = k ? setup.fixed_end : setup.fixed_start;
+    const std::array<double, 6>& value = k ? setup.prescribed_end : setup.prescribed_start;
+    nlohmann::json e = nlohmann::json::object();
+    for (int c = 0; c < 6; ++c) {
+      if (!held[c]) {
+        e[dofs[c]] = "free";
+        continue;
+      }
+      io::put_number(e, dofs[c], c < 3 ? value[c] / mm : value[c]);
+    }
+    ends[k ? "end" : "start"] = e;
+  }
+  j["ends_at_ground_factor_1"] = ends;
   // Stages as a table would be long for thousands of cycles: the first few and the count.
   nlohmann::json stages = nlohmann::json::object();
   const std::size_t shown = std::min<std::size_t>(setup.stages.size(), 12);

@@ -5,6 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,10 +22,14 @@
 namespace aspi::app {
 
 /// Everything a pipeline run writes, accumulated from the observer so that no profile is kept
-/// per step or stage (thousands of cycles stay in constant memory, apart from the rows of
-/// profiles.csv that the case asks for). observe() runs on every rank and does nothing where the
-/// profile is empty (ranks other than 0). VTU files are written as the run goes (each one
-/// atomically, to DIR/vtu/step_NNNNNN.vtu); the other documents are built at the end.
+/// per step or stage (thousands of cycles stay in constant memory). observe() runs on every rank
+/// and does nothing where the profile is empty (ranks other than 0). VTU files are written as
+/// the run goes (each one atomically, to DIR/vtu/step_NNNNNN.vtu), and so are the profiles.csv
+/// rows of the chosen steps: appended to DIR/profiles.csv.part as each step completes, renamed
+/// to profiles.csv by finish_profiles(). A checkpoint records how much of the part file belongs
+/// to the steps before it; on resume the file is cut back to that (rows of steps after the
+/// checkpoint are computed again), so no row is lost or repeated. Without a directory the rows
+/// stay in memory. The other documents are built at the end.
 ///
 /// Units: SI inside; the documents use kN, mm, MPa and m/m with the unit in each key or column.
 /// Strains of the envelopes and checks are mechanical (mechanical_strain: extreme fibre with
@@ -38,10 +45,16 @@ class PipelineOutputs {
   void finish();
 
   /// summary.json: case identity, mesh and zones, then the envelopes with chainage, step, stage
-  /// and cycle, the end displacements, the strain checks, the cycles and the counts.
+  /// and cycle, the end displacements and support reactions, the largest element chord rotation,
+  /// the strain checks, the cycles, the counts and `warnings` (a list of texts: e.g. chord
+  /// rotations beyond the element's validity).
   nlohmann::json summary(const std::vector<pipeline::StepRecord>& history, double wall_s) const;
-  /// profiles.csv: one row per node at every step the `output.profiles` schedule chose.
+  /// profiles.csv: one row per node at every step the `output.profiles` schedule chose (with a
+  /// directory: the part file's text so far, or the finished file's).
   std::string profiles_csv() const;
+  /// With a directory: completes DIR/profiles.csv.part (the header alone if no step was chosen)
+  /// and renames it to DIR/profiles.csv; without one, nothing.
+  void finish_profiles();
   /// envelopes.csv: per node, the extremes over the run.
   std::string envelopes_csv() const;
   /// pipeline.pvd: the VTU files written, time = the step number.
@@ -61,15 +74,28 @@ class PipelineOutputs {
                         const pipeline::Profile& p);
   void write_vtu(const StepTag& at, const pipeline::StepRecord& r, const pipeline::Profile& p);
 
+  /// Opens the part file for appending, cut back to profiles_bytes_ (header first if empty).
+  void open_profiles();
+
   const PipelineCase& case_;
   std::optional<io::RunDirectory> vtu_directory_;
   int steps_ = 0;
+  // Streamed profiles.csv (with a directory): the part file, its stream, and its length in
+  // bytes up to the last observed step (what a checkpoint keeps).
+  std::optional<std::filesystem::path> profiles_part_;
+  std::ofstream profiles_out_;
+  std::uintmax_t profiles_bytes_ = 0;
   PipelineEnvelopes envelopes_;
   PipelineCycles cycles_;
-  std::string profile_rows_;  // rows of profiles.csv without the header
+  std::string profile_rows_;  // rows of profiles.csv without the header (no directory)
   std::vector<io::PvdEntry> vtu_files_;
   // The final state's end-node translations (m): start ux uy uz, end ux uy uz.
   std::array<double, 6> last_ends_{};
+  // The final state's support reactions: start then end, forces (N) x y z, moments (N m) x y z.
+  std::array<double, 12> last_reactions_{};
+  // Largest element chord rotation over the run (rad), at the element midpoint's chainage.
+  Extreme chord_rotation_;
+  bool rotation_warned_ = false;  // the warning beyond kChordRotationLimit was logged
 };
 
 /// inputs.json of a pipeline run, in report units with the unit in each key: pipe, mesh, soil

@@ -150,7 +150,7 @@ void solve(pipeline::PipelineAnalysis& analysis, PipelineOutputs& outputs, RunPr
 
 /// Every document of a finished run, built before the first write (a NaN stops them all).
 struct PipelineDocuments {
-  std::string history, profiles, envelopes, pvd, case_text;
+  std::string history, envelopes, pvd, case_text;
   nlohmann::json inputs, summary;
 };
 
@@ -158,7 +158,6 @@ PipelineDocuments build_documents(const PipelineCase& c, const PipelineOutputs& 
                                   const std::vector<pipeline::StepRecord>& history, double wall_s) {
   PipelineDocuments d;
   d.history = pipeline_history_csv(history);
-  d.profiles = outputs.profiles_csv();
   d.envelopes = outputs.envelopes_csv();
   if (outputs.vtu_files() > 0) d.pvd = outputs.pvd();
   d.case_text = file_text(c.file);
@@ -169,10 +168,12 @@ PipelineDocuments build_documents(const PipelineCase& c, const PipelineOutputs& 
   return d;
 }
 
-/// 3. Output: summary.json last, so its presence means the run is complete.
-void write_documents(const io::RunDirectory& directory, const PipelineDocuments& d) {
+/// 3. Output: summary.json last, so its presence means the run is complete. profiles.csv was
+/// streamed during the run: its part file is renamed into place.
+void write_documents(const io::RunDirectory& directory, const PipelineDocuments& d,
+                     PipelineOutputs& outputs) {
   directory.write("history.csv", d.history);
-  directory.write("profiles.csv", d.profiles);
+  outputs.finish_profiles();
   directory.write("envelopes.csv", d.envelopes);
   if (!d.pvd.empty()) directory.write("pipeline.pvd", d.pvd);
   directory.write("case.yaml", d.case_text);
@@ -253,7 +254,7 @@ int run_pipeline_command(const RunOptions& options) {
       return report_failure(std::current_exception(), Phase::computation);
     }
     try {
-      write_documents(directory, documents);
+      write_documents(directory, documents, outputs);
       if (options.report) report_file = write_report(options.out).string();
     } catch (...) {
       return report_failure(std::current_exception(), Phase::output);

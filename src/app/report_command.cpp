@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "app/error_report.hpp"
+#include "app/report_calibration_html.hpp"
 #include "app/report_common.hpp"
 #include "app/report_element.hpp"
 #include "app/report_html.hpp"
@@ -47,19 +48,25 @@ std::string text_of(const nlohmann::json& object, const std::string& key) {
 CLI::App* add_report_command(CLI::App& app, ReportOptions& options) {
   CLI::App* report = app.add_subcommand(
       "report", "Write RUN_DIR/report.html: inputs, main numbers and plots of a finished run");
-  report->add_option("run_dir", options.run_dir, "Run directory written by `aspi run --out`")
+  report
+      ->add_option("run_dir", options.run_dir,
+                   "Run directory written by `aspi run --out` or `aspi calibrate --out`")
       ->required();
   report->add_option("--out,-o", options.out, "Report file (default RUN_DIR/report.html)");
   auto* quiet = report->add_flag("--quiet,-q", options.quiet, "Print errors only");
   report->add_flag("--verbose,-v", options.verbose, "Print what the report was made from")
       ->excludes(quiet);
   report->footer(
-      "Example:\n  aspi report runs/R-34-A5\n"
+      "Examples:\n  aspi report runs/R-34-A5\n"
       "  (runs/R-34-A5 written by `aspi run cases/thesis/cyclic_R-34-A5.yaml --out "
-      "runs/R-34-A5`)\n\n"
+      "runs/R-34-A5`)\n"
+      "  aspi report runs/cal_rough\n"
+      "  (written by `aspi calibrate cases/calibration/fujian_sand_rough.yaml --out "
+      "runs/cal_rough`)\n\n"
       "The page is self-contained (inline SVG plots and CSS, no network resources) and opens\n"
       "offline in any browser. It reads summary.json, history.csv and, where the run wrote\n"
-      "them, inputs.json and case.yaml. `aspi run ... --report` writes it at the end of a run.\n"
+      "them, inputs.json and case.yaml; for a calibration, calibration.md and its plots.\n"
+      "`aspi run ... --report` and `aspi calibrate ... --report` write it at the end.\n"
       "Exit codes: 0 ok, 2 not a finished run directory or the report cannot be written.");
   return report;
 }
@@ -92,8 +99,12 @@ std::string report_html(const RunData& run) {
 
 std::filesystem::path write_report(const std::filesystem::path& run_dir,
                                    const std::filesystem::path& file) {
-  const RunData run = read_run_data(run_dir);
-  const std::string page = report_html(run);
+  // A calibration directory (aspi calibrate --out) has calibration.md instead of summary.json.
+  std::error_code ec;
+  const bool calibration =
+      is_calibration_directory(run_dir) && !std::filesystem::exists(run_dir / "summary.json", ec);
+  const std::string page =
+      calibration ? calibration_report_html(run_dir) : report_html(read_run_data(run_dir));
   const std::filesystem::path target =
       file.empty() ? run_dir / "report.html" : std::filesystem::absolute(file);
   io::RunDirectory(target.parent_path()).write(target.filename().string(), page);

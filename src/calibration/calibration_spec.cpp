@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "calibration/calibration_spec_schema.hpp"
 #include "calibration/model_parameters.hpp"
 #include "core/dimension.hpp"
 #include "core/errors.hpp"
@@ -17,9 +18,14 @@ namespace {
 namespace dim = core::dim;
 namespace fs = std::filesystem;
 
-void read_material(const io::InputNode& m, dem::Material& out) {
-  m.expect_keys({"density", "kn_over_r", "ks_over_kn", "friction", "rolling_stiffness",
-                 "rolling_strength", "surface_tension"});
+/// A section of the calibration-spec schema (calibration_spec_schema.cpp).
+const io::InputSection& schema(const std::string& path) {
+  return calibration_spec_schema().section(path);
+}
+
+/// `section`: the schema path of `m` ("dem.soil" or "dem.surface.material").
+void read_material(const io::InputNode& m, const std::string& section, dem::Material& out) {
+  schema(section).expect_keys(m);
   out.density = m.quantity_or("density", dim::density, out.density);
   out.kn_over_r = m.quantity_in("kn_over_r", dim::pressure, 0.0, 1e13, false, true);
   out.ks_over_kn = m.number_or("ks_over_kn", out.ks_over_kn);
@@ -35,12 +41,11 @@ void read_material(const io::InputNode& m, dem::Material& out) {
 }
 
 DemSettings read_dem(const io::InputNode& d) {
-  d.expect_keys({"specimen", "soil", "surface", "loading", "numerics", "seeds", "history_every",
-                 "length_scale"});
+  schema("dem").expect_keys(d);
   DemSettings s;
   dem::DirectShearSpec& b = s.base;
   const io::InputNode g = d.at("specimen");
-  g.expect_keys({"length", "width", "height", "d_min", "d_max", "porosity"});
+  schema("dem.specimen").expect_keys(g);
   b.length = g.quantity_in("length", dim::length, 0.0, 1.0, false, true);
   b.width = g.quantity_in("width", dim::length, 0.0, 1.0, false, true);
   b.height = g.quantity_in("height", dim::length, 0.0, 1.0, false, true);
@@ -51,9 +56,9 @@ DemSettings read_dem(const io::InputNode& d) {
   b.soil.friction_angle = 22.0 * M_PI / 180.0;
   b.soil.rolling_stiffness = 0.8;
   b.soil.rolling_strength = 0.8;
-  read_material(d.at("soil"), b.soil);
+  read_material(d.at("soil"), "dem.soil", b.soil);
   const io::InputNode f = d.at("surface");
-  f.expect_keys({"sphere_diameter", "roughness", "material"});
+  schema("dem.surface").expect_keys(f);
   b.sphere_diameter = f.quantity_in("sphere_diameter", dim::length, 0.0, 0.1, false, true);
   b.roughness = f.number_in("roughness", 0.0, 10.0, false, true);
   b.surface.name = "surface";
@@ -61,16 +66,16 @@ DemSettings read_dem(const io::InputNode& d) {
   b.surface.friction_angle = 20.0 * M_PI / 180.0;
   b.surface.rolling_stiffness = 0.7;
   b.surface.rolling_strength = 0.8;
-  read_material(f.at("material"), b.surface);
+  read_material(f.at("material"), "dem.surface.material", b.surface);
   if (auto l = d.find("loading")) {
-    l->expect_keys({"velocity", "displacement"});
+    schema("dem.loading").expect_keys(*l);
     b.velocity = l->quantity_or("velocity", dim::velocity, b.velocity);
     b.displacement = l->quantity_or("displacement", dim::length, b.displacement);
     if (!(b.velocity > 0.0)) l->fail("velocity", "must be > 0");
     if (!(b.displacement > 0.0)) l->fail("displacement", "must be > 0");
   }
   if (auto n = d.find("numerics")) {
-    n->expect_keys({"damping", "gravity", "time_step_factor"});
+    schema("dem.numerics").expect_keys(*n);
     b.damping = n->number_or("damping", b.damping);
     b.gravity = n->quantity_or("gravity", dim::acceleration, b.gravity);
     b.time_step_factor = n->number_or("time_step_factor", b.time_step_factor);
@@ -91,12 +96,11 @@ DemSettings read_dem(const io::InputNode& d) {
 }
 
 VirtualTest read_test(const io::InputNode& t, const dem::DirectShearSpec& base) {
-  t.expect_keys({"name", "control", "normal_stress", "cns_stiffness", "roughness", "suction",
-                 "displacement", "cycles", "amplitude", "weight"});
+  schema("tests[]").expect_keys(t);
   VirtualTest v;
   v.name = t.text("name");
   v.sigma_n = t.quantity_in("normal_stress", dim::pressure, 0.0, 1e8, false, true);
-  v.cns = t.has("control") && t.choice("control", {"cnl", "cns"}) == "cns";
+  v.cns = t.has("control") && schema("tests[]").choice(t, "control") == "cns";
   if (v.cns) v.k_cns = t.quantity_in("cns_stiffness", dim::stiffness_per_area, 0.0, 1e13);
   if (!v.cns && t.has("cns_stiffness")) t.fail("cns_stiffness", "only for control: cns");
   v.roughness =
@@ -117,10 +121,9 @@ VirtualTest read_test(const io::InputNode& t, const dem::DirectShearSpec& base) 
 }
 
 FitParameter read_parameter(const io::InputNode& p) {
-  p.expect_keys({"name", "start", "min", "max"});
+  schema("fit.parameters[]").expect_keys(p);
   FitParameter f;
-  const std::vector<std::string>& names = fittable_parameters();
-  f.name = p.choice("name", names);
+  f.name = schema("fit.parameters[]").choice(p, "name");
   const core::Dimension d = parameter_dimension(f.name);
   const bool plain = d == dim::dimensionless;
   auto value = [&](const std::string& key) { return plain ? p.number(key) : p.quantity(key, d); };
@@ -133,9 +136,9 @@ FitParameter read_parameter(const io::InputNode& p) {
 }
 
 LabTarget read_lab_target(const io::InputNode& t) {
-  t.expect_keys({"quantity", "normal_stress", "value", "weight", "source"});
+  schema("fit.lab_targets[]").expect_keys(t);
   LabTarget l;
-  l.quantity = t.choice("quantity", {"peak_friction_angle", "critical_friction_angle"});
+  l.quantity = schema("fit.lab_targets[]").choice(t, "quantity");
   l.sigma_n = t.quantity_in("normal_stress", dim::pressure, 0.0, 1e8, false, true);
   l.value = t.quantity_in("value", dim::angle, 0.0, M_PI / 2, false, false);
   l.weight = t.has("weight") ? t.number_in("weight", 0.0, 1e6) : 1.0;
@@ -144,8 +147,7 @@ LabTarget read_lab_target(const io::InputNode& t) {
 }
 
 FitSettings read_fit(const io::InputNode& f) {
-  f.expect_keys(
-      {"parameters", "curves", "lab_targets", "points", "starts", "max_iterations", "model_step"});
+  schema("fit").expect_keys(f);
   FitSettings s;
   const io::InputNode ps = f.at("parameters");
   if (!ps.is_sequence() || ps.size() == 0) f.fail("parameters", "must be a non-empty list");
@@ -155,13 +157,13 @@ FitSettings read_fit(const io::InputNode& f) {
     if (!seen.insert(s.parameters.back().name).second) ps[i].fail("name", "parameter listed twice");
   }
   if (auto c = f.find("curves")) {
-    c->expect_keys({"shear_stress", "dilation", "normal_stress"});
+    schema("fit.curves").expect_keys(*c);
     auto weight = [&](const std::string& key, CurveWeight& w) {
       if (auto n = c->find(key)) {
-        n->expect_keys(key == "shear_stress" ? std::vector<std::string>{"weight", "compare"}
-                                             : std::vector<std::string>{"weight"});
+        schema("fit.curves." + key).expect_keys(*n);
         w.weight = n->number_in("weight", 0.0, 1e6);
-        if (n->has("compare")) w.shape_only = n->choice("compare", {"level", "shape"}) == "shape";
+        if (n->has("compare"))
+          w.shape_only = schema("fit.curves." + key).choice(*n, "compare") == "shape";
       }
     };
     weight("shear_stress", s.shear_stress);
@@ -187,10 +189,8 @@ FitSettings read_fit(const io::InputNode& f) {
 
 CalibrationSpec read_calibration_spec(const fs::path& file, const fs::path& default_store) {
   const io::InputNode root = io::InputNode::load_file(file);
-  root.expect_keys({"kind", "name", "title", "start_model", "model_out", "store", "dem", "tests",
-                    "fit", "notes"});
-  if (root.choice("kind", {"calibration"}) != "calibration")
-    root.fail("kind", "must be calibration");
+  schema("").expect_keys(root);
+  if (schema("").choice(root, "kind") != "calibration") root.fail("kind", "must be calibration");
   CalibrationSpec s;
   s.file = file;
   s.name = root.text("name");

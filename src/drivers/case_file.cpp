@@ -9,6 +9,7 @@
 #include "core/constants.hpp"
 #include "core/dimension.hpp"
 #include "core/quantity.hpp"
+#include "drivers/case_file_schema.hpp"
 
 namespace aspi::drivers {
 
@@ -18,11 +19,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// ALA 2001 coating classes accepted under pipe.ala_coating (guidelines::coating_from_name).
-const std::vector<std::string>& ala_coatings() {
-  static const std::vector<std::string> names = {
-      "concrete", "coal_tar", "rough_steel", "smooth_steel", "fusion_bonded_epoxy", "polyethylene"};
-  return names;
+/// A section of the case-file schema (case_file_schema.cpp): its keys and choices.
+const io::InputSection& schema(const std::string& path) {
+  return element_case_schema().section(path);
 }
 
 /// An optional quantity checked against [lo, hi] (SI).
@@ -43,10 +42,10 @@ std::optional<double> optional_number(const io::InputNode& node, const std::stri
 /// Reads `protocol:`; `step` (m) is the displacement increment already read.
 ShearProtocol read_protocol(const io::InputNode& root, double step) {
   const io::InputNode p = root.at("protocol");
-  const std::string type = p.choice("type", {"monotonic", "cyclic"});
+  const std::string type = schema("protocol").choice(p, "type");
+  schema("protocol").expect_keys(p, type);
   ShearProtocol protocol;
   if (type == "monotonic") {
-    p.expect_keys({"type", "displacement"});
     protocol.monotonic_displacement =
         p.quantity_in("displacement", dim::length, 0.0, kMaxProtocolTravel, false, true);
     if (protocol.monotonic_displacement < step)
@@ -54,7 +53,6 @@ ShearProtocol read_protocol(const io::InputNode& root, double step) {
                                  "); got " + p.text("displacement"));
     return protocol;
   }
-  p.expect_keys({"type", "amplitude", "cycles", "post_cyclic_displacement"});
   protocol.cycles = p.integer("cycles");
   if (protocol.cycles < 0) p.fail("cycles", "must be an integer >= 0; got " + p.text("cycles"));
   protocol.amplitude = p.quantity_in("amplitude", dim::length, 0.0, kInf, true, true);
@@ -94,7 +92,7 @@ ShearProtocol read_protocol(const io::InputNode& root, double step) {
 
 PipeGeometry read_pipe(const io::InputNode& root) {
   const io::InputNode p = root.at("pipe");
-  p.expect_keys({"diameter", "wall_thickness", "density", "contents_weight", "ala_coating"});
+  schema("pipe").expect_keys(p);
   PipeGeometry pipe;
   pipe.D = p.quantity_in("diameter", dim::length, 0.0, 10.0, false, true);
   pipe.wall = p.quantity_in("wall_thickness", dim::length, 0.0, 0.5 * pipe.D, false, false);
@@ -109,13 +107,7 @@ MeasuredResults read_measured(const io::InputNode& root, CaseKind kind) {
   const auto node = root.find("measured");
   if (!node) return m;
   const io::InputNode& n = *node;
-  if (kind == CaseKind::pullout) {
-    n.expect_keys({"peak_resistance", "critical_displacement", "residual_resistance",
-                   "degradation_factor", "post_cyclic_factor", "settlement", "dgamma", "psi_max",
-                   "degree_of_saturation", "source"});
-  } else {
-    n.expect_keys({"peak_shear_stress", "peak_friction_angle", "degree_of_saturation", "source"});
-  }
+  schema("measured").expect_keys(n, case_kind_name(kind));
   m.peak_resistance =
       optional_quantity(n, "peak_resistance", dim::force_per_length, 0.0, kInf, false);
   m.critical_displacement =
@@ -144,15 +136,9 @@ CaseDefinition read_case(const io::InputNode& root) {
   CaseDefinition c;
   c.file = root.file();
   c.name = root.file().stem().string();
-  const std::string kind = root.choice("kind", {"pullout", "direct_shear"});
+  const std::string kind = schema("").choice(root, "kind");
   c.kind = kind == "pullout" ? CaseKind::pullout : CaseKind::direct_shear;
-  if (c.kind == CaseKind::pullout) {
-    root.expect_keys({"kind", "title", "interface", "pipe", "box", "suction", "protocol", "step",
-                      "measured", "notes"});
-  } else {
-    root.expect_keys({"kind", "title", "interface", "normal", "suction", "protocol", "step",
-                      "measured", "notes"});
-  }
+  schema("").expect_keys(root, kind);
   c.title = root.text("title");
   c.step = root.has("step") ? root.quantity_in("step", dim::length, 0.0, kMaxStep, false, true)
                             : kDefaultStep;
@@ -162,15 +148,14 @@ CaseDefinition read_case(const io::InputNode& root) {
   if (c.kind == CaseKind::pullout) {
     c.pipe = read_pipe(root);
     const io::InputNode pipe = root.at("pipe");
-    if (pipe.has("ala_coating")) c.ala_coating = pipe.choice("ala_coating", ala_coatings());
+    if (pipe.has("ala_coating")) c.ala_coating = schema("pipe").choice(pipe, "ala_coating");
     const io::InputNode box = root.at("box");
-    box.expect_keys({"nominal_pressure"});
+    schema("box").expect_keys(box);
     c.nominal_pressure = box.quantity_in("nominal_pressure", dim::pressure, 0.0, 1e8, false, true);
   } else {
     const io::InputNode normal = root.at("normal");
-    const std::string type = normal.choice("type", {"cnl", "cns"});
-    normal.expect_keys(type == "cns" ? std::vector<std::string>{"type", "stress", "stiffness"}
-                                     : std::vector<std::string>{"type", "stress"});
+    const std::string type = schema("normal").choice(normal, "type");
+    schema("normal").expect_keys(normal, type);
     c.normal_stress = normal.quantity_in("stress", dim::pressure, 0.0, 1e8, false, true);
     c.normal = type == "cns" ? interface::NormalCondition::cns(normal.quantity_in(
                                    "stiffness", dim::stiffness_per_area, 0.0, 1e15, false, true))

@@ -6,6 +6,7 @@
 
 #include "core/dimension.hpp"
 #include "drivers/direct_shear.hpp"
+#include "drivers/model_file_schema.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "soil/k0.hpp"
 #include "soil/roughness.hpp"
@@ -16,26 +17,8 @@ namespace aspi::drivers {
 namespace dim = core::dim;
 
 SoilProperties read_soil(const io::InputNode& node) {
-  node.expect_keys({"kind",
-                    "name",
-                    "provenance",
-                    "d50",
-                    "specific_gravity",
-                    "e_max",
-                    "e_min",
-                    "relative_density",
-                    "void_ratio",
-                    "unit_weight",
-                    "phi_peak",
-                    "phi_cs",
-                    "K0",
-                    "K0_unsaturated_drop",
-                    "shear_modulus",
-                    "retention",
-                    "critical_state",
-                    "notes",
-                    "plastic_limit",
-                    "liquid_limit"});
+  const io::InputSchema& schema = soil_model_schema();
+  schema.section("").expect_keys(node);
   SoilProperties s;
   s.name = node.text("name");
   s.d50 = node.quantity_in("d50", dim::length, 1e-7, 0.1, false, true);
@@ -54,20 +37,20 @@ SoilProperties read_soil(const io::InputNode& node) {
   s.K0 = node.has("K0") ? node.number_in("K0", 0.0, 3.0, false, true) : soil::k0_jaky(s.phi_peak);
   s.K0_unsaturated_drop = node.number_or("K0_unsaturated_drop", 0.0);
   const io::InputNode g = node.at("shear_modulus");
-  g.expect_keys({"A", "m", "p_ref", "G_ref", "kappa", "source"});
+  schema.section("shear_modulus").expect_keys(g);
   s.G_A = g.number_in("A", 0.0, 1e6, false, true);
   s.G_m = g.number_in("m", 0.0, 2.0, true, true);
   s.G_p_ref = g.quantity_or("p_ref", dim::pressure, 100e3);
   s.G_ref = g.quantity_or("G_ref", dim::pressure, 100e3);
   s.kappa_G = g.number_or("kappa", 1.0);
   if (auto r = node.find("retention")) {
-    r->expect_keys({"a", "n", "m", "source"});
+    schema.section("retention").expect_keys(*r);
     s.retention.a = r->quantity_in("a", dim::inverse_pressure, 0.0, 1.0, false, true);
     s.retention.n = r->number_in("n", 0.0, 20.0, false, true);
     s.retention.m = r->number_in("m", 0.0, 20.0, false, true);
   }
   const io::InputNode cs = node.at("critical_state");
-  cs.expect_keys({"e_Gamma", "lambda", "xi", "rise_with_desaturation", "source"});
+  schema.section("critical_state").expect_keys(cs);
   s.e_Gamma = cs.number_in("e_Gamma", s.e_min, 5.0, false, true);
   s.lambda_c = cs.number_in("lambda", 0.0, 1.0, true, true);
   s.xi = cs.number_in("xi", 0.0, 2.0, false, true);
@@ -94,15 +77,15 @@ double cnl_peak_ratio(const interface::CnsInterfaceParameters& p, double sigma_n
 }  // namespace
 
 InterfaceDefinition read_interface_model(const io::InputNode& node) {
-  node.expect_keys({"kind", "name", "provenance", "soil", "surface", "friction", "cns_model",
-                    "unsaturated", "notes"});
+  const io::InputSchema& schema = interface_model_schema();
+  schema.section("").expect_keys(node);
   InterfaceDefinition d;
   d.name = node.text("name");
   d.soil = read_soil(node.include_or_inline("soil"));
   const SoilProperties& soil = d.soil;
 
   const io::InputNode surface = node.at("surface");
-  surface.expect_keys({"name", "R_max", "hardness_HRA", "source"});
+  schema.section("surface").expect_keys(surface);
   d.surface = surface.text("name");
   const double R_max = surface.quantity_in("R_max", dim::length, 0.0, 0.1, true, true);
   d.hardness_HRA = surface.number_in("hardness_HRA", 0.0, 100.0, false, true);
@@ -115,7 +98,7 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
 
   // Friction: measured interface direct-shear angles where given, otherwise the f_R law.
   if (auto fr = node.find("friction")) {
-    fr->expect_keys({"delta_peak", "delta_cs", "source"});
+    schema.section("friction").expect_keys(*fr);
     d.delta_peak = fr->quantity_in("delta_peak", dim::angle, 0.0, M_PI / 2, false, false);
     d.delta_cs = fr->quantity_in("delta_cs", dim::angle, 0.0, d.delta_peak, false, true);
   } else {
@@ -125,9 +108,7 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
 
   interface::CnsInterfaceParameters& p = d.parameters;
   const io::InputNode m = node.at("cns_model");
-  m.expect_keys({"k_t", "k_n", "n_e", "h_hat", "A_d", "n_d", "n_b", "peak_reference_stress",
-                 "c_alpha", "A_z", "c_zeta", "de_zeta", "psi_formed", "band_thickness_d50",
-                 "unloading_ratio", "cohesion", "source"});
+  schema.section("cns_model").expect_keys(m);
   p.M_c = std::tan(d.delta_cs);
   p.k_t = m.quantity_in("k_t", dim::stiffness_per_area, 0.0, 1e12, false, true);
   p.k_n = m.quantity_in("k_n", dim::stiffness_per_area, 0.0, 1e12, false, true);
@@ -143,7 +124,7 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   d.unloading_ratio = m.number_or("unloading_ratio", 1.0);
   if (d.unloading_ratio < 1.0) m.fail("unloading_ratio", "must be >= 1 (unloading is stiffer)");
   const io::InputNode band = m.at("band_thickness_d50");
-  band.expect_keys({"smooth", "rough"});
+  schema.section("cns_model.band_thickness_d50").expect_keys(band);
   const double n_min = band.number_in("smooth", 0.0, 1000.0, false, true);
   const double n_max = band.number_in("rough", n_min, 1000.0, true, true);
   p.t_s = soil.d50 * (n_min + (n_max - n_min) * d.roughness_share);
@@ -156,7 +137,7 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   p.swrc = soil.retention;
   p.de_Gamma_s = soil.de_Gamma_s;
   if (auto u = node.find("unsaturated")) {
-    u->expect_keys({"kappa_int", "source"});
+    schema.section("unsaturated").expect_keys(*u);
     p.kappa_int = u->number_in("kappa_int", 0.0, 10.0);
   }
 

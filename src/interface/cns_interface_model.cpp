@@ -43,16 +43,22 @@ void residual(const CnsInterfaceParameters& p, const CnsStepConstants& c, const 
   const Ad du = u1 - in.u0;
   const Ad dv = v1 - in.v0;
   const double scale = std::max(in.sigma0 + c.bishop_shift + c.attraction, 1.0);
+  // Fabric terms over the step: the back-stress relaxes exactly, and the reversal contraction
+  // and band memory follow the slip against it integrated along the step (science.md section
+  // 10); the stress-dilatancy and hardening use the end-of-step state (backward Euler).
+  const Ad against = slip_against_back_stress<Ad>(p, in.s, in.alpha0, dl);
+  const Ad opening = r.d_stress * dl - p.A_z * r.room * against;  // plastic opening (m)
   R(0) = (tau - in.tau0 - r.K_t * (du - in.s * dl)) / scale;
-  R(1) = (sigma - in.sigma0 + r.K_n * (dv - r.d * dl)) / scale;
+  R(1) = (sigma - in.sigma0 + r.K_n * (dv - opening)) / scale;
   if (in.plastic) {
     R(2) = (r.K_p * dl - in.s * ((tau - in.tau0) - r.eta * (sigma - in.sigma0))) / scale;
   } else {
     R(2) = dl * p.h;
   }
-  R(3) = e - in.e0 - r.de * dl;
-  R(4) = alpha - in.alpha0 - r.dalpha * dl;
-  R(5) = zeta - in.zeta0 - r.dzeta * dl;
+  R(3) = e - in.e0 - (1.0 + e) * opening / p.t_s;
+  R(4) = alpha - back_stress_after<Ad>(p, in.s, in.alpha0, dl);
+  using std::exp;
+  R(5) = (1.0 - zeta) - (1.0 - in.zeta0) * exp(-p.c_zeta * p.A_z * r.room * r.formed * against);
 }
 
 struct Solution {
@@ -63,10 +69,16 @@ struct Solution {
   std::string why;
 };
 
-Solution solve(const CnsInterfaceParameters& p, const CnsStepConstants& c, const StepInput& in) {
+/// Newton iterations from the start of the step, or from `guess` where given.
+Solution solve(const CnsInterfaceParameters& p, const CnsStepConstants& c, const StepInput& in,
+               const Eigen::Matrix<double, kUnknowns, 1>* guess = nullptr) {
   Solution sol;
   Eigen::Matrix<double, kUnknowns, 1> x;
   x << in.tau0, in.sigma0, 0.0, in.e0, in.alpha0, in.zeta0;
+  if (guess) {
+    x = *guess;
+    if (!in.plastic) x(2) = 0.0;
+  }
   auto evaluate = [&](const Eigen::Matrix<double, kUnknowns, 1>& xv,
                       Eigen::Matrix<double, kUnknowns, 1>& Rv) -> bool {
     Eigen::Matrix<Ad, kUnknowns, 1> xa;
@@ -96,7 +108,7 @@ Solution solve(const CnsInterfaceParameters& p, const CnsStepConstants& c, const
       sol.converged = true;
       return sol;
     }
-    const Eigen::Matrix<double, kUnknowns, 1> dx = sol.J.fullPivLu().solve(-R);
+    const Eigen::Matrix<double, kUnknowns, 1> dx = sol.J.partialPivLu().solve(-R);
     if (!dx.allFinite()) break;
     // Backtracking keeps the iterate inside the admissible region (sigma* > 0).
     double step = 1.0;
@@ -178,25 +190,41 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   const double du = in.u1 - in.u0;
   in.s = du > 0.0 ? 1.0 : du < 0.0 ? -1.0 : (in.tau0 >= 0.0 ? 1.0 : -1.0);
 
-  in.plastic = true;
-  Solution sol = solve(p_, c, in);
-  if (sol.converged && sol.x(2) < 0.0) {  // plastic multiplier negative: the step is elastic
-    in.plastic = false;
-    sol = solve(p_, c, in);
-  } else if (!sol.converged) {
-    // A plastic solution may not exist for a step that is elastic; try the elastic branch.
-    StepInput el = in;
-    el.plastic = false;
-    Solution sel = solve(p_, c, el);
-    if (sel.converged) {
-      const CnsRates<double> r =
-          cns_rates<double>(p_, c, in.s, sel.x(0), sel.x(1), sel.x(3), sel.x(4), sel.x(5));
-      const double load = in.s * ((sel.x(0) - in.tau0) - r.eta * (sel.x(1) - in.sigma0));
-      if (load <= 0.0 || r.K_p <= 0.0) {
-        in = el;
-        sol = sel;
+  // A repeated trial from the same start (a section's equilibrium iterations) starts at the
+  // last solution; the plastic multiplier is recovered from the plastic slip.
+  Eigen::Matrix<double, kUnknowns, 1> guess;
+  const bool warm = data.warm_start && s1.internal.size() == static_cast<std::size_t>(kCount);
+  if (warm)
+    guess << s1.forces[0], s1.forces[1],
+        std::max(0.0, in.s * (s1.internal[kPlasticSlip] - s0.internal[kPlasticSlip])),
+        s1.internal[kVoidRatio], s1.internal[kBackStress], s1.internal[kBandMemory];
+  // Plastic first; an elastic step shows as a negative multiplier, or as a plastic solution
+  // that does not exist. A warm start that fails is retried from the start of the step.
+  const StepInput given = in;
+  Solution sol;
+  for (const Eigen::Matrix<double, kUnknowns, 1>* start :
+       {warm ? &guess : nullptr, static_cast<decltype(&guess)>(nullptr)}) {
+    in = given;
+    in.plastic = true;
+    sol = solve(p_, c, in, start);
+    if (sol.converged && sol.x(2) < 0.0) {
+      in.plastic = false;
+      sol = solve(p_, c, in, start);
+    } else if (!sol.converged) {
+      StepInput el = in;
+      el.plastic = false;
+      Solution sel = solve(p_, c, el, start);
+      if (sel.converged) {
+        const CnsRates<double> r =
+            cns_rates<double>(p_, c, in.s, sel.x(0), sel.x(1), sel.x(3), sel.x(4), sel.x(5));
+        const double load = in.s * ((sel.x(0) - in.tau0) - r.eta * (sel.x(1) - in.sigma0));
+        if (load <= 0.0 || r.K_p <= 0.0) {
+          in = el;
+          sol = sel;
+        }
       }
     }
+    if (sol.converged || !start) break;
   }
   if (!sol.converged) {
     data.message = sol.why;
@@ -212,11 +240,13 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   const CnsRates<double> r1 =
       cns_rates<double>(p_, c, in.s, sol.x(0), sol.x(1), sol.x(3), sol.x(4), sol.x(5));
   s1.internal[kPlasticSlip] = s0.internal[kPlasticSlip] + in.s * dl;
-  s1.internal[kPlasticOpening] = s0.internal[kPlasticOpening] + r1.d * dl;
+  s1.internal[kPlasticOpening] =
+      s0.internal[kPlasticOpening] + r1.d_stress * dl -
+      p_.A_z * r1.room * slip_against_back_stress<double>(p_, in.s, in.alpha0, dl);
 
   if (data.tangent_request == TangentRequest::consistent) {
     // Implicit function theorem: dx/dq = -J^{-1} dR/dq, q = [u1, v1].
-    const Eigen::Matrix<double, kUnknowns, 2> dxdq = sol.J.fullPivLu().solve(-sol.Jq);
+    const Eigen::Matrix<double, kUnknowns, 2> dxdq = sol.J.partialPivLu().solve(-sol.Jq);
     data.tangent = {dxdq(0, 0), dxdq(0, 1), dxdq(1, 0), dxdq(1, 1)};
   }
   // A step much longer than the hardening length 1/h is integrated but not vouched for.

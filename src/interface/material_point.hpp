@@ -39,6 +39,9 @@ struct StepData {
   PointState s1;
   ExternalState external;
   TangentRequest tangent_request = TangentRequest::consistent;
+  /// s1's forces and internal state hold a guess of the solution (the result of a trial from
+  /// the same s0 to nearby gradients): a model may start its iterations there.
+  bool warm_start = false;
   /// d[tau, sigma_n]/d[u, v] at the end of the step, row-major (Pa/m).
   std::array<double, 4> tangent{};
   /// Ratio of the largest step the model would like to the one it was given (>= 1 is fine).

@@ -8,28 +8,59 @@
 namespace aspi::interface {
 
 /// Holds one integration point's state for a structural solver: trial() integrates from the
-/// committed state; update() commits after global convergence; revert() rolls back.
+/// committed state; update() commits after global convergence; revert() rolls back. Inside one
+/// structural trial a caller may split the increment into substeps: advance() makes the last
+/// trial the start of the next (the base), restart() goes back to the committed state.
 class MaterialPointState {
  public:
   MaterialPointState(const InterfaceModel& model, double sigma_n0, ExternalState external)
       : model_(&model),
         committed_(model.initial_state(sigma_n0, external)),
         trial_(committed_),
+        base_(committed_),
         external_(external) {}
 
-  /// Integrates to the gradients [u, v]; the result and tangent stay in the trial state.
+  /// Integrates from the base state to the gradients [u, v]; the result and tangent stay in the
+  /// trial state.
   IntegrationStatus trial(double u, double v, TangentRequest request = TangentRequest::consistent) {
-    data_.s0 = committed_;
-    data_.s1 = committed_;
+    data_.s0 = base_;
+    data_.s1 = warm_ ? trial_ : base_;  // a repeated trial from the same base starts at the last
     data_.s1.gradients = {u, v};
     data_.external = external_;
     data_.tangent_request = request;
+    data_.warm_start = warm_;
     const IntegrationStatus status = model_->integrate(data_);
     trial_ = data_.s1;
+    warm_ = status != IntegrationStatus::failed;
     return status;
   }
-  void update() { committed_ = trial_; }
-  void revert() { trial_ = committed_; }
+  void update() {
+    committed_ = trial_;
+    base_ = committed_;
+    warm_ = false;
+  }
+  void revert() {
+    trial_ = committed_;
+    base_ = committed_;
+    warm_ = false;
+  }
+  /// The last trial becomes the start of the next one (end of a substep); nothing is committed.
+  void advance() {
+    base_ = trial_;
+    warm_ = false;
+  }
+  /// The next trial starts from `state`, the end of an earlier substep from this committed state.
+  void set_base(const PointState& state) {
+    base_ = state;
+    trial_ = state;
+    warm_ = false;
+  }
+  /// The next trial starts from the committed state again (a new set of substeps).
+  void restart() {
+    base_ = committed_;
+    trial_ = committed_;
+    warm_ = false;
+  }
   void set_external(const ExternalState& external) { external_ = external; }
   /// Appends the committed state to `out` (gradients, forces, internal variables: a checkpoint).
   void save(std::vector<double>& out) const {
@@ -44,10 +75,13 @@ class MaterialPointState {
     for (double& f : committed_.forces) f = *in++;
     for (double& q : committed_.internal) q = *in++;
     trial_ = committed_;
+    base_ = committed_;
+    warm_ = false;
   }
 
   const PointState& committed() const { return committed_; }
   const PointState& trial_state() const { return trial_; }
+  const PointState& base() const { return base_; }
   const std::array<double, 4>& tangent() const { return data_.tangent; }
   const std::string& message() const { return data_.message; }
   const InterfaceModel& model() const { return *model_; }
@@ -56,6 +90,8 @@ class MaterialPointState {
   const InterfaceModel* model_;
   PointState committed_;
   PointState trial_;
+  PointState base_;    // start of the next trial: committed_, or the end of the last substep
+  bool warm_ = false;  // trial_ came from base_: the next trial may start its iterations there
   ExternalState external_;
   StepData data_;
 };

@@ -36,6 +36,7 @@ PipeSection::PipeSection(const InterfaceModel& model, const PipeSectionSetup& se
   double sum_cos2 = 0.0;
   for (int i = 0; i < kPoints; ++i) {
     theta_[i] = i * pi / 4.0;
+    cos_theta_[i] = std::cos(theta_[i]);
     omega_[i] = (i == 0 || i == kPoints - 1) ? 1.0 / 8.0 : 2.0 / 8.0;
     sigma0_[i] = sigma_geo[i];
     sum_cos2 += omega_[i] * std::cos(theta_[i]) * std::cos(theta_[i]);
@@ -54,20 +55,122 @@ double PipeSection::weighted_mean(const std::array<double, kPoints>& values) con
   return sum;
 }
 
-double PipeSection::surroundings(int i, double v, double& slope) const {
+double PipeSection::surroundings(double v, double v_max, double& slope) const {
   const double k = setup_.k_cns;
-  if (v >= v_max_[i]) {
+  if (v >= v_max) {
     slope = k;
     return k * v;
   }
   slope = k * setup_.unloading_ratio;
-  return k * v_max_[i] - slope * (v_max_[i] - v);
+  return k * v_max - slope * (v_max - v);
 }
 
 bool PipeSection::trial(double u, std::string& why) {
+  if (!(setup_.max_substep > 0.0)) throw std::invalid_argument("max_substep must be > 0");
+  const double du = u - points_[0].committed().gradients[0];
+  if (linearisable_ && std::abs(du) <= setup_.linear_slip) {
+    // A slip increment far below every length of the model: the committed consistent tangent
+    // answers it to second order, and the points stay at their committed state.
+    for (auto& p : points_) p.restart();
+    w_ = w_committed_;
+    linear_ = true;
+    T_linear_ = T_committed_ + dT_du_committed_ * du;
+    dT_du_ = dT_du_committed_;
+    return true;
+  }
+  linear_ = false;
+  const double pieces = std::ceil(std::abs(du) / setup_.max_substep - 1e-9);
+  if (pieces <= kMaxGrid && grid_substeps(u, why)) return true;
+  int n = pieces < kMaxSubsteps ? std::max(1, static_cast<int>(4 * pieces)) : kMaxSubsteps;
+  n = std::min(n, kMaxSubsteps);
+  for (;;) {
+    if (substeps(u, n, why)) return true;
+    if (n >= kMaxSubsteps) break;
+    n = std::min(4 * n, kMaxSubsteps);
+  }
+  why += " (in " + std::to_string(n) + " substeps)";
+  for (auto& p : points_) p.restart();
+  w_ = w_committed_;
+  return false;
+}
+
+double PipeSection::grid_opening(int k, int i) const {
+  return k == 0 ? points_[i].committed().gradients[1]
+                : chain_[static_cast<std::size_t>(k - 1)].points[i].gradients[1];
+}
+
+bool PipeSection::grid_substeps(double u, std::string& why) {
+  const double u0 = points_[0].committed().gradients[0];
+  const double h = setup_.max_substep;
+  const double sign = u >= u0 ? 1.0 : -1.0;
+  const double length = std::abs(u - u0);
+  // m full grid steps, then a last substep of (0, h].
+  const int m = std::max(0, static_cast<int>(std::ceil(length / h - 1e-9)) - 1);
+  if (sign != chain_sign_) {
+    chain_.clear();
+    chain_sign_ = sign;
+  }
+  const int k0 = std::min(m, static_cast<int>(chain_.size()));
+  if (k0 == 0) {
+    for (auto& p : points_) p.restart();
+    v_max_trial_ = v_max_;
+  } else {
+    const GridState& g = chain_[static_cast<std::size_t>(k0 - 1)];
+    for (int i = 0; i < kPoints; ++i) points_[i].set_base(g.points[i]);
+    v_max_trial_ = g.v_max;
+  }
+  Eigen::Matrix<double, kPoints, 1> guess;
+  auto extrapolate = [&](int k, double f) {  // openings of grid k plus f times the last step
+    for (int i = 0; i < kPoints; ++i)
+      guess(i) = grid_opening(k, i) + f * (grid_opening(k, i) - grid_opening(k - 1, i));
+  };
+  for (int k = k0 + 1; k <= m; ++k) {
+    if (k > 1) extrapolate(k - 1, 1.0);
+    if (!equilibrate(u0 + sign * k * h, k > 1 ? &guess : nullptr, why)) return false;
+    for (int i = 0; i < kPoints; ++i) v_max_trial_[i] = std::max(v_max_trial_[i], opening(i));
+    for (auto& p : points_) p.advance();
+    GridState g;
+    for (int i = 0; i < kPoints; ++i) g.points[i] = points_[i].base();
+    g.v_max = v_max_trial_;
+    chain_.push_back(std::move(g));
+  }
+  if (m > 0) extrapolate(m, (length - m * h) / h);
+  if (!equilibrate(u, m > 0 ? &guess : nullptr, why)) return false;
+  for (int i = 0; i < kPoints; ++i) v_max_trial_[i] = std::max(v_max_trial_[i], opening(i));
+  return true;
+}
+
+bool PipeSection::substeps(double u, int n, std::string& why) {
+  const double u0 = points_[0].committed().gradients[0];
+  for (auto& p : points_) p.restart();
+  v_max_trial_ = v_max_;
+  // Equal substeps: each starts its openings where the last two extrapolate to.
+  Eigen::Matrix<double, kPoints, 1> v_last, v_guess;
+  for (int k = 1; k <= n; ++k) {
+    const double u_k = k == n ? u : u0 + (u - u0) * (static_cast<double>(k) / n);
+    Eigen::Matrix<double, kPoints, 1> v_start;
+    for (int i = 0; i < kPoints; ++i) v_start(i) = points_[i].base().gradients[1];
+    if (k > 1) v_guess = 2.0 * v_start - v_last;
+    if (!equilibrate(u_k, k > 1 ? &v_guess : nullptr, why)) return false;
+    v_last = v_start;
+    for (int i = 0; i < kPoints; ++i) v_max_trial_[i] = std::max(v_max_trial_[i], opening(i));
+    if (k < n)
+      for (auto& p : points_) p.advance();
+  }
+  return true;
+}
+
+bool PipeSection::equilibrate(double u, const Eigen::Matrix<double, kPoints, 1>* guess,
+                              std::string& why) {
   constexpr double pi = 3.14159265358979323846;
+  // The surroundings' loading branch is that of the substep's start (v_max of the base).
+  std::array<double, kPoints> v_max{};
   Eigen::Matrix<double, kPoints, 1> v;
-  for (int i = 0; i < kPoints; ++i) v(i) = points_[i].committed().gradients[1];
+  for (int i = 0; i < kPoints; ++i) {
+    v(i) = points_[i].base().gradients[1];
+    v_max[i] = std::max(v_max_trial_[i], v(i));
+  }
+  if (guess) v = *guess;
   const double scale = std::max(setup_.sigma_c, 1e3);
   for (int it = 0; it < 40; ++it) {
     // Upward soil force for vertical equilibrium: F = W + pi D sum_j omega_j dsigma_j cos(theta_j),
@@ -75,8 +178,8 @@ bool PipeSection::trial(double u, std::string& why) {
     std::array<double, kPoints> ds{}, slope{};
     double F = setup_.weight;
     for (int j = 0; j < kPoints; ++j) {
-      ds[j] = surroundings(j, v(j), slope[j]);
-      F += pi * setup_.D * omega_[j] * ds[j] * std::cos(theta_[j]);
+      ds[j] = surroundings(v(j), v_max[j], slope[j]);
+      F += pi * setup_.D * omega_[j] * ds[j] * cos_theta_[j];
     }
     Eigen::Matrix<double, kPoints, 1> f;
     Eigen::Matrix<double, kPoints, kPoints> J;
@@ -87,7 +190,7 @@ bool PipeSection::trial(double u, std::string& why) {
       }
       f(i) = points_[i].trial_state().forces[1] - (sigma0_[i] + ds[i] + phi_[i] * F);
       for (int j = 0; j < kPoints; ++j)
-        J(i, j) = -phi_[i] * slope[j] * pi * setup_.D * omega_[j] * std::cos(theta_[j]);
+        J(i, j) = -phi_[i] * slope[j] * pi * setup_.D * omega_[j] * cos_theta_[j];
       J(i, i) += points_[i].tangent()[3] - slope[i];
     }
     if (f.lpNorm<Eigen::Infinity>() < 1e-11 * scale) {
@@ -98,6 +201,7 @@ bool PipeSection::trial(double u, std::string& why) {
         return false;
       }
       // Implicit function theorem on f(v; u) = 0: dv/du = -J^-1 df/du, df_i/du = dsigma_i/du.
+      // With substeps this is the tangent of the last one, from its start.
       Eigen::Matrix<double, kPoints, 1> df_du;
       for (int i = 0; i < kPoints; ++i) df_du(i) = points_[i].tangent()[2];
       const Eigen::Matrix<double, kPoints, 1> dv_du = J.partialPivLu().solve(-df_du);
@@ -119,15 +223,23 @@ bool PipeSection::trial(double u, std::string& why) {
 }
 
 void PipeSection::update() {
+  if (linear_) return;  // the points keep the state the linearisation is taken about
+  chain_.clear();
+  T_committed_ = resistance();
+  dT_du_committed_ = dT_du_;
+  linearisable_ = true;
   for (int i = 0; i < kPoints; ++i) {
     points_[i].update();
-    v_max_[i] = std::max(v_max_[i], points_[i].committed().gradients[1]);
+    v_max_[i] = std::max(v_max_trial_[i], points_[i].committed().gradients[1]);
   }
+  v_max_trial_ = v_max_;
   w_committed_ = w_;
 }
 
 void PipeSection::revert() {
+  linear_ = false;
   for (auto& p : points_) p.revert();
+  v_max_trial_ = v_max_;
   w_ = w_committed_;
 }
 
@@ -135,16 +247,28 @@ void PipeSection::save(std::vector<double>& out) const {
   for (const auto& p : points_) p.save(out);
   out.insert(out.end(), v_max_.begin(), v_max_.end());
   out.push_back(w_committed_);
+  out.push_back(linearisable_ ? 1.0 : 0.0);
+  out.push_back(T_committed_);
+  out.push_back(dT_du_committed_);
 }
 
 void PipeSection::restore(const double*& in) {
   for (auto& p : points_) p.restore(in);
   for (double& v : v_max_) v = *in++;
+  v_max_trial_ = v_max_;
   w_committed_ = *in++;
   w_ = w_committed_;
+  chain_.clear();
+  linearisable_ = *in++ != 0.0;
+  T_committed_ = *in++;
+  dT_du_committed_ = *in++;
+  dT_du_ = dT_du_committed_;
+  linear_ = false;
 }
 
 double PipeSection::mean_shear_stress() const {
+  constexpr double pi = 3.14159265358979323846;
+  if (linear_) return T_linear_ / (pi * setup_.D);
   std::array<double, kPoints> tau{};
   for (int i = 0; i < kPoints; ++i) tau[i] = points_[i].trial_state().forces[0];
   return weighted_mean(tau);
@@ -152,6 +276,7 @@ double PipeSection::mean_shear_stress() const {
 
 double PipeSection::resistance() const {
   constexpr double pi = 3.14159265358979323846;
+  if (linear_) return T_linear_;
   return pi * setup_.D * mean_shear_stress();
 }
 

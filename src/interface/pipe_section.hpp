@@ -2,6 +2,7 @@
 // circumference, each confined by the cavity stiffness 4G/D, and the pipe's vertical equilibrium.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
 #include <vector>
@@ -31,6 +32,15 @@ struct PipeSectionSetup {
   /// Unloading/reloading stiffness of the surroundings relative to k_cns (>= 1): cavity expansion
   /// loads the soil plastically with the large-strain modulus; it unloads elastically, stiffer.
   double unloading_ratio = 1.0;
+  /// Largest slip increment integrated in one go (m): a longer trial (a structural solver's
+  /// Newton iterate) is split into equal substeps no longer than this (the element tests'
+  /// largest step); a trial that fails is split again, into up to kMaxSubsteps.
+  double max_substep = 1e-4;
+  /// Slip increments from the committed state up to this (m) are answered by the committed
+  /// consistent tangent, without integrating (a pipeline's anchored stretches, whose nodes move
+  /// by round-off); the force error is of order k_t du^2 over the model's shortest length
+  /// (~0.05 mm). 0 (the element tests) integrates every trial.
+  double linear_slip = 0.0;
   VerticalSpring vertical;  ///< vertical soil spring for the pipe's rigid settlement
   ExternalState external;   ///< suction around the pipe
 };
@@ -40,12 +50,15 @@ struct PipeSectionSetup {
 class PipeSection {
  public:
   static constexpr int kPoints = 5;
+  static constexpr int kMaxSubsteps = 1024;
+  static constexpr int kMaxGrid = 1 << 16;  ///< longest chain of grid substeps kept per trial
   static const std::array<const char*, kPoints>& point_names();
 
   PipeSection(const InterfaceModel& model, const PipeSectionSetup& setup);
 
   /// Solves the normal openings of all points for axial slip u (m) and the resulting
-  /// settlement. Returns false (state unchanged) if a point or the Newton solve fails.
+  /// settlement, in substeps from the committed slip (see max_substep). Returns false (state
+  /// unchanged) if a point or the Newton solve fails even in the finest substeps.
   bool trial(double u, std::string& why);
   void update();
   void revert();
@@ -69,18 +82,46 @@ class PipeSection {
 
  private:
   double weighted_mean(const std::array<double, kPoints>& values) const;
-  /// Pressure change of the surroundings at point i for opening v, and its slope (Pa, Pa/m).
-  double surroundings(int i, double v, double& slope) const;
+  /// Pressure change of the surroundings at point i for opening v, and its slope (Pa, Pa/m),
+  /// given the largest opening reached so far v_max (m).
+  double surroundings(double v, double v_max, double& slope) const;
+  /// Integrates from the committed state to slip u in substeps on a grid of max_substep from the
+  /// committed slip, then one last substep to u. The grid states are kept until the next commit:
+  /// a structural solver's next Newton iterate in the same direction starts from the last one
+  /// below it, with the same result as integrating the whole way again.
+  bool grid_substeps(double u, std::string& why);
+  double grid_opening(int k, int i) const;  // opening of point i at grid state k (0: committed)
+  /// Integrates from the committed state to slip u in n equal substeps (the fallback when a grid
+  /// substep fails).
+  bool substeps(double u, int n, std::string& why);
+  /// Section equilibrium at slip u from the points' base states (one substep), the openings
+  /// starting from `guess` (m) where given, else from the base.
+  bool equilibrate(double u, const Eigen::Matrix<double, kPoints, 1>* guess, std::string& why);
 
   PipeSectionSetup setup_;
   std::vector<MaterialPointState> points_;
-  std::array<double, kPoints> theta_{};   // angle from the crown (rad)
-  std::array<double, kPoints> omega_{};   // circumferential weight (share of pi D)
-  std::array<double, kPoints> sigma0_{};  // geostatic contact pressure (Pa)
-  std::array<double, kPoints> phi_{};     // pressure per unit upward soil force (1/m)
-  std::array<double, kPoints> v_max_{};   // largest opening reached (committed), per point (m)
+  std::array<double, kPoints> theta_{};  // angle from the crown (rad)
+  std::array<double, kPoints> cos_theta_{};
+  std::array<double, kPoints> omega_{};        // circumferential weight (share of pi D)
+  std::array<double, kPoints> sigma0_{};       // geostatic contact pressure (Pa)
+  std::array<double, kPoints> phi_{};          // pressure per unit upward soil force (1/m)
+  std::array<double, kPoints> v_max_{};        // largest opening reached (committed), per point (m)
+  std::array<double, kPoints> v_max_trial_{};  // the same through the substeps of the trial (m)
   double w_ = 0.0, w_committed_ = 0.0;
   double dT_du_ = 0.0;  // dT/du of the last successful trial (N/m^2)
+  // The linearisation about the committed state (linear_slip): its force and tangent, and
+  // whether the last trial used it.
+  struct GridState {
+    std::array<PointState, kPoints> points;  // the points' states at the grid slip
+    std::array<double, kPoints> v_max;       // largest openings up to there (m)
+  };
+  std::vector<GridState> chain_;  // grid states from the committed slip, in the direction of
+  double chain_sign_ = 0.0;       // chain_sign_ (+1 or -1)
+  bool linearisable_ = false;
+  bool linear_ = false;
+  double T_committed_ = 0.0;      // N/m
+  double dT_du_committed_ = 0.0;  // N/m^2
+  double T_linear_ = 0.0;         // N/m
 };
 
 }  // namespace aspi::interface

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "core/errors.hpp"
 
@@ -33,6 +36,7 @@ PipelineAnalysis::~PipelineAnalysis() {
   if (F_) VecDestroy(&F_);
   if (S_) VecDestroy(&S_);
   if (E_) VecDestroy(&E_);
+  if (I_) VecDestroy(&I_);
   if (da_) DMDestroy(&da_);
 }
 
@@ -228,10 +232,6 @@ void PipelineAnalysis::revert_springs() {
 
 PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
   PetscFunctionBeginUser;
-  const PetscInt n_nodes = setup_.elements + 1;
-  auto fixed = [&](PetscInt node, int c) {
-    return (node == 0 && setup_.fixed_start[c]) || (node == n_nodes - 1 && setup_.fixed_end[c]);
-  };
   Vec xl;
   const NodeDofs* xa;
   PetscCall(DMGetLocalVector(da_, &xl));
@@ -259,12 +259,15 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
     PetscCall(DMDAVecGetArray(da_, f, &fa));
   }
   if (P) PetscCall(MatZeroEntries(P));
+  if (f) reaction_.fill(0.0);  // assemble_elements and the springs below add to it
 
   // Elements touching an owned node (the ghost element on each side included); each rank adds
   // only to its own rows, so every row is assembled exactly once.
   PetscCall(assemble_elements(xa, fa, P));
 
-  // Springs (lumped on tributary lengths) and fixed dofs of the owned nodes.
+  // Springs (lumped on tributary lengths) and held dofs of the owned nodes. A held dof's row is
+  // x - x_prescribed (identity in the Jacobian); what the pipe and soil would leave unbalanced
+  // there is the support reaction.
   for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
     const PetscInt k = i - xs_;
     const double l = tributary_length(static_cast<int>(i));
@@ -288,8 +291,10 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
       MatStencil row;
       row.i = i;
       row.c = c;
-      if (fixed(i, c)) {
-        if (fa) dof(fa[i], c) = dof(xa[i], c);  // prescribed zero
+      if (is_fixed(i, c)) {
+        const bool end = i == setup_.elements;
+        if (fa) dof(fa[i], c) = dof(xa[i], c) - setup_.prescribed(end, c, gf_);
+        if (fa && c < 3) reaction_[6 * end + c] += r_g[c];
         if (P) {
           const PetscScalar one = 1.0;
           PetscCall(MatSetValuesStencil(P, 1, &row, 1, &row, &one, ADD_VALUES));
@@ -385,6 +390,9 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   rec.newton_iterations = iterations;
   rec.cuts = cuts;
   double extremes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  // The support reactions live on the ranks that own the end nodes (zeros elsewhere).
+  std::array<double, 12> reaction{};
+  MPI_Reduce(reaction_.data(), reaction.data(), 12, MPI_DOUBLE, MPI_SUM, 0, comm_);
   if (rank_ == 0) {
     const int n = setup_.elements + 1;
     const PetscScalar *xz, *sz;
@@ -443,6 +451,17 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       // the larger of the two element ends at the node.
       p.sigma_vm.push_back(vm_max[i]);
     }
+    std::copy_n(reaction.begin(), 6, p.reaction_start.begin());
+    std::copy_n(reaction.begin() + 6, 6, p.reaction_end.begin());
+    // Chord rotations: the angle between each element's deformed and initial chord.
+    p.chord_rotation.resize(setup_.elements);
+    for (int e = 0; e < setup_.elements; ++e) {
+      const Eigen::Vector3d c0 = node_position_[e + 1] - node_position_[e];
+      const Eigen::Vector3d c1 =
+          c0 + Eigen::Vector3d(p.u[e + 1].ux - p.u[e].ux, p.u[e + 1].uy - p.u[e].uy,
+                               p.u[e + 1].uz - p.u[e].uz);
+      p.chord_rotation[e] = std::atan2(c0.cross(c1).norm(), c0.dot(c1));
+    }
     extremes[6] = *std::max_element(p.sigma_vm.begin(), p.sigma_vm.end());
     extremes[7] = *std::max_element(p.eps_bending.begin(), p.eps_bending.end());
     extremes[0] = *std::max_element(p.N.begin(), p.N.end());
@@ -455,6 +474,7 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     petsc_check(VecRestoreArrayRead(Sz, &sz), "VecRestoreArrayRead");
     profile_ = std::move(p);
   }
+  interface_results(profile_);  // collective; fills profile_ on rank 0
   MPI_Bcast(extremes, 8, MPI_DOUBLE, 0, comm_);
   rec.N_max = extremes[0];
   rec.N_min = extremes[1];
@@ -471,6 +491,63 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
   petsc_check(VecDestroy(&Ez), "VecDestroy");
   petsc_check(VecScatterDestroy(&e_to_zero), "VecScatterDestroy");
+}
+
+void PipelineAnalysis::interface_results(Profile& p) {
+  if (has_interface_ < 0) {
+    int local = 0;
+    for (const auto& a : axial_)
+      if (dynamic_cast<const PipeSectionSpring*>(a.get())) local = 1;
+    MPI_Allreduce(&local, &has_interface_, 1, MPI_INT, MPI_MAX, comm_);
+  }
+  if (!has_interface_) return;
+  if (!I_)
+    petsc_check(VecCreateMPI(comm_, kInterfaceResults * xm_, PETSC_DETERMINE, &I_), "VecCreate");
+  PetscScalar* ia;
+  petsc_check(VecGetArray(I_, &ia), "VecGetArray");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (PetscInt k = 0; k < xm_; ++k) {
+    double* out = ia + kInterfaceResults * k;
+    const auto* spring = dynamic_cast<const PipeSectionSpring*>(axial_[k].get());
+    if (!spring) {
+      std::fill(out, out + kInterfaceResults, nan);
+      continue;
+    }
+    // Committed states: output follows commit_springs().
+    const interface::PipeSection& section = spring->section();
+    out[0] = section.mean_shear_stress();
+    out[1] = section.mean_contact_pressure();
+    const interface::ModelInfo& info = section.point(0).model().info();
+    const int names[2] = {info.index_of("void_ratio"), info.index_of("plastic_slip")};
+    for (int q = 0; q < 2; ++q) {
+      double sum = 0.0;
+      for (int i = 0; i < interface::PipeSection::kPoints && names[q] >= 0; ++i)
+        sum += section.point(i).committed().internal[names[q]];
+      out[2 + q] = names[q] >= 0 ? sum / interface::PipeSection::kPoints : nan;
+    }
+    out[4] = section.settlement();
+  }
+  petsc_check(VecRestoreArray(I_, &ia), "VecRestoreArray");
+  VecScatter to_zero;
+  Vec Iz;
+  petsc_check(VecScatterCreateToZero(I_, &to_zero, &Iz), "VecScatterCreateToZero");
+  petsc_check(VecScatterBegin(to_zero, I_, Iz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  petsc_check(VecScatterEnd(to_zero, I_, Iz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  if (rank_ == 0) {
+    const PetscScalar* iz;
+    petsc_check(VecGetArrayRead(Iz, &iz), "VecGetArrayRead");
+    const int n = setup_.elements + 1;
+    std::vector<double>* fields[kInterfaceResults] = {
+        &p.interface_shear_stress, &p.interface_contact_pressure, &p.interface_void_ratio,
+        &p.interface_plastic_slip, &p.interface_settlement};
+    for (int q = 0; q < kInterfaceResults; ++q) {
+      fields[q]->resize(n);
+      for (int i = 0; i < n; ++i) (*fields[q])[i] = iz[kInterfaceResults * i + q];
+    }
+    petsc_check(VecRestoreArrayRead(Iz, &iz), "VecRestoreArrayRead");
+  }
+  petsc_check(VecDestroy(&Iz), "VecDestroy");
+  petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
 }
 
 }  // namespace aspi::pipeline

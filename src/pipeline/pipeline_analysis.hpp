@@ -38,6 +38,22 @@ struct Profile {
   std::vector<double> sigma_vm;
   std::vector<double> eps_bending;            ///< bending strain (D/2) |kappa| at the node (m/m)
   std::vector<std::array<double, 3>> ground;  ///< ground displacement at the node (m), x y z
+  /// Support reactions on the held dofs of the first and last node, in the global axes of the
+  /// dofs: forces (N) on ux uy uz, moments (N m) on rx ry rz, as applied by the support to the
+  /// pipe (+ along the axis); 0 on free dofs.
+  std::array<double, 6> reaction_start{0, 0, 0, 0, 0, 0}, reaction_end{0, 0, 0, 0, 0, 0};
+  /// Chord rotation of every element (rad, >= 0): the angle between its deformed chord
+  /// (x_b + u_b - x_a - u_a) and its initial one. The moderate-rotation element is valid up to
+  /// kChordRotationLimit (pipeline_setup.hpp).
+  std::vector<double> chord_rotation;
+  /// State of the interface model at nodes whose axial law is the interface section
+  /// (PipeSectionSpring); all empty when no node has one, NaN at nodes with another law.
+  std::vector<double> interface_shear_stress;      ///< <tau> around the section (Pa), + resisting
+                                                   ///< + slip (pipe moving + relative to ground)
+  std::vector<double> interface_contact_pressure;  ///< <sigma_n> (Pa), compression +
+  std::vector<double> interface_void_ratio;        ///< mean of the section's points (-)
+  std::vector<double> interface_plastic_slip;      ///< mean of the section's points (m)
+  std::vector<double> interface_settlement;        ///< rigid pipe settlement (m), down +
 };
 
 /// One converged load increment.
@@ -144,7 +160,9 @@ class PipelineAnalysis {
   void commit_springs();
   void revert_springs();
   double tributary_length(int node) const;
-  bool is_fixed(PetscInt node, int c) const;  ///< dof c of `node` prescribed (zero)
+  bool is_fixed(PetscInt node, int c) const;  ///< dof c of `node` prescribed (setup_.prescribed)
+  /// The interface state of the owned nodes into I_ and to rank 0 (Profile::interface_*).
+  void interface_results(Profile& p);
 
   // Pipe elements (pipeline_elements.cpp).
   void setup_elements();  ///< node positions and frames, elements, section, fibre states
@@ -200,6 +218,12 @@ class PipelineAnalysis {
   // The iterate the spring trial states belong to (tangents are reused for the Jacobian there).
   std::vector<NodeDofs> trial_x_;
   bool trial_valid_ = false;
+  // Support reactions (N, N m) of the held dofs at the owned end nodes, [start 6, end 6], from
+  // the last residual evaluation (the converged iterate after solve_step).
+  std::array<double, 12> reaction_{};
+  Vec I_ = nullptr;         // interface state of the owned nodes (kInterfaceResults per node)
+  int has_interface_ = -1;  // some rank holds an interface spring (-1: not yet known)
+  static constexpr int kInterfaceResults = 5;
   Profile profile_;
   std::vector<Profile> stage_profiles_;
   std::vector<StepRecord> history_;

@@ -110,7 +110,10 @@ PetscErrorCode PipelineAnalysis::assemble_elements(const NodeDofs* xa, NodeDofs*
         const PetscInt node = e + a;
         if (node < xs_ || node >= xs_ + xm_) continue;
         for (int c = 0; c < kDofsPerNode; ++c)
-          if (!is_fixed(node, c)) dof(fa[node], c) += fe[6 * a + c];
+          if (!is_fixed(node, c))
+            dof(fa[node], c) += fe[6 * a + c];
+          else  // the support takes what the element leaves at a held dof
+            reaction_[6 * (node == setup_.elements) + c] += fe[6 * a + c];
       }
     if (P) {
       int n_rows = 0;

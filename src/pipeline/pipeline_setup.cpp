@@ -24,6 +24,17 @@ void PipelineSetup::validate() const {
   for (const LoadStage& s : stages)
     if (s.steps < 1) throw std::invalid_argument("load stage '" + s.name + "' needs steps >= 1");
   ground.validate(length);
+  const char* names[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  for (int c = 0; c < 6; ++c)
+    for (int end = 0; end < 2; ++end) {
+      const double v = end ? prescribed_end[c] : prescribed_start[c];
+      const bool held = end ? fixed_end[c] : fixed_start[c];
+      const std::string where = std::string(end ? "end" : "start") + " " + names[c];
+      if (!std::isfinite(v))
+        throw std::invalid_argument("prescribed " + where + " movement must be finite");
+      if (v != 0.0 && !held)
+        throw std::invalid_argument("prescribed " + where + " movement on a free dof");
+    }
 }
 
 }  // namespace aspi::pipeline

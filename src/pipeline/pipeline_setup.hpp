@@ -17,6 +17,10 @@
 
 namespace aspi::pipeline {
 
+/// Largest element chord rotation (rad) for which the moderate-rotation (von Karman) element
+/// (PipeBeamElement) is valid; beyond it results must not be trusted (outputs warn).
+constexpr double kChordRotationLimit = 0.3;
+
 /// Makes the soil spring of one direction at chainage x (m); zones by chainage live in the
 /// factory. An empty factory means no spring in that direction.
 using SpringFactory = std::function<std::unique_ptr<SoilSpring>(double x)>;
@@ -42,6 +46,23 @@ struct PipelineSetup {
   /// node by default: no soil spring restrains it.
   std::array<bool, 6> fixed_start{false, false, false, true, false, false};
   std::array<bool, 6> fixed_end{false, false, false, false, false, false};
+  /// Prescribed end movement of the held dofs at ground factor 1, in the global axes of the dofs:
+  /// ux uy uz (m), rx ry rz (rad), right-hand rule. A held dof follows ground_factor times its
+  /// value (the stage's ground-movement multiplier), so a remote end moves with the ground
+  /// pattern; 0 holds it in place. Nonzero only where fixed_start / fixed_end hold the dof.
+  std::array<double, 6> prescribed_start{0, 0, 0, 0, 0, 0};
+  std::array<double, 6> prescribed_end{0, 0, 0, 0, 0, 0};
+  /// Value of held dof c (0..5) of the first (`end` false) or last node at ground factor `gf`
+  /// (m or rad).
+  double prescribed(bool end, int c, double gf) const {
+    return gf * (end ? prescribed_end[c] : prescribed_start[c]);
+  }
+  /// True when some prescribed end movement is nonzero.
+  bool moves_ends() const {
+    for (int c = 0; c < 6; ++c)
+      if (prescribed_start[c] != 0.0 || prescribed_end[c] != 0.0) return true;
+    return false;
+  }
   std::string options_prefix;  ///< PETSc options prefix of the solver (e.g. "pipe_")
   /// Keep the profile at the end of every stage (stage_profiles(); tests and short studies):
   /// off by default, since thousands of cycles would keep thousands of profiles.

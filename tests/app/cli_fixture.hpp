@@ -38,6 +38,9 @@ class CliFixture : public ::testing::Test {
 
   /// Runs `aspi args...` in-process and returns the exit code.
   int aspi(std::initializer_list<std::string> args) {
+    return aspi_args(std::vector<std::string>(args));
+  }
+  int aspi_args(const std::vector<std::string>& args) {
     std::vector<std::string> storage = {"aspi"};
     storage.insert(storage.end(), args.begin(), args.end());
     std::vector<char*> argv;

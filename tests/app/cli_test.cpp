@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/cli_fixture.hpp"
+#include "app/input_reference.hpp"
 #include "core/logger.hpp"
 
 namespace aspi::app {
@@ -28,6 +30,21 @@ const std::string kRough = kSource + "/models/interfaces/fujian_sand_rough.yaml"
 class Cli : public CliFixture {
  protected:
   Cli() : CliFixture("aspi_cli_test_") {}
+
+  /// What `aspi COMMAND... --help` prints (CLI11 writes help to std::cout), and its exit code.
+  std::string help_of(const std::vector<std::string>& command, int& code) {
+    std::ostringstream out;
+    std::streambuf* old = std::cout.rdbuf(out.rdbuf());
+    std::vector<std::string> args = command;
+    args.push_back("--help");
+    code = aspi_args(args);
+    std::cout.rdbuf(old);
+    return out.str();
+  }
+  std::string help_of(const std::vector<std::string>& command) {
+    int code = -1;
+    return help_of(command, code);
+  }
 };
 
 /// A small valid pull-out case (2 mm at 0.02 mm steps); `protocol` and `extra` can replace parts.
@@ -238,6 +255,84 @@ TEST_F(Cli, ValidateWritesTheTableAsJson) {
     EXPECT_TRUE(dry["rmse_kPa"].contains(key)) << key;
   EXPECT_TRUE(v["sets"]["unsaturated"]["tests"].empty());
   EXPECT_EQ(aspi({"validate", "--cases", (dir_ / "absent").string()}), 2);
+}
+
+TEST_F(Cli, EveryCommandsHelpHasAnExample) {
+  const std::vector<std::vector<std::string>> commands = {
+      {"run"}, {"report"}, {"validate"}, {"calibrate"}, {"bench"}, {"bench", "pipeline"}, {"keys"}};
+  for (const auto& command : commands) {
+    std::string name;
+    for (const auto& w : command) name += (name.empty() ? "" : " ") + w;
+    int code = -1;
+    const std::string help = help_of(command, code);
+    EXPECT_EQ(code, 0) << name;
+    EXPECT_NE(help.find("Example"), std::string::npos) << name << ":\n" << help;
+    EXPECT_NE(help.find("  aspi " + name), std::string::npos) << name << ":\n" << help;
+  }
+}
+
+TEST_F(Cli, SameMeaningSameFlagOnEveryCommand) {
+  // Each shared meaning has one long name and one short name wherever it appears.
+  const std::vector<std::pair<std::string, std::string>> shared = {{"--out", "-o,--out"},
+                                                                   {"--quiet", "-q,--quiet"},
+                                                                   {"--verbose", "-v,--verbose"},
+                                                                   {"--threads", "-j,--threads"}};
+  const std::vector<std::vector<std::string>> commands = {
+      {"run"}, {"report"}, {"validate"}, {"calibrate"}, {"bench", "pipeline"}, {"keys"}};
+  for (const auto& command : commands) {
+    const std::string help = help_of(command);
+    ASSERT_FALSE(help.empty()) << command[0];
+    for (const auto& [flag, spelled] : shared) {
+      const bool has = help.find(flag + " ") != std::string::npos ||
+                       help.find(flag + ",") != std::string::npos ||
+                       help.find(flag + "\n") != std::string::npos;
+      if (has)
+        EXPECT_NE(help.find(spelled), std::string::npos)
+            << command[0] << ": " << flag << " is not spelled " << spelled << "\n"
+            << help;
+    }
+  }
+  // Parallel work and reports use the same flags as run and validate.
+  EXPECT_NE(help_of({"validate"}).find("-j,--threads"), std::string::npos);
+  const std::string calibrate = help_of({"calibrate"});
+  for (const char* flag : {"-j,--threads", "--report", "-q,--quiet", "-v,--verbose", "-o,--out"})
+    EXPECT_NE(calibrate.find(flag), std::string::npos) << flag << "\n" << calibrate;
+  // No pretend --resume where nothing resumes: calibrate reuses stored DEM runs by itself.
+  // (An option is listed on its own line: "  --resume ..."; the footer may name it.)
+  EXPECT_EQ(calibrate.find("\n  --resume"), std::string::npos) << calibrate;
+  EXPECT_NE(help_of({"run"}).find("\n  --resume"), std::string::npos);
+}
+
+TEST_F(Cli, CalibrateTakesThreadsAndTheOldJobsSpelling) {
+  // A spec that does not exist is bad input reported by the command (in the log), after the
+  // options were parsed; an unknown option would be CLI11's usage error with an empty log.
+  const std::string spec = (dir_ / "absent_spec.yaml").string();
+  for (const char* flag : {"--threads", "-j", "--jobs"}) {
+    log_.str("");
+    EXPECT_EQ(aspi({"calibrate", spec, "--out", (dir_ / "cal").string(), flag, "2"}), 2) << flag;
+    EXPECT_NE(log().find("absent_spec.yaml"), std::string::npos) << flag << ": " << log();
+  }
+  log_.str("");
+  EXPECT_EQ(aspi({"calibrate", spec, "--out", (dir_ / "cal").string(), "--nonsense"}), 2);
+  EXPECT_EQ(log().find("absent_spec.yaml"), std::string::npos) << log();
+  EXPECT_EQ(aspi({"calibrate", spec, "--out", "x", "--quiet", "--verbose"}), 2);
+}
+
+TEST_F(Cli, KeysRewritesTheReadmeBlockAndRejectsUnknownKinds) {
+  const fs::path readme = write("README.md", std::string("# title\n\n") + kReferenceBegin +
+                                                 "\nstale\n" + kReferenceEnd + "\nafter\n");
+  ASSERT_EQ(aspi({"keys", "--readme", readme.string(), "--quiet"}), 0) << log();
+  std::ifstream in(readme);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), std::string("# title\n\n") + kReferenceBegin + "\n" +
+                            input_reference_markdown() + kReferenceEnd + "\nafter\n");
+  EXPECT_EQ(aspi({"keys", "--readme", write("plain.md", "no markers\n").string()}), 2);
+  EXPECT_NE(log().find("no lines"), std::string::npos) << log();
+  EXPECT_EQ(aspi({"keys", "pipe"}), 2);
+  EXPECT_NE(log().find("known: case, soil, interface, pipeline, calibration"), std::string::npos)
+      << log();
+  EXPECT_EQ(aspi({"keys", "pipeline", "--readme", readme.string()}), 2);  // one or the other
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -422,6 +424,31 @@ TEST(PipelineCase, RepositoryCasesReadWithTheirLoads) {
   EXPECT_NEAR(far[2], 0.1, 1e-12);
 }
 
+TEST(PipelineCase, EndsFixedFreeOrPrescribedPerDof) {
+  const PipelineCase plain = read(valid_case());
+  EXPECT_EQ(plain.setup.fixed_start,
+            (std::array<bool, 6>{false, false, false, true, false, false}));
+  EXPECT_FALSE(plain.setup.moves_ends());
+  const std::string moving =
+      replaced(replaced(valid_case(), "soil_zones:\n",
+                        "ends:\n  start: {ux: 50 mm, uy: fixed, rx: free, rz: 0.5 deg}\n"
+                        "  end: anchored\nsoil_zones:\n"),
+               "      steps: 2\n", "      ground_factor: 1\n      steps: 2\n");
+  const PipelineCase c = read(moving);
+  EXPECT_EQ(c.setup.fixed_start, (std::array<bool, 6>{true, true, false, false, false, true}));
+  EXPECT_EQ(c.setup.fixed_end, (std::array<bool, 6>{true, true, true, true, true, true}));
+  EXPECT_DOUBLE_EQ(c.setup.prescribed_start[0], 0.05);
+  EXPECT_DOUBLE_EQ(c.setup.prescribed_start[1], 0.0);
+  EXPECT_NEAR(c.setup.prescribed_start[5], 0.5 * M_PI / 180.0, 1e-15);
+  EXPECT_TRUE(c.setup.moves_ends());
+  // A movement needs a unit, a known dof and a stage that applies it.
+  EXPECT_EQ(input_error(replaced(moving, "ux: 50 mm", "ux: 0.05")).key(), "ends.start.ux");
+  EXPECT_EQ(input_error(replaced(moving, "rz: 0.5 deg", "rz: 5 mm")).key(), "ends.start.rz");
+  EXPECT_EQ(input_error(replaced(moving, "uy: fixed", "uw: fixed")).key(), "ends.start.uw");
+  EXPECT_EQ(input_error(replaced(moving, "end: anchored", "end: held")).key(), "ends.end");
+  EXPECT_EQ(input_error(replaced(moving, "      ground_factor: 1\n", "")).key(), "loads.stages");
+}
+
 /// `aspi run` in-process inside a fresh folder.
 class PipelineRun : public ::testing::Test {
  protected:
@@ -502,6 +529,62 @@ TEST_F(PipelineRun, ShortRunWritesSummaryHistoryAndProfiles) {
   rows = -1;
   while (std::getline(history, line)) ++rows;
   EXPECT_EQ(rows, 2);
+}
+
+// profiles.csv streams as the run goes: a run paused by --max-steps and resumed writes the
+// same rows as an uninterrupted one, none repeated or missing.
+TEST_F(PipelineRun, PausedAndResumedRunWritesTheSameProfiles) {
+  const std::string yaml = replaced(valid_case(), "      steps: 2\n", "      steps: 6\n") +
+                           "output: {profiles: every_n_steps, profiles_every: 1}\n";
+  const fs::path file = write("stream.yaml", yaml);
+  auto run = [&](const fs::path& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    return run_cli(static_cast<int>(argv.size()), argv.data());
+  };
+  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
+  ASSERT_EQ(run(whole, {}), core::kExitOk) << log_.str();
+  ASSERT_EQ(run(parts, {"--max-steps", "2"}), 75) << log_.str();
+  EXPECT_FALSE(fs::exists(parts / "profiles.csv"));
+  EXPECT_TRUE(fs::exists(parts / "profiles.csv.part"));
+  ASSERT_EQ(run(parts, {"--resume", "--max-steps", "2"}), 75) << log_.str();
+  ASSERT_EQ(run(parts, {"--resume"}), core::kExitOk) << log_.str();
+  auto text = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream t;
+    t << in.rdbuf();
+    return t.str();
+  };
+  const std::string reference = text(whole / "profiles.csv");
+  EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 1 + 6 * 11);
+  EXPECT_EQ(text(parts / "profiles.csv"), reference);
+  EXPECT_FALSE(fs::exists(parts / "profiles.csv.part"));
+}
+
+// An end moved far sideways turns the last elements' chords beyond the moderate-rotation
+// element's 0.3 rad: the run finishes, logs a warning and lists it in summary.json.
+TEST_F(PipelineRun, ChordRotationBeyondTheElementValidityIsWarned) {
+  const std::string yaml =
+      replaced(replaced(valid_case(), "soil_zones:\n", "ends: {end: {uy: 8 m}}\nsoil_zones:\n"),
+               "      steps: 2\n", "      ground_factor: 1\n      steps: 2\n");
+  const fs::path out = dir_ / "out", file = write("turn.yaml", yaml);
+  // Not quiet: a warning is not an error, and -q prints errors only.
+  std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  ASSERT_EQ(run_cli(static_cast<int>(argv.size()), argv.data()), core::kExitOk) << log_.str();
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_GT(s["max_element_chord_rotation_rad"].get<double>(), 0.3);
+  EXPECT_GT(s["max_element_chord_rotation_rad_chainage_m"].get<double>(), 50.0);
+  ASSERT_EQ(s["warnings"].size(), 1u);
+  EXPECT_NE(s["warnings"][0].get<std::string>().find("chord rotation"), std::string::npos);
+  EXPECT_NE(log_.str().find("chord rotation"), std::string::npos) << log_.str();
+  // The end followed its prescribed movement; the support holds it against the soil.
+  EXPECT_NEAR(s["end_lateral_displacement_mm"].get<double>(), 8000.0, 1e-6);
+  EXPECT_GT(s["end_reactions"]["end_force_y_kN"].get<double>(), 0.0);
 }
 
 // --- pipe steel, alignment and geometry (pipeline_case_pipe.cpp) ----------------------------

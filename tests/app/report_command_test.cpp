@@ -182,9 +182,10 @@ TEST_F(Report, EveryCommandHasHelpWithAnExample) {
     testing::internal::CaptureStdout();
     EXPECT_EQ(aspi({command, "--help"}), 0) << command;
     const std::string help = testing::internal::GetCapturedStdout();
-    EXPECT_NE(help.find("Example:\n  aspi " + std::string(command)), std::string::npos)
-        << command << "\n"
-        << help;
+    const bool example =
+        help.find("Example:\n  aspi " + std::string(command)) != std::string::npos ||
+        help.find("Examples:\n  aspi " + std::string(command)) != std::string::npos;
+    EXPECT_TRUE(example) << command << "\n" << help;
     EXPECT_NE(help.find("--quiet"), std::string::npos) << command;
   }
   testing::internal::CaptureStdout();

@@ -28,13 +28,13 @@ interface::CnsInterfaceParameters dense_rough_sand() {
 /// Returns the implicit history so callers can check which mechanisms the path exercised.
 std::vector<drivers::ShearRecord> compare(const interface::NormalCondition& normal,
                                           const drivers::ShearProtocol& protocol, double sigma_n0,
-                                          double tol) {
+                                          double tol, double du = 0.5e-6) {
   const interface::CnsInterfaceModel model(dense_rough_sand());
   drivers::DirectShearSetup setup;
   setup.sigma_n0 = sigma_n0;
   setup.normal = normal;
   setup.protocol = protocol;
-  setup.du = 0.5e-6;
+  setup.du = du;
   const auto implicit = drivers::run_direct_shear(model, setup);
   const double sample = 0.1e-3;
   const auto reference = interface::integrate_reference_path(
@@ -92,6 +92,17 @@ TEST(DirectShearVersusCvode, TenLargeCyclesCnsBuildBandMemory) {
   const auto history = compare(interface::NormalCondition::cns(3e7), protocol, 23e3, 1e-3);
   // The path must have formed a band and built the cyclic memory, or it checks less than it says.
   EXPECT_GT(history.back().internal[interface::kBandMemory], 0.5);
+}
+
+// The largest step the element tests allow (0.1 mm, 200 times the steps above) stays close to
+// the reference through cycles that build the band memory: the back-stress relaxes exactly and
+// the reversal contraction follows its integral over the step, so the fast fabric terms do not
+// need short steps (with end-of-step rates this deviation was 5.1 % in tau, 5.3 % in sigma_n).
+TEST(DirectShearVersusCvode, LongStepsThroughLargeCycles) {
+  drivers::ShearProtocol protocol;
+  protocol.amplitude = 5e-3;
+  protocol.cycles = 10;
+  compare(interface::NormalCondition::cns(3e7), protocol, 23e3, 3.5e-2, 0.1e-3);
 }
 
 }  // namespace

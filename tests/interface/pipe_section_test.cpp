@@ -1,4 +1,4 @@
-// Unit tests of the pipe-section hybrid element: initial pressures and vertical equilibrium.
+// Unit tests of the pipe-section hybrid element: pressures, equilibrium, tangent, substeps.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,6 +102,108 @@ TEST(PipeSection, ResistanceTangentMatchesFiniteDifferences) {
       section.revert();
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+using namespace aspi::interface;
+
+/// A section of the default model sheared to u_end (m) in committed steps of du (m).
+PipeSection sheared(const CnsInterfaceModel& model, const PipeSectionSetup& setup, double u_end,
+                    double du) {
+  PipeSection section(model, setup);
+  std::string why;
+  const int n = static_cast<int>(std::lround(u_end / du));
+  for (int k = 1; k <= n; ++k) {
+    EXPECT_TRUE(section.trial(k * du, why)) << why;
+    section.update();
+  }
+  return section;
+}
+
+// A long trial is integrated in substeps on a grid of max_substep from the committed slip: the
+// same path as committing every 0.1 mm, including a reversal, to the section's tolerance.
+TEST(PipeSection, LongTrialEqualsCommittedSubsteps) {
+  const CnsInterfaceModel model(CnsInterfaceParameters{});
+  PipeSectionSetup setup = box_section();
+  setup.max_substep = 1e-4;
+  PipeSection stepped = sheared(model, setup, 3e-3, 1e-4);
+  PipeSection at_once = sheared(model, setup, 3e-3, 3e-3);
+  EXPECT_NEAR(at_once.resistance(), stepped.resistance(), 1e-8 * std::abs(stepped.resistance()));
+  std::string why;
+  for (int k = 1; k <= 25; ++k) {  // back by 2.5 mm
+    ASSERT_TRUE(stepped.trial(3e-3 - k * 1e-4, why)) << why;
+    stepped.update();
+  }
+  ASSERT_TRUE(at_once.trial(0.5e-3, why)) << why;
+  EXPECT_NEAR(at_once.resistance(), stepped.resistance(), 1e-8 * std::abs(stepped.resistance()));
+  EXPECT_NEAR(at_once.settlement(), stepped.settlement(), 1e-8 * std::abs(stepped.settlement()));
+}
+
+// Newton iterates of a structural solver reuse the grid states of earlier trials since the last
+// commit; the answer (force and tangent) is exactly that of a section that integrates afresh.
+TEST(PipeSection, ReusedGridStatesGiveTheFreshAnswer) {
+  const CnsInterfaceModel model(CnsInterfaceParameters{});
+  const PipeSectionSetup setup = box_section();
+  PipeSection iterated = sheared(model, setup, 1e-3, 1e-3);
+  std::string why;
+  for (const double u : {4.2e-3, 2.5e-3, 3.65e-3, -1e-3, 3.7e-3}) {
+    ASSERT_TRUE(iterated.trial(u, why)) << why;
+    PipeSection fresh = sheared(model, setup, 1e-3, 1e-3);
+    ASSERT_TRUE(fresh.trial(u, why)) << why;
+    EXPECT_EQ(iterated.resistance(), fresh.resistance()) << "u " << u;
+    EXPECT_EQ(iterated.resistance_tangent(), fresh.resistance_tangent()) << "u " << u;
+    EXPECT_EQ(iterated.settlement(), fresh.settlement()) << "u " << u;
+  }
+  iterated.revert();  // a step cut keeps the grid states: the committed state is unchanged
+  ASSERT_TRUE(iterated.trial(3.3e-3, why)) << why;
+  PipeSection fresh = sheared(model, setup, 1e-3, 1e-3);
+  ASSERT_TRUE(fresh.trial(3.3e-3, why)) << why;
+  EXPECT_EQ(iterated.resistance(), fresh.resistance());
+}
+
+// Increments below linear_slip (a pipeline's anchored stretches) take the committed tangent;
+// the points stay where they were, so the next real increment integrates all the way from there.
+TEST(PipeSection, TinyIncrementsTakeTheCommittedTangent) {
+  const CnsInterfaceModel model(CnsInterfaceParameters{});
+  PipeSectionSetup setup = box_section();
+  setup.linear_slip = 1e-9;
+  PipeSection section = sheared(model, setup, 1e-3, 1e-4);
+  const double T_c = section.resistance();
+  const double k_c = section.resistance_tangent();
+  std::string why;
+  for (int k = 1; k <= 5; ++k) {
+    const double u = 1e-3 + k * 0.1e-9;
+    ASSERT_TRUE(section.trial(u, why)) << why;
+    EXPECT_NEAR(section.resistance(), T_c + k_c * (u - 1e-3), 1e-9 * std::abs(T_c));
+    EXPECT_EQ(section.resistance_tangent(), k_c);
+    section.update();
+  }
+  // Integrated, an increment of 0.5 nm gives the same force to far below engineering interest.
+  PipeSectionSetup exact = setup;
+  exact.linear_slip = 0.0;
+  PipeSection integrated = sheared(model, exact, 1e-3, 1e-4);
+  ASSERT_TRUE(integrated.trial(1e-3 + 0.5e-9, why)) << why;
+  EXPECT_NEAR(section.resistance(), integrated.resistance(), 1e-7 * std::abs(T_c));
+  // A real increment starts from the last integrated state, as if the tiny ones never happened.
+  ASSERT_TRUE(section.trial(1.5e-3, why)) << why;
+  PipeSection reference = sheared(model, exact, 1e-3, 1e-4);
+  ASSERT_TRUE(reference.trial(1.5e-3, why)) << why;
+  EXPECT_EQ(section.resistance(), reference.resistance());
+  // The linearisation point travels with a checkpoint.
+  std::vector<double> saved;
+  reference.update();
+  reference.save(saved);
+  section.update();
+  PipeSection restored(model, setup);
+  const double* in = saved.data();
+  restored.restore(in);
+  EXPECT_EQ(in, saved.data() + saved.size());
+  ASSERT_TRUE(section.trial(1.5e-3 + 0.3e-9, why)) << why;
+  ASSERT_TRUE(restored.trial(1.5e-3 + 0.3e-9, why)) << why;
+  EXPECT_DOUBLE_EQ(restored.resistance(), section.resistance());
 }
 
 }  // namespace

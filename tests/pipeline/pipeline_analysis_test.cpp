@@ -153,6 +153,101 @@ TEST(PipelineAnalysis, RejectsBadSetup) {
   EXPECT_THROW(PipelineAnalysis{s}, std::invalid_argument);
 }
 
+TEST(PipelineAnalysis, RejectsPrescribedMovementOnAFreeDof) {
+  PipelineSetup s = thermal(linear(5e6), 2);
+  s.prescribed_end[1] = 0.1;  // uy of the end is free
+  EXPECT_THROW(PipelineAnalysis{s}, std::invalid_argument);
+  s.fixed_end[1] = true;
+  EXPECT_NO_THROW(PipelineAnalysis{s});
+  s.prescribed_end[1] = std::nan("");
+  EXPECT_THROW(PipelineAnalysis{s}, std::invalid_argument);
+}
+
+// Both ends held laterally, the far one moved d sideways, no lateral soil and the rotations rz
+// free: the pipe turns as a rigid straight line (no lateral load, linear geometry), so every
+// element's chord turns by atan(d/L) exactly; the reactions are 0.
+TEST(PipelineAnalysis, ChordRotationOfARigidTurnIsAtanOfTheEndMovementOverTheLength) {
+  const double L = 20.0, d = 10.0;  // atan(0.5) = 0.4636 rad, beyond the element's 0.3 rad
+  PipelineSetup s;
+  s.length = L;
+  s.elements = 8;
+  s.axial = linear(1e6);
+  s.vertical = linear(1e6);  // no lateral springs
+  s.fixed_start = {false, true, false, true, false, false};
+  s.fixed_end = {false, true, false, false, false, false};
+  s.prescribed_end = {0, d, 0, 0, 0, 0};
+  s.stages = {LoadStage{"turn", 0.0, 0.0, 1.0, 2}};
+  PipelineAnalysis a(s);
+  a.run();
+  if (a.rank() != 0) return;
+  const Profile& p = a.profile();
+  ASSERT_EQ(p.chord_rotation.size(), 8u);
+  for (double r : p.chord_rotation) EXPECT_NEAR(r, std::atan(d / L), 1e-9);
+  EXPECT_GT(p.chord_rotation[0], kChordRotationLimit);
+  EXPECT_NEAR(p.u[4].uy, 0.5 * d, 1e-9);
+  EXPECT_NEAR(p.reaction_end[1], 0.0, 1e-3);
+  EXPECT_NEAR(p.reaction_start[1], 0.0, 1e-3);
+}
+
+// The interface state along the pipe is the axial springs' own: a section spring over the first
+// 10 m and a linear spring beyond (NaN there), after a heat-up that makes the ends slip.
+TEST(PipelineAnalysis, ProfileCarriesTheInterfaceStateWhereTheAxialLawIsTheSection) {
+  auto model = std::make_shared<aspi::interface::CnsInterfaceModel>(
+      aspi::interface::CnsInterfaceParameters{});
+  aspi::interface::PipeSectionSetup section;
+  section.D = PipeProperties{}.D;
+  section.sigma_c = 30e3;
+  section.vertical = {500e3, 0.03, 50e3, 0.02};
+  PipelineSetup s;
+  s.length = 30.0;
+  s.elements = 30;
+  s.axial = [model, section](double x) -> std::unique_ptr<SoilSpring> {
+    if (x < 10.0) return std::make_unique<PipeSectionSpring>(model, section);
+    return std::make_unique<LinearSpring>(5e6);
+  };
+  s.lateral = linear(1e6);
+  s.vertical = linear(1e6);
+  s.stages = {LoadStage{"heat", 30.0, 0.0, 0.0, 4}};
+  int size = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  if (size > 1) GTEST_SKIP() << "checks every node's spring, which one rank holds";
+  PipelineAnalysis a(s);
+  a.run();
+  const Profile& p = a.profile();
+  ASSERT_EQ(p.interface_shear_stress.size(), p.x.size());
+  const int i_void = model->info().index_of("void_ratio");
+  const int i_slip = model->info().index_of("plastic_slip");
+  ASSERT_GE(i_void, 0);
+  ASSERT_GE(i_slip, 0);
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const auto* spring =
+        dynamic_cast<const PipeSectionSpring*>(a.axial_spring(static_cast<int>(i)));
+    if (!spring) {
+      EXPECT_TRUE(std::isnan(p.interface_shear_stress[i])) << i;
+      EXPECT_TRUE(std::isnan(p.interface_void_ratio[i])) << i;
+      continue;
+    }
+    const aspi::interface::PipeSection& sec = spring->section();
+    EXPECT_DOUBLE_EQ(p.interface_shear_stress[i], sec.mean_shear_stress()) << i;
+    EXPECT_DOUBLE_EQ(p.interface_contact_pressure[i], sec.mean_contact_pressure()) << i;
+    EXPECT_DOUBLE_EQ(p.interface_settlement[i], sec.settlement()) << i;
+    double e = 0.0, slip = 0.0;
+    for (int k = 0; k < aspi::interface::PipeSection::kPoints; ++k) {
+      e += sec.point(k).committed().internal[i_void] / aspi::interface::PipeSection::kPoints;
+      slip += sec.point(k).committed().internal[i_slip] / aspi::interface::PipeSection::kPoints;
+    }
+    EXPECT_NEAR(p.interface_void_ratio[i], e, 1e-14) << i;
+    EXPECT_NEAR(p.interface_plastic_slip[i], slip, 1e-14) << i;
+    // The section's shear resists the slip: its resistance pi D <tau> is the soil force.
+    EXPECT_NEAR(M_PI * section.D * p.interface_shear_stress[i], p.r_x[i],
+                1e-9 * std::abs(p.r_x[i]) + 1e-9)
+        << i;
+  }
+  EXPECT_GT(p.interface_contact_pressure[0], 0.0);  // compression +
+  EXPECT_LT(p.interface_shear_stress[0], 0.0);      // the hot end moves -x
+  EXPECT_TRUE(std::isnan(p.interface_shear_stress[20]));
+}
+
 TEST(GroundMovement, BlockAndStepPatterns) {
   const GroundMovement block{GroundMovement::Kind::block, 0, 10.0, 20.0, 0.4};
   EXPECT_DOUBLE_EQ(block.at(5.0)[0], 0.0);

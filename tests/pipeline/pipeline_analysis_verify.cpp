@@ -335,4 +335,72 @@ TEST(PipelineMeshConvergenceVerify, LinearSpringEndMovementConvergesAtSecondOrde
   EXPECT_LT(errors[2], 1e-3 * w_exact);
 }
 
+// Prescribed end movement: the first node of a straight elastic pipe on linear axial springs k is
+// pushed u0 along the pipe (ends.start.ux), the far end free 15 decay lengths away. Closed form
+// of the semi-infinite pipe: u(x) = u0 exp(-beta x), beta = sqrt(k/(E A)), N(x) = -E A beta u0
+// exp(-beta x), and the support pushes with E A beta u0. The mesh (exact bars, springs lumped at
+// nodes) solves EA (u[n+1] - 2u[n] + u[n-1])/h^2 = k u[n] exactly: u[n] = u0 exp(-b_h x) with
+// cosh(b_h h) = 1 + (beta h)^2/2, b_h = beta (1 - (beta h)^2/24), so u errs by at most
+// u0 (beta h)^2/(24 e) (at beta x = 1) = 9.6e-6 u0, N at midpoints by the same fraction of
+// E A beta u0, and the reaction E A u0 sinh(b_h h)/h by (beta h)^2/8 = 7.8e-5 relatively (beta h
+// = 0.025). The far free end adds exp(-beta L) = 3e-7. The value follows the ground factor:
+// every increment of the 5-step stage holds u(0) = lambda u0.
+TEST(PipelineEndMovementVerify, PrescribedAxialEndDisplacementDecaysExponentially) {
+  const double k = 5e6, u0 = 0.05;
+  PipelineSetup s = thermal_case(300.0, 600, linear(k));
+  s.fixed_start = {true, false, false, true, false, false};
+  s.prescribed_start = {u0, 0, 0, 0, 0, 0};
+  s.stages = {LoadStage{"push", 0.0, 0.0, 1.0, 5}};
+  PipelineAnalysis a(s);
+  a.run();
+  ASSERT_EQ(a.history().size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i)
+    EXPECT_NEAR(a.history()[i].ux_start, u0 * (i + 1) / 5.0, 1e-12) << "increment " << i + 1;
+  if (a.rank() != 0) return;  // fields are gathered on rank 0
+  const PipeProperties pipe;
+  const double EA = pipe.E * pipe.area(), beta = std::sqrt(k / EA), F0 = EA * beta * u0;
+  const Profile& p = a.profile();
+  double err_u = 0.0, err_N = 0.0;
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    err_u = std::max(err_u, std::abs(p.u[i].ux - u0 * std::exp(-beta * p.x[i])));
+  for (std::size_t e = 0; e < p.x_element.size(); ++e)
+    err_N = std::max(err_N, std::abs(p.N_element[e] + F0 * std::exp(-beta * p.x_element[e])));
+  RecordProperty("err_u_over_u0", g(err_u / u0));
+  RecordProperty("err_N_over_F0", g(err_N / F0));
+  RecordProperty("reaction_computed_N", g(p.reaction_start[0]));
+  RecordProperty("reaction_exact_N", g(F0));
+  EXPECT_LT(err_u, 2e-5 * u0);
+  EXPECT_LT(err_N, 2e-5 * F0);
+  EXPECT_NEAR(p.reaction_start[0], F0, 2e-4 * F0);
+  // Torsion held, nothing else: no other reaction; the free end takes none.
+  EXPECT_NEAR(p.reaction_start[3], 0.0, 1e-9 * F0);
+  for (int c = 0; c < 6; ++c) EXPECT_EQ(p.reaction_end[c], 0.0);
+}
+
+// The same pull on a held end with the far end anchored and no soil: a bar of length L pulled
+// u0 carries N = E A u0 / L, both supports react with it (tension: the start support pulls
+// -x, the anchor +x); exact for the bar element whatever the mesh.
+TEST(PipelineEndMovementVerify, BarBetweenAMovedEndAndAnAnchorCarriesEAu0OverL) {
+  const double L = 50.0, u0 = -0.02;
+  PipelineSetup s;
+  s.length = L;
+  s.elements = 10;
+  s.lateral = linear(1e6);
+  s.vertical = linear(1e6);
+  s.fixed_start = {true, false, false, true, false, false};
+  s.prescribed_start = {u0, 0, 0, 0, 0, 0};
+  s.fixed_end.fill(true);
+  s.stages = {LoadStage{"pull", 0.0, 0.0, 0.5, 1}, LoadStage{"pull", 0.0, 0.0, 1.0, 1}};
+  PipelineAnalysis a(s);
+  a.run();
+  if (a.rank() != 0) return;  // fields are gathered on rank 0
+  const PipeProperties pipe;
+  const double N = -pipe.E * pipe.area() * u0 / L;  // tension (u0 < 0 pulls the start back)
+  const Profile& p = a.profile();
+  for (double n : p.N_element) EXPECT_NEAR(n, N, 1e-9 * N);
+  EXPECT_NEAR(p.reaction_start[0], -N, 1e-9 * N);
+  EXPECT_NEAR(p.reaction_end[0], N, 1e-9 * N);
+  EXPECT_NEAR(p.u[5].ux, 0.5 * u0, 1e-12);
+}
+
 }  // namespace

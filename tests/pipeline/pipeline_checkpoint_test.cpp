@@ -149,6 +149,38 @@ TEST(PipelineCheckpoint, PlasticSteelAndLargeDisplacementsResume) {
   std::remove(file.c_str());
 }
 
+TEST(PipelineCheckpoint, PrescribedEndMovementResumesToTheSameAnswer) {
+  // The end's prescribed movement follows the stage's ground factor: nothing of it is stored,
+  // and a run stopped inside a stage resumes on the same path (reactions included).
+  auto moved = [] {
+    PipelineSetup s = cyclic_setup();
+    s.fixed_end = {true, true, false, false, false, false};
+    s.prescribed_end = {0.01, -0.02, 0, 0, 0, 0};
+    return s;
+  };
+  PipelineAnalysis reference(moved());
+  reference.run();
+  const std::string file = temp_file("aspi_pipeline_moved_end");
+  {
+    PipelineAnalysis first(moved());
+    first.set_checkpoint(file, 1e9);
+    first.set_max_increments(4);  // inside the second stage (ground factor 0.5 -> 1)
+    EXPECT_THROW(first.run(), PipelineAnalysis::Interrupted);
+  }
+  PipelineAnalysis resumed(moved());
+  resumed.resume_from(file);
+  resumed.run();
+  expect_same_run(reference, resumed);
+  if (reference.rank() == 0) {
+    EXPECT_DOUBLE_EQ(reference.profile().u.back().ux, 0.01);  // ground factor 1 at the end
+    EXPECT_DOUBLE_EQ(reference.profile().u.back().uy, -0.02);
+    for (int c = 0; c < 6; ++c)
+      EXPECT_DOUBLE_EQ(reference.profile().reaction_end[c], resumed.profile().reaction_end[c]);
+    EXPECT_NE(reference.profile().reaction_end[0], 0.0);
+  }
+  std::remove(file.c_str());
+}
+
 TEST(PipelineCheckpoint, RefusesACheckpointOfAnotherProgramme) {
   const std::string file = temp_file("aspi_pipeline_other");
   {

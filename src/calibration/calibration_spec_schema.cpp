@@ -1,0 +1,182 @@
+// The schema of calibration specs: the keys read_calibration_spec accepts, with units and meanings
+// (DEM micro-parameters: science.md section 6).
+#include "calibration/calibration_spec_schema.hpp"
+
+#include "calibration/calibration_spec.hpp"
+
+namespace aspi::calibration {
+
+namespace {
+
+/// The DEM material of the soil particles or of the surface spheres.
+io::InputSection material(const std::string& path, const std::string& rolling_stiffness) {
+  return io::InputSection(
+      path, "",
+      {
+          {"density", "density", "2650 kg/m^3", "solid density"},
+          {"kn_over_r", "pressure", "required", "normal contact stiffness per radius, > 0"},
+          {"ks_over_kn", "number", "0.3", "tangential over normal contact stiffness"},
+          {"friction", "angle", "required",
+           "inter-particle (or wall) friction angle, in [0, 90) deg"},
+          {"rolling_stiffness", "number", rolling_stiffness, "dimensionless rolling stiffness"},
+          {"rolling_strength", "number", "0.8", "dimensionless rolling strength"},
+          {"surface_tension", "surface tension", "0.073 N/m", "of the bridge liquid"},
+      });
+}
+
+io::InputSection curve(const std::string& key, const std::string& weight, bool compare) {
+  std::vector<io::InputKey> keys = {
+      {"weight", "number", "required",
+       "relative weight of the " + key + " curves (0 leaves them out); " + weight}};
+  if (compare)
+    keys.push_back({"compare",
+                    "",
+                    "level",
+                    "shape: scale the model's tau by the DEM's critical tau over its own first",
+                    {"level", "shape"}});
+  return io::InputSection("fit.curves." + key, "", std::move(keys));
+}
+
+io::InputSchema build() {
+  using io::InputSection;
+  std::vector<InputSection> s;
+  s.push_back(InputSection(
+      "", "",
+      {
+          {"kind", "", "required", "a calibration spec", {"calibration"}},
+          {"name", "text", "required",
+           "model name (letters, digits, '_', '-'): the output is NAME.yaml"},
+          {"title", "text", "the name", "one line shown in the report"},
+          {"start_model", "path", "required", "interface model file the fit starts from"},
+          {"model_out", "path", "DIR/NAME.yaml", "where the fitted model file is written"},
+          {"store", "path", "dem_reference/results/calibration", "store of DEM test results"},
+          {"dem", "mapping", "required", "the DEM virtual direct shear (`dem.*`)"},
+          {"tests", "list", "required", "the virtual tests (`tests[].*`), unique names"},
+          {"fit", "mapping", "required", "what is fitted and how (`fit.*`)"},
+          {"notes", "text", "none", "free text"},
+      }));
+  s.push_back(InputSection(
+      "dem", "",
+      {
+          {"specimen", "mapping", "required", "the periodic box and its particles"},
+          {"soil", "mapping", "required", "soil particle material (`dem.soil.*`)"},
+          {"surface", "mapping", "required", "the rough surface of spheres"},
+          {"loading", "mapping", "50 mm/s, 3 mm", "shearing speed and travel"},
+          {"numerics", "mapping", "defaults below", "damping, gravity, time step"},
+          {"seeds", "list of integers", "[1]", "packing seeds: every test runs once per seed"},
+          {"history_every", "integer", "500", "steps between recorded rows, >= 1"},
+          {"length_scale", "number", "1",
+           "particle-size scale f_s: DEM slip and dilation are divided by it before the fit"},
+      }));
+  s.push_back(InputSection(
+      "dem.specimen", "",
+      {
+          {"length", "length", "required", "box length along the shear, in (0, 1 m]"},
+          {"width", "length", "required", "box width, in (0, 1 m]"},
+          {"height", "length", "required", "specimen height above the surface spheres"},
+          {"d_min", "length", "required", "smallest particle diameter"},
+          {"d_max", "length", "required", "largest particle diameter, >= d_min"},
+          {"porosity", "number", "0.40", "target porosity, in [0.2, 0.9]"},
+      }));
+  s.push_back(material("dem.soil", "0.8"));
+  s.push_back(InputSection(
+      "dem.surface", "",
+      {
+          {"sphere_diameter", "length", "required", "diameter of the surface spheres"},
+          {"roughness", "number", "required", "normalised roughness R_n = R_max/d50, in (0, 10]"},
+          {"material", "mapping", "required", "their material (`dem.surface.material.*`)"},
+      }));
+  s.push_back(material("dem.surface.material", "0.7"));
+  s.push_back(
+      InputSection("dem.loading", "",
+                   {
+                       {"velocity", "velocity", "50 mm/s", "surface speed, > 0"},
+                       {"displacement", "length", "3 mm", "shear travel of a monotonic test, > 0"},
+                   }));
+  s.push_back(
+      InputSection("dem.numerics", "",
+                   {
+                       {"damping", "number", "0.2", "local non-viscous damping"},
+                       {"gravity", "acceleration", "9.81 m/s^2", "along -z"},
+                       {"time_step_factor", "number", "1", "time step over the critical one"},
+                   }));
+  s.push_back(InputSection(
+      "tests[]", "",
+      {
+          {"name", "text", "required", "unique within the spec (`cnl_34`)"},
+          {"control", "", "cnl", "constant normal load or stiffness", {"cnl", "cns"}},
+          {"normal_stress", "pressure", "required",
+           "normal stress (initial for CNS), compression +, > 0"},
+          {"cns_stiffness", "pressure/length", "required for cns",
+           "CNS stiffness d sigma_n / d v (control: cns only)"},
+          {"roughness", "number", "dem.surface.roughness", "R_n of this test, in (0, 10]"},
+          {"suction", "pressure", "0 kPa", "matric suction; the DEM shear runs dry tests only"},
+          {"displacement", "length", "dem.loading.displacement", "monotonic travel, > 0"},
+          {"cycles", "integer", "0", "two-way cycles (0: monotonic)"},
+          {"amplitude", "length", "required when cycles > 0", "cyclic amplitude, in (0, 0.1 m]"},
+          {"weight", "number", "1", "weight of this test's curves in the fit"},
+      }));
+  s.push_back(InputSection(
+      "fit", "",
+      {
+          {"parameters", "list", "required", "the model parameters fitted (`fit.parameters[].*`)"},
+          {"curves", "mapping", "defaults below", "weights of the curve kinds"},
+          {"lab_targets", "list", "none", "lab data the fitted model must also reproduce"},
+          {"points", "integer", "60", "bins per curve along the travel, in [5, 2000]"},
+          {"starts", "integer", "3", "starting points of the fit, in [1, 50]"},
+          {"max_iterations", "integer", "60", "trust-region iterations per start, >= 1"},
+          {"model_step", "length", "0.01 mm",
+           "slip increment of the model's element tests, in (0, 0.1 mm]"},
+      }));
+  s.push_back(InputSection(
+      "fit.parameters[]", "",
+      {
+          {"name", "", "required",
+           "a cns_model constant (delta_cs: M_c = tan delta_cs; band_thickness: t_s)",
+           fittable_parameters()},
+          {"start", "the parameter's unit", "required",
+           "starting value, strictly between min and max"},
+          {"min", "the parameter's unit", "required", "lower bound"},
+          {"max", "the parameter's unit", "required", "upper bound, > min"},
+      },
+      "delta_cs is an angle, band_thickness a length, k_t and k_n pressure/length, c_alpha and "
+      "c_zeta 1/length; the others are plain numbers; each name at most once."));
+  s.push_back(InputSection(
+      "fit.curves", "",
+      {
+          {"shear_stress", "mapping", "weight 1", "tau against travel, by the DEM peak |tau|"},
+          {"dilation", "mapping", "weight 0.5", "dilation against travel, by its peak"},
+          {"normal_stress", "mapping", "weight 0.5",
+           "sigma_n against travel (CNS tests), by its peak"},
+      }));
+  s.push_back(curve("shear_stress", "in [0, 1e6]", true));
+  s.push_back(curve("dilation", "in [0, 1e6]", false));
+  s.push_back(curve("normal_stress", "in [0, 1e6]", false));
+  s.push_back(InputSection(
+      "fit.lab_targets[]", "",
+      {
+          {"quantity",
+           "",
+           "required",
+           "the measured angle",
+           {"peak_friction_angle", "critical_friction_angle"}},
+          {"normal_stress", "pressure", "required", "normal stress of the model's CNL test, > 0"},
+          {"value", "angle", "required", "measured angle, in (0, 90) deg"},
+          {"weight", "number", "1", "weight against one whole DEM curve"},
+          {"source", "text", "none", "where the value comes from"},
+      }));
+  return io::InputSchema(
+      "calibration", "Calibration specs (`kind: calibration`)",
+      "What `aspi calibrate SPEC.yaml` fits and to which DEM virtual direct-shear tests, e.g. "
+      "`cases/calibration/*.yaml`.",
+      std::move(s));
+}
+
+}  // namespace
+
+const io::InputSchema& calibration_spec_schema() {
+  static const io::InputSchema schema = build();
+  return schema;
+}
+
+}  // namespace aspi::calibration

@@ -1,0 +1,172 @@
+// The schema of element-test case files: the keys read_case accepts, with units and meanings.
+#include "drivers/case_file_schema.hpp"
+
+namespace aspi::drivers {
+
+namespace {
+
+const std::vector<std::string> kPullout = {"pullout"};
+const std::vector<std::string> kShear = {"direct_shear"};
+const std::vector<std::string> kBoth = {"pullout", "direct_shear"};
+
+io::InputSchema build() {
+  using io::InputSection;
+  std::vector<InputSection> s;
+  s.push_back(InputSection(
+      "", "kind",
+      {
+          {"kind", "", "required", "the element test", {"pullout", "direct_shear"}},
+          {"title", "text", "required", "one line shown in outputs and reports"},
+          {"interface", "path or mapping", "required",
+           "interface model file (relative to this file) or the model inline (interface models "
+           "below)"},
+          {"pipe", "mapping", "required", "the pipe section (`pipe.*`)", {}, kPullout},
+          {"box", "mapping", "required", "the test box (`box.*`)", {}, kPullout},
+          {"normal",
+           "mapping",
+           "required",
+           "the normal boundary condition (`normal.*`)",
+           {},
+           kShear},
+          {"suction", "pressure", "0 kPa",
+           "matric suction s, constant during shearing, >= 0; > 0 needs a soil with `retention`"},
+          {"protocol", "mapping", "required", "the displacement protocol (`protocol.*`)"},
+          {"step", "length", "0.01 mm", "displacement increment, in (0, 0.1 mm]"},
+          {"measured", "mapping", "none",
+           "results of the real test, for comparison (`measured.*`)"},
+          {"notes", "text", "none", "free text"},
+      }));
+  s.push_back(InputSection(
+      "pipe", "",
+      {
+          {"diameter", "length", "required", "outside diameter D, in (0, 10 m]"},
+          {"wall_thickness", "length", "required", "wall thickness t, in (0, D/2)"},
+          {"density", "density", "required", "steel density, in (0, 1e5 kg/m^3]"},
+          {"contents_weight", "force/length", "0 kN/m", "weight of the contents per length, >= 0"},
+          {"ala_coating",
+           "",
+           "none",
+           "ALA 2001 coating class of the guideline baseline (`aspi validate`)",
+           {"concrete", "coal_tar", "rough_steel", "smooth_steel", "fusion_bonded_epoxy",
+            "polyethylene"}},
+      }));
+  s.push_back(InputSection(
+      "box", "",
+      {
+          {"nominal_pressure", "pressure", "required",
+           "sigma_c', the vertical (net) pressure at the pipe centre, in (0, 100 MPa]"},
+      }));
+  s.push_back(
+      InputSection("normal", "type",
+                   {
+                       {"type",
+                        "",
+                        "required",
+                        "constant normal load or constant normal stiffness",
+                        {"cnl", "cns"}},
+                       {"stress", "pressure", "required",
+                        "normal stress sigma_n (initial for CNS), compression +, in (0, 100 MPa]"},
+                       {"stiffness",
+                        "pressure/length",
+                        "required",
+                        "CNS stiffness k_n = d sigma_n / d v, > 0",
+                        {},
+                        {"cns"}},
+                   }));
+  s.push_back(InputSection(
+      "protocol", "type",
+      {
+          {"type", "", "required", "one pull, or two-way cycles", {"monotonic", "cyclic"}},
+          {"displacement", "length", "required", "the pull, in [one step, 2 m]", {}, {"monotonic"}},
+          {"amplitude",
+           "length",
+           "required",
+           "cycles 0 -> +A -> -A -> 0, starting with a pull; >= one step when cycles > 0",
+           {},
+           {"cyclic"}},
+          {"cycles",
+           "integer",
+           "required",
+           ">= 0; 0 with a post_cyclic_displacement is a monotonic pull",
+           {},
+           {"cyclic"}},
+          {"post_cyclic_displacement",
+           "length",
+           "none",
+           "a pull after the cycles, in (0, 2 m]",
+           {},
+           {"cyclic"}},
+      },
+      "a protocol travels at most 2 m in all (4 A cycles + the post-cyclic pull, or the monotonic "
+      "displacement); more cycles than fit that are an error, as are cycles of zero amplitude."));
+  s.push_back(InputSection(
+      "measured", "kind",
+      {
+          {"peak_resistance",
+           "force/length",
+           "none",
+           "peak axial resistance T_1 (first pull), > 0",
+           {},
+           kPullout},
+          {"critical_displacement",
+           "length",
+           "none",
+           "displacement u_c at the peak (Audibert-Nyman), in (0, 1 m]",
+           {},
+           kPullout},
+          {"residual_resistance",
+           "force/length",
+           "none",
+           "residual resistance, >= 0",
+           {},
+           kPullout},
+          {"degradation_factor",
+           "number",
+           "none",
+           "T_u/T_1 after the cycles, in (0, 10]",
+           {},
+           kPullout},
+          {"post_cyclic_factor",
+           "number",
+           "none",
+           "T_p/T_1 of the post-cyclic pull, in (0, 10]",
+           {},
+           kPullout},
+          {"settlement", "length", "none", "final pipe settlement, down +", {}, kPullout},
+          {"dgamma",
+           "unit weight",
+           "none",
+           "apparent unit weight of the pipe minus that of the soil (thesis closed form)",
+           {},
+           kPullout},
+          {"psi_max",
+           "angle",
+           "none",
+           "maximum dilation angle (thesis closed form), in [0, 90) deg",
+           {},
+           kPullout},
+          {"peak_shear_stress", "pressure", "none", "peak shear stress, > 0", {}, kShear},
+          {"peak_friction_angle",
+           "angle",
+           "none",
+           "peak friction angle, in (0, 90) deg",
+           {},
+           kShear},
+          {"degree_of_saturation", "number", "none", "S_r of the soil, in [0, 1]", {}, kBoth},
+          {"source", "text", "none", "where the values come from", {}, kBoth},
+      }));
+  return io::InputSchema(
+      "case", "Element-test case files (`kind: pullout`, `kind: direct_shear`)",
+      "A pull-out test of a pipe section in a soil box, or an interface direct shear test, e.g. "
+      "`cases/thesis/*.yaml`. `aspi run CASE.yaml --out DIR` runs it.",
+      std::move(s));
+}
+
+}  // namespace
+
+const io::InputSchema& element_case_schema() {
+  static const io::InputSchema schema = build();
+  return schema;
+}
+
+}  // namespace aspi::drivers

@@ -1,0 +1,119 @@
+// Unit tests of io/input_schema.hpp: key checks by variant, choices, usage record, Markdown.
+#include "io/input_schema.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace aspi::io {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+InputSection spring_section() {
+  return InputSection(
+      "zones[].axial", "law",
+      {
+          {"law", "", "required", "the law", {"linear", "bilinear", "cubic"}},
+          {"stiffness", "pressure", "required", "k | per length", {}, {"linear", "bilinear"}},
+          {"slip", "length", "1 mm", "slip of the plateau", {}, {"bilinear"}},
+          {"notes", "text", "none", "free text"},
+      },
+      "the law picks the keys.");
+}
+
+TEST(InputSection, AcceptsTheKeysOfAVariantOnly) {
+  const InputSection s = spring_section();
+  EXPECT_EQ(s.allowed("linear"), (std::vector<std::string>{"law", "stiffness", "notes"}));
+  EXPECT_EQ(s.allowed("bilinear"), (std::vector<std::string>{"law", "stiffness", "slip", "notes"}));
+  EXPECT_EQ(s.allowed(""), (std::vector<std::string>{"law", "notes"}));
+  EXPECT_EQ(s.variants(), (std::vector<std::string>{"linear", "bilinear", "cubic"}));
+  const InputNode ok =
+      InputNode::from_string("law: bilinear\nstiffness: 1 kPa\nslip: 2 mm\n", "a.yaml");
+  EXPECT_NO_THROW(s.expect_keys(ok, "bilinear"));
+  // The same keys in the linear variant: slip is not one of them, reported at its line.
+  try {
+    s.expect_keys(ok, "linear");
+    FAIL() << "slip accepted for law: linear";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.location().line, 3);
+    EXPECT_TRUE(contains(e.what(), "slip")) << e.what();
+  }
+}
+
+TEST(InputSection, UnknownKeyGetsTheReadersMessageWithDidYouMean) {
+  const InputSection s = spring_section();
+  const InputNode n = InputNode::from_string("law: linear\nstifness: 1 kPa\n", "b.yaml");
+  try {
+    s.expect_keys(n, "linear");
+    FAIL() << "typo accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "b.yaml:2:")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "did you mean 'stiffness'")) << e.what();
+  }
+}
+
+TEST(InputSection, ProgrammingErrorsAreLogicErrors) {
+  const InputSection s = spring_section();
+  const InputNode n = InputNode::from_string("law: linear\n", "c.yaml");
+  EXPECT_THROW(s.expect_keys(n, "quartic"), std::logic_error);  // no such variant
+  EXPECT_THROW(s.key("damping"), std::logic_error);
+  EXPECT_THROW(s.choice(n, "notes"), std::logic_error);  // not a choice key
+  EXPECT_THROW(InputSection("x", "", {{"a", "number", "", ""}, {"a", "text", "", ""}}),
+               std::logic_error);
+  EXPECT_THROW(InputSchema("k", "K", "", {InputSection("x", "", {}), InputSection("x", "", {})}),
+               std::logic_error);
+}
+
+TEST(InputSection, ChoiceUsesTheSchemasChoices) {
+  const InputSection s = spring_section();
+  EXPECT_EQ(s.choice(InputNode::from_string("law: bilinear\n", "d.yaml"), "law"), "bilinear");
+  try {
+    s.choice(InputNode::from_string("law: bilinaer\n", "d.yaml"), "law");
+    FAIL() << "bad choice accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "bilinear")) << e.what();
+  }
+}
+
+TEST(InputSection, RecordsWhichKeysWereAccepted) {
+  const InputSection s = spring_section();
+  EXPECT_EQ(s.never_accepted().size(), 4u);
+  s.expect_keys(InputNode::from_string("law: linear\n", "e.yaml"), "linear");
+  EXPECT_EQ(s.never_accepted(), (std::vector<std::string>{"slip"}));
+  // A rejected file still records what the reader allowed: the key list is the reader's.
+  EXPECT_THROW(s.expect_keys(InputNode::from_string("law: x\nfoo: 1\n", "e.yaml"), "bilinear"),
+               core::InputError);
+  EXPECT_TRUE(s.never_accepted().empty());
+  s.reset_usage();
+  EXPECT_EQ(s.never_accepted().size(), 4u);
+}
+
+TEST(InputSchema, MarkdownHasOneRowPerKeyWithFullPaths) {
+  const InputSchema schema(
+      "springs", "Spring files", "Intro text.",
+      {InputSection("", "", {{"zones", "list", "required", "the zones"}}), spring_section()});
+  EXPECT_EQ(&schema.section("zones[].axial"), &schema.sections()[1]);
+  EXPECT_THROW(schema.section("zones"), std::logic_error);
+  const std::string md = schema.markdown();
+  EXPECT_EQ(md.rfind("### Spring files\n\nIntro text.\n\n", 0), 0u) << md;
+  EXPECT_TRUE(contains(md, "| key | with | value | default | meaning |\n|---|---|---|---|---|\n"));
+  EXPECT_TRUE(contains(md, "| `zones` |  | list | required | the zones |\n")) << md;
+  EXPECT_TRUE(contains(md, "| `zones[].axial.law` |  | `linear`, `bilinear`, `cubic` | required |"))
+      << md;
+  // Variant keys name their selector (or, for most variants, the others); a '|' is escaped.
+  EXPECT_TRUE(contains(md,
+                       "| `zones[].axial.stiffness` | all but `law: cubic` | pressure | "
+                       "required | k \\| per length |\n"))
+      << md;
+  EXPECT_TRUE(contains(md, "| `zones[].axial.slip` | `law: bilinear` | length | 1 mm |")) << md;
+  EXPECT_TRUE(contains(md, "\n- `zones[].axial`: the law picks the keys.\n")) << md;
+}
+
+}  // namespace
+}  // namespace aspi::io
