@@ -107,10 +107,10 @@ bool PipeSection::grid_substeps(double u, std::string& why) {
   // m full grid steps, then a last substep of (0, h].
   const int m = std::max(0, static_cast<int>(std::ceil(length / h - 1e-9)) - 1);
   if (sign != chain_sign_) {
-    chain_.clear();
+    chain_used_ = 0;
     chain_sign_ = sign;
   }
-  const int k0 = std::min(m, static_cast<int>(chain_.size()));
+  const int k0 = std::min(m, static_cast<int>(chain_used_));
   if (k0 == 0) {
     for (auto& p : points_) p.restart();
     v_max_trial_ = v_max_;
@@ -129,10 +129,12 @@ bool PipeSection::grid_substeps(double u, std::string& why) {
     if (!equilibrate(u0 + sign * k * h, k > 1 ? &guess : nullptr, why)) return false;
     for (int i = 0; i < kPoints; ++i) v_max_trial_[i] = std::max(v_max_trial_[i], opening(i));
     for (auto& p : points_) p.advance();
-    GridState g;
+    // Grid state k goes to chain_[k - 1] (k - 1 == chain_used_ here), assigned in place so
+    // that the storage of earlier steps is reused without allocating.
+    if (chain_used_ == chain_.size()) chain_.emplace_back();
+    GridState& g = chain_[chain_used_++];
     for (int i = 0; i < kPoints; ++i) g.points[i] = points_[i].base();
     g.v_max = v_max_trial_;
-    chain_.push_back(std::move(g));
   }
   if (m > 0) extrapolate(m, (length - m * h) / h);
   if (!equilibrate(u, m > 0 ? &guess : nullptr, why)) return false;
@@ -224,7 +226,7 @@ bool PipeSection::equilibrate(double u, const Eigen::Matrix<double, kPoints, 1>*
 
 void PipeSection::update() {
   if (linear_) return;  // the points keep the state the linearisation is taken about
-  chain_.clear();
+  chain_used_ = 0;
   T_committed_ = resistance();
   dT_du_committed_ = dT_du_;
   linearisable_ = true;
@@ -258,7 +260,7 @@ void PipeSection::restore(const double*& in) {
   v_max_trial_ = v_max_;
   w_committed_ = *in++;
   w_ = w_committed_;
-  chain_.clear();
+  chain_used_ = 0;
   linearisable_ = *in++ != 0.0;
   T_committed_ = *in++;
   dT_du_committed_ = *in++;

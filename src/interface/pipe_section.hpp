@@ -115,8 +115,9 @@ class PipeSection {
     std::array<PointState, kPoints> points;  // the points' states at the grid slip
     std::array<double, kPoints> v_max;       // largest openings up to there (m)
   };
-  std::vector<GridState> chain_;  // grid states from the committed slip, in the direction of
-  double chain_sign_ = 0.0;       // chain_sign_ (+1 or -1)
+  std::vector<GridState> chain_;  // grid states 1..chain_used_ from the committed slip, in the
+  std::size_t chain_used_ = 0;    // direction chain_sign_ (+1 or -1); storage beyond
+  double chain_sign_ = 0.0;       // chain_used_ is kept for reuse
   bool linearisable_ = false;
   bool linear_ = false;
   double T_committed_ = 0.0;      // N/m
