@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "interface/cns_interface_model.hpp"
+#include "interface_section_spring.hpp"
 #include "pipeline/pipeline_analysis.hpp"
 
 namespace {
@@ -77,18 +78,11 @@ TEST(PipelineAnalysis, FailsWithAComputationErrorBelowTheSmallestStep) {
 }
 
 TEST(PipelineAnalysis, InterfaceSectionAsAxialLawCommitsOnlyConvergedStates) {
-  auto model = std::make_shared<aspi::interface::CnsInterfaceModel>(
-      aspi::interface::CnsInterfaceParameters{});
-  aspi::interface::PipeSectionSetup section;
-  section.D = PipeProperties{}.D;
-  section.sigma_c = 30e3;
-  section.vertical = {500e3, 0.03, 50e3, 0.02};
   PipelineSetup s;
   s.length = 30.0;
   s.elements = 30;
-  s.axial = [model, section](double) {
-    return std::make_unique<PipeSectionSpring>(model, section);
-  };
+  const aspi::pipeline::testing::InterfaceSections sections;
+  s.axial = sections.springs();
   s.lateral = linear(1e6);
   s.vertical = linear(1e6);
   s.stages = {LoadStage{"heat", 30.0, 0.0, 0.0, 6}};
@@ -108,7 +102,7 @@ TEST(PipelineAnalysis, InterfaceSectionAsAxialLawCommitsOnlyConvergedStates) {
   EXPECT_GT(peak, 0.0);
   // The end node's soil state is the one a fresh section reaches when driven through the end's
   // converged slips only: trial states of Newton iterates and cut steps never leaked in.
-  aspi::interface::PipeSection replay(*model, section);
+  aspi::interface::PipeSection replay(*sections.model, sections.section);
   std::string why;
   for (const StepRecord& r : a.history()) {
     ASSERT_TRUE(replay.trial(r.ux_start, why)) << why;
@@ -192,17 +186,12 @@ TEST(PipelineAnalysis, ChordRotationOfARigidTurnIsAtanOfTheEndMovementOverTheLen
 // The interface state along the pipe is the axial springs' own: a section spring over the first
 // 10 m and a linear spring beyond (NaN there), after a heat-up that makes the ends slip.
 TEST(PipelineAnalysis, ProfileCarriesTheInterfaceStateWhereTheAxialLawIsTheSection) {
-  auto model = std::make_shared<aspi::interface::CnsInterfaceModel>(
-      aspi::interface::CnsInterfaceParameters{});
-  aspi::interface::PipeSectionSetup section;
-  section.D = PipeProperties{}.D;
-  section.sigma_c = 30e3;
-  section.vertical = {500e3, 0.03, 50e3, 0.02};
   PipelineSetup s;
   s.length = 30.0;
   s.elements = 30;
-  s.axial = [model, section](double x) -> std::unique_ptr<SoilSpring> {
-    if (x < 10.0) return std::make_unique<PipeSectionSpring>(model, section);
+  const aspi::pipeline::testing::InterfaceSections sections;
+  s.axial = [near = sections.springs()](double x) -> std::unique_ptr<SoilSpring> {
+    if (x < 10.0) return near(x);
     return std::make_unique<LinearSpring>(5e6);
   };
   s.lateral = linear(1e6);
@@ -215,8 +204,8 @@ TEST(PipelineAnalysis, ProfileCarriesTheInterfaceStateWhereTheAxialLawIsTheSecti
   a.run();
   const Profile& p = a.profile();
   ASSERT_EQ(p.interface_shear_stress.size(), p.x.size());
-  const int i_void = model->info().index_of("void_ratio");
-  const int i_slip = model->info().index_of("plastic_slip");
+  const int i_void = sections.model->info().index_of("void_ratio");
+  const int i_slip = sections.model->info().index_of("plastic_slip");
   ASSERT_GE(i_void, 0);
   ASSERT_GE(i_slip, 0);
   for (std::size_t i = 0; i < p.x.size(); ++i) {
@@ -239,7 +228,7 @@ TEST(PipelineAnalysis, ProfileCarriesTheInterfaceStateWhereTheAxialLawIsTheSecti
     EXPECT_NEAR(p.interface_void_ratio[i], e, 1e-14) << i;
     EXPECT_NEAR(p.interface_plastic_slip[i], slip, 1e-14) << i;
     // The section's shear resists the slip: its resistance pi D <tau> is the soil force.
-    EXPECT_NEAR(M_PI * section.D * p.interface_shear_stress[i], p.r_x[i],
+    EXPECT_NEAR(M_PI * sections.section.D * p.interface_shear_stress[i], p.r_x[i],
                 1e-9 * std::abs(p.r_x[i]) + 1e-9)
         << i;
   }

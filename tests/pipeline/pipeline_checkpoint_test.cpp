@@ -8,6 +8,7 @@
 #include <string>
 
 #include "interface/cns_interface_model.hpp"
+#include "interface_section_spring.hpp"
 #include "pipeline/pipeline_analysis.hpp"
 
 namespace {
@@ -17,18 +18,11 @@ using namespace aspi::pipeline;
 /// A heat-cool-heat programme on an interface-section axial law (stateful, path dependent) with
 /// bilinear lateral springs under a transverse step: every kind of committed state matters.
 PipelineSetup cyclic_setup() {
-  auto model = std::make_shared<aspi::interface::CnsInterfaceModel>(
-      aspi::interface::CnsInterfaceParameters{});
-  aspi::interface::PipeSectionSetup section;
-  section.D = PipeProperties{}.D;
-  section.sigma_c = 30e3;
-  section.vertical = {500e3, 0.03, 50e3, 0.02};
   PipelineSetup s;
   s.length = 20.0;
   s.elements = 20;
-  s.axial = [model, section](double) {
-    return std::make_unique<PipeSectionSpring>(model, section);
-  };
+  const aspi::pipeline::testing::InterfaceSections sections;
+  s.axial = sections.springs();
   s.lateral = [](double) { return std::make_unique<BilinearSpring>(2e4, 5e-3, 2e4); };
   s.vertical = [](double) { return std::make_unique<LinearSpring>(1e6); };
   s.ground = {GroundMovement::Kind::step, 1, 10.0, 0.0, 0.02};
