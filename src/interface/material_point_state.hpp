@@ -36,14 +36,9 @@ class MaterialPointState {
   }
   void update() {
     committed_ = trial_;
-    base_ = committed_;
-    warm_ = false;
+    restart();
   }
-  void revert() {
-    trial_ = committed_;
-    base_ = committed_;
-    warm_ = false;
-  }
+  void revert() { restart(); }
   /// The last trial becomes the start of the next one (end of a substep); nothing is committed.
   void advance() {
     base_ = trial_;
@@ -56,11 +51,7 @@ class MaterialPointState {
     warm_ = false;
   }
   /// The next trial starts from the committed state again (a new set of substeps).
-  void restart() {
-    base_ = committed_;
-    trial_ = committed_;
-    warm_ = false;
-  }
+  void restart() { set_base(committed_); }
   void set_external(const ExternalState& external) { external_ = external; }
   /// Appends the committed state to `out` (gradients, forces, internal variables: a checkpoint).
   void save(std::vector<double>& out) const {
@@ -74,9 +65,7 @@ class MaterialPointState {
     for (double& g : committed_.gradients) g = *in++;
     for (double& f : committed_.forces) f = *in++;
     for (double& q : committed_.internal) q = *in++;
-    trial_ = committed_;
-    base_ = committed_;
-    warm_ = false;
+    restart();
   }
 
   const PointState& committed() const { return committed_; }

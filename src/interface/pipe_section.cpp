@@ -30,20 +30,20 @@ PipeSection::PipeSection(const InterfaceModel& model, const PipeSectionSetup& se
   constexpr double pi = 3.14159265358979323846;
   if (!(setup.D > 0.0)) throw std::invalid_argument("pipe diameter must be > 0");
   if (!(setup.unloading_ratio >= 1.0)) throw std::invalid_argument("unloading_ratio must be >= 1");
+  if (!(setup.max_substep > 0.0)) throw std::invalid_argument("max_substep must be > 0");
   const double side = 0.5 * (1.0 + setup.K0) * setup.sigma_c;
   const std::array<double, kPoints> sigma_geo{setup.sigma_c, side, setup.K0 * setup.sigma_c, side,
                                               setup.sigma_c};
   double sum_cos2 = 0.0;
   for (int i = 0; i < kPoints; ++i) {
-    theta_[i] = i * pi / 4.0;
-    cos_theta_[i] = std::cos(theta_[i]);
+    cos_theta_[i] = std::cos(i * pi / 4.0);  // points every 45 degrees from the crown
     omega_[i] = (i == 0 || i == kPoints - 1) ? 1.0 / 8.0 : 2.0 / 8.0;
     sigma0_[i] = sigma_geo[i];
-    sum_cos2 += omega_[i] * std::cos(theta_[i]) * std::cos(theta_[i]);
+    sum_cos2 += omega_[i] * cos_theta_[i] * cos_theta_[i];
   }
   // Upward soil force F distributed as the translation mode -cos(theta) of the contact pressure:
   // sum_i omega_i pi D phi_i (-cos theta_i) = 1, so the invert carries it and the crown unloads.
-  for (int i = 0; i < kPoints; ++i) phi_[i] = -std::cos(theta_[i]) / (pi * setup.D * sum_cos2);
+  for (int i = 0; i < kPoints; ++i) phi_[i] = -cos_theta_[i] / (pi * setup.D * sum_cos2);
   for (int i = 0; i < kPoints; ++i)
     points_.emplace_back(model, initial_pressure(i), setup.external);
   w_ = w_committed_ = setup.vertical.displacement_for(setup.weight);
@@ -66,7 +66,6 @@ double PipeSection::surroundings(double v, double v_max, double& slope) const {
 }
 
 bool PipeSection::trial(double u, std::string& why) {
-  if (!(setup_.max_substep > 0.0)) throw std::invalid_argument("max_substep must be > 0");
   const double du = u - points_[0].committed().gradients[0];
   if (linearisable_ && std::abs(du) <= setup_.linear_slip) {
     // A slip increment far below every length of the model: the committed consistent tangent
@@ -81,8 +80,8 @@ bool PipeSection::trial(double u, std::string& why) {
   linear_ = false;
   const double pieces = std::ceil(std::abs(du) / setup_.max_substep - 1e-9);
   if (pieces <= kMaxGrid && grid_substeps(u, why)) return true;
-  int n = pieces < kMaxSubsteps ? std::max(1, static_cast<int>(4 * pieces)) : kMaxSubsteps;
-  n = std::min(n, kMaxSubsteps);
+  // A failed grid substep: equal substeps four times finer, and finer again.
+  int n = static_cast<int>(std::min<double>(kMaxSubsteps, std::max(1.0, 4 * pieces)));
   for (;;) {
     if (substeps(u, n, why)) return true;
     if (n >= kMaxSubsteps) break;

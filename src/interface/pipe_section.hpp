@@ -100,8 +100,7 @@ class PipeSection {
 
   PipeSectionSetup setup_;
   std::vector<MaterialPointState> points_;
-  std::array<double, kPoints> theta_{};  // angle from the crown (rad)
-  std::array<double, kPoints> cos_theta_{};
+  std::array<double, kPoints> cos_theta_{};    // cosine of the angle from the crown (-)
   std::array<double, kPoints> omega_{};        // circumferential weight (share of pi D)
   std::array<double, kPoints> sigma0_{};       // geostatic contact pressure (Pa)
   std::array<double, kPoints> phi_{};          // pressure per unit upward soil force (1/m)
