@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "core/errors.hpp"
+#include "pipeline/gather_to_zero.hpp"
 
 namespace aspi::pipeline {
 
@@ -363,21 +364,10 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       dof(sa[i], c) = (c < 3 && springs[c]) ? springs[c]->resistance() : 0.0;
   }
   petsc_check(DMDAVecRestoreArray(da_, S_, &sa), "DMDAVecRestoreArray");
-  VecScatter to_zero;
-  Vec Xz, Sz;
-  petsc_check(VecScatterCreateToZero(X_, &to_zero, &Xz), "VecScatterCreateToZero");
-  petsc_check(VecDuplicate(Xz, &Sz), "VecDuplicate");
-  petsc_check(VecScatterBegin(to_zero, X_, Xz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  petsc_check(VecScatterEnd(to_zero, X_, Xz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  petsc_check(VecScatterBegin(to_zero, S_, Sz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  petsc_check(VecScatterEnd(to_zero, S_, Sz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  const std::vector<double> x_all = gather_to_zero(X_), s_all = gather_to_zero(S_);
   // Element results (section forces, strains, fibre von Mises stress) to rank 0 as well.
   element_results();
-  VecScatter e_to_zero;
-  Vec Ez;
-  petsc_check(VecScatterCreateToZero(E_, &e_to_zero, &Ez), "VecScatterCreateToZero");
-  petsc_check(VecScatterBegin(e_to_zero, E_, Ez, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  petsc_check(VecScatterEnd(e_to_zero, E_, Ez, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  const std::vector<double> e_all = gather_to_zero(E_);
 
   StepRecord rec;
   rec.stage = stage;
@@ -395,9 +385,7 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   MPI_Reduce(reaction_.data(), reaction.data(), 12, MPI_DOUBLE, MPI_SUM, 0, comm_);
   if (rank_ == 0) {
     const int n = setup_.elements + 1;
-    const PetscScalar *xz, *sz;
-    petsc_check(VecGetArrayRead(Xz, &xz), "VecGetArrayRead");
-    petsc_check(VecGetArrayRead(Sz, &sz), "VecGetArrayRead");
+    const double *xz = x_all.data(), *sz = s_all.data();
     Profile p;
     p.x.resize(n);
     p.u.resize(n);
@@ -417,8 +405,7 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       p.r_y[i] = sz[kDofsPerNode * i + 1];
       p.r_z[i] = sz[kDofsPerNode * i + 2];
     }
-    const PetscScalar* ez;
-    petsc_check(VecGetArrayRead(Ez, &ez), "VecGetArrayRead");
+    const double* ez = e_all.data();
     std::vector<double> N_sum(n, 0.0), eps_sum(n, 0.0), ky_sum(n, 0.0), kz_sum(n, 0.0);
     std::vector<double> vm_max(n, 0.0);
     std::vector<int> count(n, 0);
@@ -436,7 +423,6 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
         ++count[e + a];
       }
     }
-    petsc_check(VecRestoreArrayRead(Ez, &ez), "VecRestoreArrayRead");
     const double c_out = 0.5 * setup_.pipe.D;
     for (int i = 0; i < n; ++i) {
       p.N.push_back(N_sum[i] / count[i]);
@@ -470,8 +456,6 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     extremes[3] = *std::min_element(p.eps_min.begin(), p.eps_min.end());
     extremes[4] = p.u.front().ux;
     extremes[5] = p.u.back().ux;
-    petsc_check(VecRestoreArrayRead(Xz, &xz), "VecRestoreArrayRead");
-    petsc_check(VecRestoreArrayRead(Sz, &sz), "VecRestoreArrayRead");
     profile_ = std::move(p);
   }
   interface_results(profile_);  // collective; fills profile_ on rank 0
@@ -486,11 +470,6 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   rec.eps_bending_max = extremes[7];
   history_.push_back(rec);
   if (observer_) observer_(rec, profile_);
-  petsc_check(VecDestroy(&Sz), "VecDestroy");
-  petsc_check(VecDestroy(&Xz), "VecDestroy");
-  petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
-  petsc_check(VecDestroy(&Ez), "VecDestroy");
-  petsc_check(VecScatterDestroy(&e_to_zero), "VecScatterDestroy");
 }
 
 void PipelineAnalysis::interface_results(Profile& p) {
@@ -528,14 +507,9 @@ void PipelineAnalysis::interface_results(Profile& p) {
     out[4] = section.settlement();
   }
   petsc_check(VecRestoreArray(I_, &ia), "VecRestoreArray");
-  VecScatter to_zero;
-  Vec Iz;
-  petsc_check(VecScatterCreateToZero(I_, &to_zero, &Iz), "VecScatterCreateToZero");
-  petsc_check(VecScatterBegin(to_zero, I_, Iz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  petsc_check(VecScatterEnd(to_zero, I_, Iz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  const std::vector<double> i_all = gather_to_zero(I_);
   if (rank_ == 0) {
-    const PetscScalar* iz;
-    petsc_check(VecGetArrayRead(Iz, &iz), "VecGetArrayRead");
+    const double* iz = i_all.data();
     const int n = setup_.elements + 1;
     std::vector<double>* fields[kInterfaceResults] = {
         &p.interface_shear_stress, &p.interface_contact_pressure, &p.interface_void_ratio,
@@ -544,10 +518,7 @@ void PipelineAnalysis::interface_results(Profile& p) {
       fields[q]->resize(n);
       for (int i = 0; i < n; ++i) (*fields[q])[i] = iz[kInterfaceResults * i + q];
     }
-    petsc_check(VecRestoreArrayRead(Iz, &iz), "VecRestoreArrayRead");
   }
-  petsc_check(VecDestroy(&Iz), "VecDestroy");
-  petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
 }
 
 }  // namespace aspi::pipeline

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/gather_to_zero.hpp"
 #include "pipeline/pipeline_analysis.hpp"
 
 namespace aspi::pipeline {
@@ -147,22 +148,13 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
   MPI_Gatherv(local.data(), n_local, MPI_DOUBLE, springs.data(), counts.data(), offsets.data(),
               MPI_DOUBLE, 0, comm_);
   // The solution in global (natural) order.
-  VecScatter to_zero;
-  Vec Xz;
-  petsc_check(VecScatterCreateToZero(X_, &to_zero, &Xz), "VecScatterCreateToZero");
-  petsc_check(VecScatterBegin(to_zero, X_, Xz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  petsc_check(VecScatterEnd(to_zero, X_, Xz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  const std::vector<double> x_all = gather_to_zero(X_);
   if (rank_ == 0) {
     Writer w;
     w.bytes.insert(w.bytes.end(), kMagic, kMagic + sizeof(kMagic));
     w.put(fingerprint(setup_));
     w.put(at);
-    PetscInt n = 0;
-    const PetscScalar* xz;
-    petsc_check(VecGetSize(Xz, &n), "VecGetSize");
-    petsc_check(VecGetArrayRead(Xz, &xz), "VecGetArrayRead");
-    w.put_array(xz, static_cast<std::size_t>(n));
-    petsc_check(VecRestoreArrayRead(Xz, &xz), "VecRestoreArrayRead");
+    w.put_array(x_all.data(), x_all.size());
     w.put_array(springs.data(), springs.size());
     w.put_array(history_.data(), history_.size());
     const std::string extra = extra_save_ ? extra_save_() : std::string();
@@ -176,8 +168,6 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
     }
     std::filesystem::rename(tmp, checkpoint_file_);
   }
-  petsc_check(VecDestroy(&Xz), "VecDestroy");
-  petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
   last_checkpoint_s_ = wall_seconds();
 }
 
