@@ -100,10 +100,13 @@ PipeInput read_pipe(const io::InputNode& root) {
 }
 
 void read_alignment(const io::InputNode& root, pipeline::PipelineSetup& s) {
-  if (root.has("geometry"))
-    s.geometry = schema("").choice(root, "geometry") == "nonlinear"
-                     ? pipeline::PipelineSetup::Geometry::nonlinear
-                     : pipeline::PipelineSetup::Geometry::linear;
+  if (root.has("geometry")) {
+    using Geometry = pipeline::PipelineSetup::Geometry;
+    const std::string g = schema("").choice(root, "geometry");
+    s.geometry = g == "corotational" ? Geometry::corotational
+                 : g == "nonlinear"  ? Geometry::nonlinear
+                                     : Geometry::linear;
+  }
   const auto node = root.find("alignment");
   if (!node) return;
   const io::InputNode& a = *node;

@@ -52,8 +52,9 @@ io::InputSchema build() {
           {"geometry",
            "",
            "linear",
-           "nonlinear: moderate rotations (membrane tension)",
-           {"linear", "nonlinear"}},
+           "nonlinear: moderate rotations (membrane tension); corotational: large "
+           "displacements and rotations (rotation dofs are rotation vectors)",
+           {"linear", "nonlinear", "corotational"}},
           {"ends", "mapping", "both free", "end conditions (`ends.*`)"},
           {"soil_zones", "list", "required",
            "soil zones by chainage (`soil_zones[].*`), the first `from: 0 m`"},

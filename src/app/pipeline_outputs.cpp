@@ -50,13 +50,27 @@ std::string header_of(const std::vector<std::string>& columns) {
   return h + "\n";
 }
 
-/// The warning of an element chord rotation beyond the moderate-rotation element's validity.
-std::string rotation_warning(const Extreme& e) {
-  return "element chord rotation " + core::format_number(e.value, 3) + " rad at chainage " +
+/// The larger value of the elements beside node i of a per-element field.
+double larger_beside(const std::vector<double>& per_element, std::size_t i) {
+  double v = 0.0;
+  if (i < per_element.size()) v = per_element[i];
+  if (i > 0 && i - 1 < per_element.size()) v = std::max(v, per_element[i - 1]);
+  return v;
+}
+
+/// The warning of an element rotation beyond the moderate-rotation element's validity: its
+/// chord rotation (fixed-frame element) or its local rotation (corotational element).
+std::string rotation_warning(const Extreme& e, bool local) {
+  const std::string what =
+      local ? "element local rotation (against its corotated frame) " : "element chord rotation ";
+  const std::string remedy = local ? "refine the mesh"
+                                   : "use `geometry: corotational`, refine the mesh or reduce "
+                                     "the movement";
+  return what + core::format_number(e.value, 3) + " rad at chainage " +
          core::format_quantity(e.x, "m", 6) + " (step " + std::to_string(e.at.step) +
          ") exceeds the moderate-rotation (von Karman) element's validity of " +
          core::format_number(pipeline::kChordRotationLimit, 3) +
-         " rad: results from then on are not reliable; refine the mesh or reduce the movement";
+         " rad: results from then on are not reliable; " + remedy;
 }
 
 nlohmann::json strain_checks(const PipelineCase& c, const PipelineEnvelopes& e) {
@@ -144,8 +158,11 @@ void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Pro
   std::copy(p.reaction_end.begin(), p.reaction_end.end(), last_reactions_.begin() + 6);
   for (std::size_t e = 0; e < p.chord_rotation.size() && e < p.x_element.size(); ++e)
     chord_rotation_.offer(p.chord_rotation[e], p.x_element[e], at, std::greater<double>());
-  if (!rotation_warned_ && chord_rotation_.value > pipeline::kChordRotationLimit) {
-    core::log_warning(rotation_warning(chord_rotation_));
+  for (std::size_t e = 0; e < p.local_rotation.size() && e < p.x_element.size(); ++e)
+    local_rotation_.offer(p.local_rotation[e], p.x_element[e], at, std::greater<double>());
+  const Extreme& bound = validity_rotation();
+  if (!rotation_warned_ && bound.value > pipeline::kChordRotationLimit) {
+    core::log_warning(rotation_warning(bound, local_rotation_.set));
     rotation_warned_ = true;
   }
   const StepPlace place = step_place(r, case_.setup.stages);
@@ -255,7 +272,8 @@ void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r
       eps_max{"max_fibre_strain", 1, {}}, eps_min{"min_fibre_strain", 1, {}},
       mech_max{"mechanical_max_strain", 1, {}}, mech_min{"mechanical_min_strain", 1, {}},
       bending{"bending_strain", 1, {}}, vm{"von_mises_stress_MPa", 1, {}},
-      chainage{"chainage_m", 1, {}}, rotation_chord{"chord_rotation_rad", 1, {}};
+      chainage{"chainage_m", 1, {}}, rotation_chord{"chord_rotation_rad", 1, {}},
+      rotation_local{"local_rotation_rad", 1, {}};
   for (std::size_t i = 0; i < n; ++i) {
     const pipeline::NodeDofs& u = p.u[i];
     const std::array<double, 3> g = i < p.ground.size() ? p.ground[i] : std::array<double, 3>{};
@@ -273,16 +291,14 @@ void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r
     bending.values.push_back(i < p.eps_bending.size() ? p.eps_bending[i] : 0.0);
     vm.values.push_back(i < p.sigma_vm.size() ? p.sigma_vm[i] / MPa : 0.0);
     chainage.values.push_back(p.x[i]);
-    // The larger chord rotation of the elements beside the node.
-    double chord = 0.0;
-    const std::size_t m = p.chord_rotation.size();
-    if (i < m) chord = p.chord_rotation[i];
-    if (i > 0 && i - 1 < m) chord = std::max(chord, p.chord_rotation[i - 1]);
-    rotation_chord.values.push_back(chord);
+    rotation_chord.values.push_back(larger_beside(p.chord_rotation, i));
+    if (!p.local_rotation.empty())
+      rotation_local.values.push_back(larger_beside(p.local_rotation, i));
   }
   std::vector<io::VtuArray> arrays = {displacement, rotation, ground,   relative,      reaction,
                                       force,        eps_max,  eps_min,  mech_max,      mech_min,
                                       bending,      vm,       chainage, rotation_chord};
+  if (!p.local_rotation.empty()) arrays.push_back(rotation_local);
   // The interface model's state where it is the axial law (0 elsewhere, interface_law = 0).
   if (p.interface_shear_stress.size() == n) {
     io::VtuArray law{"interface_law", 1, {}}, tau{"interface_shear_stress_kPa", 1, {}},
@@ -390,12 +406,19 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
                      last_reactions_[6 * k + 3 + c] / kN);
     }
   s["end_reactions"] = reactions;
-  // Validity of the moderate-rotation element.
+  // Validity of the moderate-rotation element: its chord rotation, or in the corotational
+  // element its local rotation.
   put_extreme(s, "max_element_chord_rotation_rad", chord_rotation_, 1.0, st);
-  io::put_number(s, "element_chord_rotation_limit_rad", pipeline::kChordRotationLimit);
+  if (local_rotation_.set) {
+    put_extreme(s, "max_element_local_rotation_rad", local_rotation_, 1.0, st);
+    io::put_number(s, "element_local_rotation_limit_rad", pipeline::kChordRotationLimit);
+  } else {
+    io::put_number(s, "element_chord_rotation_limit_rad", pipeline::kChordRotationLimit);
+  }
   nlohmann::json warnings = nlohmann::json::array();
-  if (chord_rotation_.set && chord_rotation_.value > pipeline::kChordRotationLimit)
-    warnings.push_back(rotation_warning(chord_rotation_));
+  const Extreme& bound = validity_rotation();
+  if (bound.set && bound.value > pipeline::kChordRotationLimit)
+    warnings.push_back(rotation_warning(bound, local_rotation_.set));
 
   s["strain_checks"] = strain_checks(c, e);
 
@@ -467,6 +490,7 @@ std::string PipelineOutputs::save() const {
   j["last_ends"] = last_ends_;
   j["last_reactions"] = last_reactions_;
   j["chord_rotation"] = chord_rotation_.save();
+  j["local_rotation"] = local_rotation_.save();
   j["rotation_warned"] = rotation_warned_;
   return j.dump();
 }
@@ -485,6 +509,7 @@ void PipelineOutputs::load(const std::string& text) {
   last_ends_ = j.at("last_ends").get<std::array<double, 6>>();
   last_reactions_ = j.at("last_reactions").get<std::array<double, 12>>();
   chord_rotation_ = Extreme::load(j.at("chord_rotation"));
+  local_rotation_ = Extreme::load(j.at("local_rotation"));
   rotation_warned_ = j.at("rotation_warned").get<bool>();
 }
 

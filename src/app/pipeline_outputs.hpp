@@ -93,8 +93,13 @@ class PipelineOutputs {
   std::array<double, 6> last_ends_{};
   // The final state's support reactions: start then end, forces (N) x y z, moments (N m) x y z.
   std::array<double, 12> last_reactions_{};
-  // Largest element chord rotation over the run (rad), at the element midpoint's chainage.
-  Extreme chord_rotation_;
+  // Largest element chord rotation over the run (rad), at the element midpoint's chainage;
+  // with the corotational element also its largest local rotation (its deformation), which is
+  // then the one kChordRotationLimit bounds.
+  Extreme chord_rotation_, local_rotation_;
+  const Extreme& validity_rotation() const {
+    return local_rotation_.set ? local_rotation_ : chord_rotation_;
+  }
   bool rotation_warned_ = false;  // the warning beyond kChordRotationLimit was logged
 };
 

@@ -260,13 +260,14 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
   PetscCall(DMGlobalToLocalEnd(da_, x, INSERT_VALUES, xl));
   PetscCall(DMDAVecGetArrayRead(da_, xl, &xa));
 
-  // Soil springs first: a failed integration anywhere is a domain error for every rank.
+  // Soil springs and the elements' range first: a failed integration or a rotation beyond the
+  // corotational element's range anywhere is a domain error for every rank.
   std::string why;
-  const int local_fail = trial_springs(xa, why) ? 0 : 1;
+  const int local_fail = trial_springs(xa, why) && rotations_in_range(xa, why) ? 0 : 1;
   int any_fail = 0;
   PetscCallMPI(MPI_Allreduce(&local_fail, &any_fail, 1, MPI_INT, MPI_MAX, comm_));
   if (any_fail) {
-    if (local_fail) PetscCall(PetscInfo(snes_, "soil spring failed: %s\n", why.c_str()));
+    if (local_fail) PetscCall(PetscInfo(snes_, "trial state refused: %s\n", why.c_str()));
     if (f) PetscCall(SNESSetFunctionDomainError(snes_));
     if (P && !f) PetscCall(SNESSetJacobianDomainError(snes_));
     PetscCall(DMDAVecRestoreArrayRead(da_, xl, &xa));
@@ -358,8 +359,22 @@ PetscErrorCode PipelineAnalysis::form_jacobian(SNES, Vec x, Mat A, Mat P, void* 
   PetscFunctionReturn(0);
 }
 
+void PipelineAnalysis::impose_held_dofs() {
+  NodeDofs* xa;
+  petsc_check(DMDAVecGetArray(da_, X_, &xa), "DMDAVecGetArray");
+  for (const PetscInt node : {PetscInt{0}, static_cast<PetscInt>(setup_.elements)}) {
+    if (node < xs_ || node >= xs_ + xm_) continue;
+    for (int c = 0; c < kDofsPerNode; ++c)
+      if (is_fixed(node, c)) dof(xa[node], c) = setup_.prescribed(node == setup_.elements, c, gf_);
+  }
+  petsc_check(DMDAVecRestoreArray(da_, X_, &xa), "DMDAVecRestoreArray");
+}
+
 int PipelineAnalysis::solve_step(int stage, double lambda) {
   set_loads(stage, lambda);
+  // The held dofs start at their values: Newton then removes the force imbalance of the end
+  // movement, rather than weighing a movement residual (m, rad) against forces in its norm.
+  impose_held_dofs();
   petsc_check(SNESSolve(snes_, nullptr, X_), "SNESSolve");
   SNESConvergedReason reason;
   PetscInt iterations = 0;
@@ -436,6 +451,8 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       p.x_element.push_back((e + 0.5) * h_);
       p.N_element.push_back(r[10]);
       p.eps_element.push_back(r[11]);
+      if (setup_.geometry == PipelineSetup::Geometry::corotational)
+        p.local_rotation.push_back(r[12]);
       for (int a = 0; a < 2; ++a) {
         N_sum[e + a] += r[5 * a + 0];
         eps_sum[e + a] += r[5 * a + 1];

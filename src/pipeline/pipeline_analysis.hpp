@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pipeline/beam_element.hpp"
+#include "pipeline/corotational_beam_element.hpp"
 #include "pipeline/node_dofs.hpp"
 #include "pipeline/petsc_compat.hpp"  // mpi.h through PETSc, without OpenMPI's C++ bindings
 #include "pipeline/pipe_beam_element.hpp"
@@ -44,8 +45,11 @@ struct Profile {
   std::array<double, 6> reaction_start{0, 0, 0, 0, 0, 0}, reaction_end{0, 0, 0, 0, 0, 0};
   /// Chord rotation of every element (rad, >= 0): the angle between its deformed chord
   /// (x_b + u_b - x_a - u_a) and its initial one. The moderate-rotation element is valid up to
-  /// kChordRotationLimit (pipeline_setup.hpp).
+  /// kChordRotationLimit (pipeline_setup.hpp) in the fixed-frame element.
   std::vector<double> chord_rotation;
+  /// Corotational geometry only (else empty): every element's largest end rotation against
+  /// its corotated frame (rad, >= 0), its deformation, which kChordRotationLimit bounds there.
+  std::vector<double> local_rotation;
   /// State of the interface model at nodes whose axial law is the interface section
   /// (PipeSectionSpring); all empty when no node has one, NaN at nodes with another law.
   std::vector<double> interface_shear_stress;      ///< <tau> around the section (Pa), + resisting
@@ -153,6 +157,7 @@ class PipelineAnalysis {
   PetscErrorCode assemble(Vec x, Vec f, Mat P);
   /// Solves one increment to the loads of (stage, lambda); returns SNES iterations or -1.
   int solve_step(int stage, double lambda);
+  void impose_held_dofs();  ///< the held dofs of the owned end nodes to their values in X_
   void output_results(int stage, int step, double lambda, int iterations, int cuts);
   void write_checkpoint(const LoopState& at);
   LoopState read_checkpoint();
@@ -173,10 +178,14 @@ class PipelineAnalysis {
   /// ghosted iterate xa; computes the trial fibre states from the committed ones.
   PetscErrorCode assemble_elements(const NodeDofs* xa, NodeDofs* fa, Mat P);
   void commit_elements();  ///< trial fibre states of the converged iterate become committed
+  /// False, with the node in `why`, when an owned node's rotation is beyond the corotational
+  /// element's range (always true for the other geometries).
+  bool rotations_in_range(const NodeDofs* xa, std::string& why) const;
   /// Results of the owned elements at X_ into E_ (kElementResults per element, at its first
-  /// node's slot): N, eps, kappa_v, kappa_w, sigma_vm at xi = 0 and 1, then N and eps at 1/2.
+  /// node's slot): N, eps, kappa_v, kappa_w, sigma_vm at xi = 0 and 1, then N and eps at 1/2,
+  /// then the corotational element's local rotation (0 for the others).
   void element_results();
-  static constexpr int kElementResults = 12;
+  static constexpr int kElementResults = 13;
 
   // Element state for checkpoints: committed fibre states of element e (global index) while e
   // is held on this rank (e_begin_ <= e < e_end_: the owned elements and the ghost ones).
@@ -198,6 +207,7 @@ class PipelineAnalysis {
   std::vector<Frame> node_frame_;
   PetscInt e_begin_ = 0, e_end_ = 0;
   std::vector<PipeBeamElement> elements_;
+  std::vector<CorotationalBeamElement> corotational_;  // the same elements, corotational only
   FibreSection section_;
   std::vector<FibreState> fibres_committed_, fibres_trial_;  // kPoints * fibres per element
   double sigma_h_ = 0.0;                                     // hoop stress (Pa)

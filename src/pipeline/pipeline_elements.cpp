@@ -43,8 +43,12 @@ void PipelineAnalysis::setup_elements() {
   e_end_ = std::min<PetscInt>(xs_ + xm_, n_nodes - 1);
   elements_.clear();
   elements_.reserve(static_cast<std::size_t>(e_end_ - e_begin_));
-  for (PetscInt e = e_begin_; e < e_end_; ++e)
+  corotational_.clear();
+  for (PetscInt e = e_begin_; e < e_end_; ++e) {
     elements_.emplace_back(node_position_[e], node_position_[e + 1]);
+    if (setup_.geometry == PipelineSetup::Geometry::corotational)
+      corotational_.emplace_back(node_position_[e], node_position_[e + 1]);
+  }
   section_ = FibreSection(setup_.pipe, setup_.steel, setup_.fibres);
   const std::size_t n_states = elements_.size() * PipeBeamElement::kPoints * section_.fibres();
   fibres_committed_.assign(n_states, FibreState{});
@@ -101,6 +105,13 @@ PetscErrorCode PipelineAnalysis::assemble_elements(const NodeDofs* xa, NodeDofs*
       const Matrix12& K = K_table_[K_index_[k]];
       if (fa) fe.noalias() = K * ue + eps0_ * g_table_[K_index_[k]];
       if (P) Ke = K;
+    } else if (!corotational_.empty()) {
+      // assemble() has refused iterates with a nodal rotation beyond the element's range.
+      const bool ok =
+          corotational_[k].compute(ctx, ue, fibres_committed_.data() + k * n_state,
+                                   fibres_trial_.data() + k * n_state, fe, P ? &Ke : nullptr);
+      PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "element %" PetscInt_FMT " has a nodal rotation beyond its range", e);
     } else {
       elements_[k].compute(ctx, ue, fibres_committed_.data() + k * n_state,
                            fibres_trial_.data() + k * n_state, fe, P ? &Ke : nullptr);
@@ -141,6 +152,20 @@ PetscErrorCode PipelineAnalysis::assemble_elements(const NodeDofs* xa, NodeDofs*
 
 void PipelineAnalysis::commit_elements() { fibres_committed_ = fibres_trial_; }
 
+bool PipelineAnalysis::rotations_in_range(const NodeDofs* xa, std::string& why) const {
+  if (corotational_.empty()) return true;
+  for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+    const double psi = std::sqrt(xa[i].rx * xa[i].rx + xa[i].ry * xa[i].ry + xa[i].rz * xa[i].rz);
+    if (psi > CorotationalBeamElement::kMaxNodalRotation) {
+      why = "node " + std::to_string(i) + ": rotation " + std::to_string(psi) +
+            " rad beyond the corotational element's " +
+            std::to_string(CorotationalBeamElement::kMaxNodalRotation) + " rad";
+      return false;
+    }
+  }
+  return true;
+}
+
 void PipelineAnalysis::element_results() {
   if (!E_)
     petsc_check(VecCreateMPI(comm_, kElementResults * xm_, PETSC_DETERMINE, &E_), "VecCreate");
@@ -171,19 +196,24 @@ void PipelineAnalysis::element_results() {
     }
     double* out = ea + kElementResults * (e - xs_);
     const FibreState* c = fibres_committed_.data() + k * n_state;
+    auto result = [&](int point) {
+      return corotational_.empty() ? elements_[k].result(ctx, ue, c, scratch.data(), point)
+                                   : corotational_[k].result(ctx, ue, c, scratch.data(), point);
+    };
     for (int a = 0; a < 2; ++a) {
       // The committed states are those of X_ after commit; re-evaluating from them (one more
       // step of zero increment) returns the same stresses.
-      const BeamPointResult r = elements_[k].result(ctx, ue, c, scratch.data(), 2 * a);
+      const BeamPointResult r = result(2 * a);
       out[5 * a + 0] = r.N;
       out[5 * a + 1] = r.eps_axial;
       out[5 * a + 2] = r.kappa_v;
       out[5 * a + 3] = r.kappa_w;
       out[5 * a + 4] = r.sigma_vm;
     }
-    const BeamPointResult mid = elements_[k].result(ctx, ue, c, scratch.data(), 1);
+    const BeamPointResult mid = result(1);
     out[10] = mid.N;
     out[11] = mid.eps_axial;
+    out[12] = corotational_.empty() ? 0.0 : corotational_[k].local_rotation(ue);
   }
   petsc_check(VecRestoreArray(E_, &ea), "VecRestoreArray");
   petsc_check(DMDAVecRestoreArrayRead(da_, xl, &xa), "DMDAVecRestoreArrayRead");

@@ -17,8 +17,10 @@
 
 namespace aspi::pipeline {
 
-/// Largest element chord rotation (rad) for which the moderate-rotation (von Karman) element
-/// (PipeBeamElement) is valid; beyond it results must not be trusted (outputs warn).
+/// Largest rotation (rad) for which the moderate-rotation (von Karman) element (PipeBeamElement)
+/// is valid: of each element's chord in the fixed-frame element (geometry nonlinear), of its
+/// ends against the corotated frame in the corotational one; beyond it results must not be
+/// trusted (outputs warn).
 constexpr double kChordRotationLimit = 0.3;
 
 /// Makes the soil spring of one direction at chainage x (m); zones by chainage live in the
@@ -33,8 +35,11 @@ struct PipelineSetup {
   /// Steel law of the fibres; elastic (the default) uses the closed-form section.
   SteelLaw steel;
   int fibres = 16;  ///< fibres around the wall per integration point (-), >= 8 when plastic
-  /// linear: small-strain beam; nonlinear: von Karman membrane strain (PipeBeamElement).
-  enum class Geometry { linear, nonlinear };
+  /// linear: small-strain beam; nonlinear: von Karman membrane strain in each element's initial
+  /// frame (PipeBeamElement), moderate rotations; corotational: the same element in a frame
+  /// that follows it (CorotationalBeamElement), large displacements and rotations, the
+  /// rotation dofs then being total rotation vectors.
+  enum class Geometry { linear, nonlinear, corotational };
   Geometry geometry = Geometry::linear;
   /// Centreline; empty: straight along +x. When set, `length` must equal its path length.
   Alignment alignment;

@@ -587,6 +587,29 @@ TEST_F(PipelineRun, ChordRotationBeyondTheElementValidityIsWarned) {
   EXPECT_GT(s["end_reactions"]["end_force_y_kN"].get<double>(), 0.0);
 }
 
+// The same end movement with the corotational element on 1 m elements: the chords still turn
+// beyond 0.3 rad, but the elements' own deformation (their local rotation) stays small, so
+// nothing is warned.
+TEST_F(PipelineRun, CorotationalElementTakesTheLargeRotationWithoutWarning) {
+  const std::string yaml = replaced(
+      replaced(replaced(valid_case(), "soil_zones:\n", "ends: {end: {uy: 8 m}}\nsoil_zones:\n"),
+               "      steps: 2\n", "      ground_factor: 1\n      steps: 2\n"),
+      "element_size: 10 m\n", "element_size: 1 m\ngeometry: corotational\n");
+  const fs::path out = dir_ / "out", file = write("turn.yaml", yaml);
+  std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  ASSERT_EQ(run_cli(static_cast<int>(argv.size()), argv.data()), core::kExitOk) << log_.str();
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_GT(s["max_element_chord_rotation_rad"].get<double>(), 0.3);
+  EXPECT_LT(s["max_element_local_rotation_rad"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(s["element_local_rotation_limit_rad"].get<double>(), 0.3);
+  EXPECT_FALSE(s.contains("element_chord_rotation_limit_rad"));
+  EXPECT_TRUE(s["warnings"].empty()) << s["warnings"];
+  EXPECT_NEAR(s["end_lateral_displacement_mm"].get<double>(), 8000.0, 1e-6);
+}
+
 // --- pipe steel, alignment and geometry (pipeline_case_pipe.cpp) ----------------------------
 
 TEST(PipelineCase, SteelGradeAlignmentAndGeometry) {
