@@ -187,6 +187,18 @@ std::vector<TestOutcome> evaluate_tests(const CalibrationSpec& spec,
   return tests;
 }
 
+drivers::InterfaceDefinition fit_start_model(const CalibrationSpec& spec,
+                                             const std::vector<std::vector<DemCurve>>& curves,
+                                             RetentionFit* retention) {
+  drivers::InterfaceDefinition d = spec.start;
+  if (spec.fit.retention != "dem") return d;
+  const RetentionFit r = fit_retention(dem_saturation(spec, curves));
+  d.parameters.swrc = r.curve;
+  d.soil.retention = r.curve;
+  if (retention) *retention = r;
+  return d;
+}
+
 CalibrationResult run_calibration(const CalibrationSpec& spec, const DemTestStore& store,
                                   bool run_missing, int jobs, const Progress& progress) {
   CalibrationResult result;
@@ -194,17 +206,27 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, const DemTestStor
   result.date = utc_now();
   const std::vector<std::vector<DemCurve>> curves =
       dem_curves(spec, store, run_missing, jobs, progress, &result);
-  const std::vector<TestOutcome> tests = evaluate_tests(spec, curves, spec.start, spec.start);
+  const drivers::InterfaceDefinition start = fit_start_model(spec, curves, &result.retention);
+  if (progress && !result.retention.points.empty()) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "retention fitted to the DEM's S_r at %zu suctions: a %.4g 1/kPa, n %.4g, m "
+                  "%.4g (RMS of ln S_r %.3g)",
+                  result.retention.points.size(), result.retention.curve.a * 1e3,
+                  result.retention.curve.n, result.retention.curve.m, result.retention.rms_log);
+    progress(buf);
+  }
+  const std::vector<TestOutcome> tests = evaluate_tests(spec, curves, start, start);
 
   std::vector<BoundedParameter> bounded;
   for (const FitParameter& q : spec.fit.parameters)
     bounded.push_back({q.name, q.start, q.lo, q.hi});
   auto with = [&](const std::vector<double>& x) {
-    drivers::InterfaceDefinition d = spec.start;
+    drivers::InterfaceDefinition d = start;
     for (std::size_t j = 0; j < x.size(); ++j) set_parameter(d, bounded[j].name, x[j]);
     return d;
   };
-  const std::size_t n = calibration_residuals(spec, tests, spec.start).size();
+  const std::size_t n = calibration_residuals(spec, tests, start).size();
   const ResidualFunction fn = [&](const std::vector<double>& x) {
     const drivers::InterfaceDefinition d = with(x);
     try {
@@ -240,11 +262,11 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, const DemTestStor
   } catch (const std::exception& e) {
     throw core::ComputationError("calibration fit", std::string("fitted model fails: ") + e.what());
   }
-  result.tests = evaluate_tests(spec, curves, spec.start, result.fitted);
+  result.tests = evaluate_tests(spec, curves, start, result.fitted);
   for (std::size_t j = 0; j < bounded.size(); ++j)
     result.parameters.push_back({spec.fit.parameters[j], result.fit.x[j], result.fit.std_dev[j]});
   for (const LabTarget& l : spec.fit.lab_targets) {
-    const FrictionAngles a = model_friction_angles(spec.start, l.sigma_n, spec.fit.model_step);
+    const FrictionAngles a = model_friction_angles(start, l.sigma_n, spec.fit.model_step);
     const FrictionAngles b = model_friction_angles(result.fitted, l.sigma_n, spec.fit.model_step);
     const bool peak = l.quantity == "peak_friction_angle";
     result.lab.push_back({l, peak ? a.peak : a.critical, peak ? b.peak : b.critical});

@@ -7,6 +7,7 @@
 
 #include "calibration/calibration_spec.hpp"
 #include "calibration/curve_fit.hpp"
+#include "calibration/dem_retention.hpp"
 #include "calibration/dem_test_store.hpp"
 #include "calibration/shear_curve.hpp"
 
@@ -46,6 +47,9 @@ struct CalibrationResult {
   std::vector<ParameterOutcome> parameters;
   std::vector<LabOutcome> lab;
   FitResult fit;
+  /// fit.retention: dem: the DEM's (s, S_r) and the van Genuchten curve the model was given
+  /// (empty points otherwise).
+  RetentionFit retention;
   int dem_runs = 0, dem_reused = 0;
   double dem_seconds = 0.0;  ///< wall time of the DEM runs made now [s]
   double fit_seconds = 0.0;  ///< wall time of the fit [s]
@@ -70,6 +74,13 @@ std::vector<std::vector<DemCurve>> dem_curves(const CalibrationSpec& spec,
 std::vector<double> calibration_residuals(const CalibrationSpec& spec,
                                           const std::vector<TestOutcome>& tests,
                                           const drivers::InterfaceDefinition& d);
+
+/// The model the curve fit starts from: spec.start, with fit.retention: dem its retention curve
+/// (parameters.swrc and soil.retention) replaced by the one fitted to the DEM's degree of
+/// saturation (returned in `retention` when not null).
+drivers::InterfaceDefinition fit_start_model(const CalibrationSpec& spec,
+                                             const std::vector<std::vector<DemCurve>>& curves,
+                                             RetentionFit* retention = nullptr);
 
 /// The whole calibration: curves, fit from spec.fit, fitted model and statistics. Throws
 /// core::ComputationError when the DEM or the fit fails.

@@ -32,7 +32,8 @@ void read_material(const io::InputNode& m, const std::string& section, dem::Mate
   out.friction_angle = m.quantity_in("friction", dim::angle, 0.0, M_PI / 2, true, false);
   out.rolling_stiffness = m.number_or("rolling_stiffness", out.rolling_stiffness);
   out.rolling_strength = m.number_or("rolling_strength", out.rolling_strength);
-  out.surface_tension = m.quantity_or("surface_tension", dim::surface_tension, out.surface_tension);
+  // No surface_tension here: the tests with suction set it from dem.capillary (scaling law),
+  // and a dry test keeps the engine's default so that its content hash stays the stored one.
   try {
     out.validate();
   } catch (const std::invalid_argument& e) {
@@ -92,6 +93,18 @@ DemSettings read_dem(const io::InputNode& d) {
   s.history_every = d.integer_or("history_every", 500);
   if (d.has("length_scale")) s.length_scale = d.number_in("length_scale", 0.0, 1e4, false, true);
   if (s.history_every < 1) d.fail("history_every", "must be >= 1");
+  s.capillary.f_s = s.length_scale;
+  if (auto c = d.find("capillary")) {
+    schema("dem.capillary").expect_keys(*c);
+    if (c->has("model")) schema("dem.capillary").choice(*c, "model");  // laplace_young only
+    if (c->has("surface_tension"))
+      s.capillary.surface_tension =
+          c->quantity_in("surface_tension", dim::surface_tension, 0.0, 10.0, false, true);
+    if (c->has("contact_angle"))
+      s.capillary.contact_angle =
+          c->quantity_in("contact_angle", dim::angle, 0.0, M_PI / 2, true, false);
+    if (c->has("f_s")) s.capillary.f_s = c->number_in("f_s", 0.0, 1e4, false, true);
+  }
   return s;
 }
 
@@ -106,11 +119,7 @@ VirtualTest read_test(const io::InputNode& t, const dem::DirectShearSpec& base) 
   v.roughness =
       t.has("roughness") ? t.number_in("roughness", 0.0, 10.0, false, true) : base.roughness;
   v.suction = t.quantity_or("suction", dim::pressure, 0.0);
-  if (v.suction < 0.0) t.fail("suction", "must be >= 0");
-  if (v.suction > 0.0)
-    t.fail("suction",
-           "the DEM direct shear (dem_reference/dem/direct_shear.hpp) has no capillary slot "
-           "yet; only dry tests (0 kPa) can be run");
+  if (!(v.suction >= 0.0 && v.suction <= 1e8)) t.fail("suction", "must be in [0, 100 MPa]");
   v.displacement = t.quantity_or("displacement", dim::length, base.displacement);
   if (!(v.displacement > 0.0)) t.fail("displacement", "must be > 0");
   v.cycles = t.integer_or("cycles", 0);
@@ -174,6 +183,7 @@ FitSettings read_fit(const io::InputNode& f) {
     if (!l->is_sequence()) f.fail("lab_targets", "must be a list");
     for (std::size_t i = 0; i < l->size(); ++i) s.lab_targets.push_back(read_lab_target((*l)[i]));
   }
+  if (f.has("retention")) s.retention = schema("fit").choice(f, "retention");
   s.points = f.integer_or("points", s.points);
   if (s.points < 5 || s.points > 2000) f.fail("points", "must be in [5, 2000]");
   s.starts = f.integer_or("starts", s.starts);
@@ -216,6 +226,21 @@ CalibrationSpec read_calibration_spec(const fs::path& file, const fs::path& defa
     }
   }
   s.fit = read_fit(root.at("fit"));
+  if (s.fit.retention == "dem") {
+    std::set<double> levels;
+    for (const VirtualTest& t : s.tests)
+      if (t.suction > 0.0) levels.insert(t.suction);
+    if (levels.size() < 2)
+      root.at("fit").fail("retention",
+                          "dem needs tests at two or more suctions > 0 (their DEM degree of "
+                          "saturation is what the retention curve is fitted to)");
+  }
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    if (s.tests[i].suction > 0.0 && s.fit.retention == "start_model" &&
+        !(s.start.parameters.swrc.a > 0.0))
+      tests[i].fail("suction",
+                    "the start model has no retention curve (S_r = 1 at every suction); give "
+                    "its soil a `retention` or set fit.retention: dem");
   return s;
 }
 
@@ -230,6 +255,14 @@ dem::DirectShearSpec dem_spec_of(const CalibrationSpec& spec, const VirtualTest&
   d.cycles = t.cycles;
   d.amplitude = t.cycles > 0 ? t.amplitude : d.amplitude;
   d.seed = seed;
+  if (t.suction > 0.0) {
+    const CapillarySettings& c = spec.dem.capillary;
+    d.capillary = "laplace_young";
+    d.suction = t.suction;
+    d.contact_angle = c.contact_angle;
+    d.soil.surface_tension = c.dem_surface_tension();
+    d.surface.surface_tension = c.dem_surface_tension();
+  }
   return d;
 }
 

@@ -17,7 +17,8 @@ struct VirtualTest {
   bool cns = false;           ///< constant normal stiffness instead of constant load
   double k_cns = 0.0;         ///< CNS stiffness d sigma_n / d v [Pa/m], dilation + raises sigma_n
   double roughness = 0.0;     ///< requested DEM roughness R_n = R_max / d50 [-]
-  double suction = 0.0;       ///< matric suction [Pa] (0: dry; the DEM shear has no bridges yet)
+  double suction = 0.0;       ///< matric suction s = u_a - u_w [Pa], >= 0 (0: dry; > 0: the DEM
+                              ///< has suction-controlled Laplace-Young bridges, pendular regime)
   double displacement = 0.0;  ///< monotonic shear displacement [m]
   int cycles = 0;             ///< two-way cycles (0: monotonic)
   double amplitude = 0.0;     ///< cyclic displacement amplitude [m]
@@ -58,10 +59,28 @@ struct FitSettings {
   CurveWeight dilation{0.5};       ///< v vs travel, normalised by the DEM curve's peak |v|
   CurveWeight normal_stress{0.5};  ///< sigma_n vs travel (CNS tests only), by its peak
   std::vector<LabTarget> lab_targets;
+  /// Where the model's van Genuchten S_r(s) comes from: "start_model" (kept), or "dem": fitted
+  /// (Mualem m = 1 - 1/n, least squares in ln S_r) to the DEM's own degree of saturation of the
+  /// tests with suction (mean over each test's shear phase and seeds) before the curve fit.
+  std::string retention = "start_model";
   int points = 60;            ///< bins per curve along the travel [-]
   int starts = 3;             ///< starting points (the spec's start and starts-1 spread ones)
   int max_iterations = 60;    ///< trust-region iterations per start
   double model_step = 10e-6;  ///< slip increment of the model's element tests [m]
+};
+
+/// Liquid bridges of the tests with suction (science.md section 6): suction-controlled
+/// Laplace-Young bridges (pendular regime), created at contact and ruptured where no solution
+/// exists. By the scaling law the DEM's surface tension is the prototype liquid's times f_s, so
+/// the capillary stress and the degree of saturation are the prototype soil's.
+struct CapillarySettings {
+  double surface_tension = 0.073;  ///< gamma_t of the prototype's liquid [N/m] (water)
+  double contact_angle = 0.0;      ///< liquid-solid contact angle theta [rad], in [0, 90) deg
+  /// Particle-size scale of the DEM against the prototype whose capillarity it stands for [-];
+  /// <= 0 until read: read_calibration_spec sets it to length_scale unless the spec gives it.
+  double f_s = 0.0;
+  /// gamma_t given to the DEM's particles and surface spheres [N/m]: surface_tension * f_s.
+  double dem_surface_tension() const { return surface_tension * f_s; }
 };
 
 /// The DEM side of the spec: everything of dem::DirectShearSpec except what a test sets.
@@ -73,6 +92,7 @@ struct DemSettings {
   /// dilation) are divided by it before they meet the model (geometric similarity: slip to peak,
   /// band thickness and dilation scale with d50; stresses do not). 1: no scaling.
   double length_scale = 1.0;
+  CapillarySettings capillary;  ///< used by the tests with suction > 0 only
 };
 
 struct CalibrationSpec {
@@ -90,7 +110,8 @@ struct CalibrationSpec {
 
 /// Names of the model parameters a spec may fit: delta_cs (rad, sets M_c = tan delta_cs), n_b,
 /// n_d, A_d, h_hat (-), band_thickness (t_s, m; h_hat kept), k_t, k_n (Pa/m), c_alpha, c_zeta
-/// (1/m), A_z, de_zeta, psi_formed (-).
+/// (1/m), A_z, de_zeta, psi_formed (-); for suction, kappa_int (chi_int = S_r^kappa_int) and
+/// de_Gamma_s (CSL rise e_Gamma + de_Gamma_s (1 - S_r)) (-).
 const std::vector<std::string>& fittable_parameters();
 
 /// Reads a spec; every error is a core::InputError with file, line and column. Relative paths
@@ -98,7 +119,10 @@ const std::vector<std::string>& fittable_parameters();
 CalibrationSpec read_calibration_spec(const std::filesystem::path& file,
                                       const std::filesystem::path& default_store);
 
-/// The DEM input of test `t` with seed `seed` (base + the test's loading).
+/// The DEM input of test `t` with seed `seed` (base + the test's loading). A test with suction
+/// s > 0 gets the laplace_young capillary slot at s, the spec's contact angle, and the DEM
+/// surface tension (CapillarySettings::dem_surface_tension) on the soil and the surface; a dry
+/// test keeps the base materials and no capillary slot, so its content hash does not change.
 dem::DirectShearSpec dem_spec_of(const CalibrationSpec& spec, const VirtualTest& t,
                                  std::uint64_t seed);
 

@@ -20,7 +20,6 @@ io::InputSection material(const std::string& path, const std::string& rolling_st
            "inter-particle (or wall) friction angle, in [0, 90) deg"},
           {"rolling_stiffness", "number", rolling_stiffness, "dimensionless rolling stiffness"},
           {"rolling_strength", "number", "0.8", "dimensionless rolling strength"},
-          {"surface_tension", "surface tension", "0.073 N/m", "of the bridge liquid"},
       });
 }
 
@@ -67,7 +66,25 @@ io::InputSchema build() {
           {"history_every", "integer", "500", "steps between recorded rows, >= 1"},
           {"length_scale", "number", "1",
            "particle-size scale f_s: DEM slip and dilation are divided by it before the fit"},
+          {"capillary", "mapping", "defaults below",
+           "liquid bridges of the tests with suction (`dem.capillary.*`)"},
       }));
+  s.push_back(InputSection(
+      "dem.capillary", "",
+      {
+          {"model",
+           "",
+           "laplace_young",
+           "suction-controlled Laplace-Young bridges (pendular regime, science.md section 6)",
+           {"laplace_young"}},
+          {"surface_tension", "surface tension", "0.073 N/m",
+           "gamma_t of the prototype's liquid; the DEM's is gamma_t * f_s (scaling law)"},
+          {"contact_angle", "angle", "0 deg", "liquid-solid contact angle, in [0, 90) deg"},
+          {"f_s", "number", "dem.length_scale",
+           "particle-size scale of the DEM against the prototype whose capillarity it models"},
+      },
+      "Only tests with suction > 0 get bridges (and the scaled gamma_t on every material); dry "
+      "tests run without, so their stored results keep their hashes."));
   s.push_back(InputSection(
       "dem.specimen", "",
       {
@@ -110,7 +127,9 @@ io::InputSchema build() {
           {"cns_stiffness", "pressure/length", "required for cns",
            "CNS stiffness d sigma_n / d v (control: cns only)"},
           {"roughness", "number", "dem.surface.roughness", "R_n of this test, in (0, 10]"},
-          {"suction", "pressure", "0 kPa", "matric suction; the DEM shear runs dry tests only"},
+          {"suction", "pressure", "0 kPa",
+           "matric suction s >= 0, constant while shearing; > 0: DEM with dem.capillary bridges, "
+           "model at this suction"},
           {"displacement", "length", "dem.loading.displacement", "monotonic travel, > 0"},
           {"cycles", "integer", "0", "two-way cycles (0: monotonic)"},
           {"amplitude", "length", "required when cycles > 0", "cyclic amplitude, in (0, 0.1 m]"},
@@ -122,6 +141,12 @@ io::InputSchema build() {
           {"parameters", "list", "required", "the model parameters fitted (`fit.parameters[].*`)"},
           {"curves", "mapping", "defaults below", "weights of the curve kinds"},
           {"lab_targets", "list", "none", "lab data the fitted model must also reproduce"},
+          {"retention",
+           "",
+           "start_model",
+           "the model's S_r(s): the start model's, or dem: van Genuchten (m = 1 - 1/n) fitted to "
+           "the DEM's degree of saturation of the tests with suction",
+           {"start_model", "dem"}},
           {"points", "integer", "60", "bins per curve along the travel, in [5, 2000]"},
           {"starts", "integer", "3", "starting points of the fit, in [1, 50]"},
           {"max_iterations", "integer", "60", "trust-region iterations per start, >= 1"},
@@ -140,7 +165,8 @@ io::InputSchema build() {
           {"max", "the parameter's unit", "required", "upper bound, > min"},
       },
       "delta_cs is an angle, band_thickness a length, k_t and k_n pressure/length, c_alpha and "
-      "c_zeta 1/length; the others are plain numbers; each name at most once."));
+      "c_zeta 1/length; the others are plain numbers; each name at most once. For suction: "
+      "kappa_int (chi_int = S_r^kappa_int) and de_Gamma_s (e_Gamma + de_Gamma_s (1 - S_r))."));
   s.push_back(InputSection(
       "fit.curves", "",
       {

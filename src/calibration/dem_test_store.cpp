@@ -63,11 +63,11 @@ std::string history_csv(const std::vector<dem::ShearRecord>& rows) {
   std::ostringstream h;
   h.precision(10);
   h << "step,time_s,displacement_mm,shear_stress_kPa,normal_stress_kPa,dilation_mm,"
-       "coordination,unbalanced_force_ratio,capillary_stress_zz_kPa\n";
+       "coordination,unbalanced_force_ratio,capillary_stress_zz_kPa,degree_of_saturation\n";
   for (const auto& r : rows)
     h << r.step << ',' << r.time << ',' << r.displacement * 1e3 << ',' << r.tau * 1e-3 << ','
       << r.sigma_n * 1e-3 << ',' << r.dilation * 1e3 << ',' << r.coordination << ',' << r.unbalanced
-      << ',' << r.capillary_zz * 1e-3 << '\n';
+      << ',' << r.capillary_zz * 1e-3 << ',' << r.saturation << '\n';
   return h.str();
 }
 
@@ -172,6 +172,13 @@ DemCurve DemTestStore::load(const std::string& hash) const {
         comma >> r.coordination >> comma >> r.unbalanced >> comma >> cap;
     if (!in)
       throw core::InputError({(dir / "history.csv").string(), n, 1}, "", "malformed history row");
+    // degree_of_saturation: a column of the entries made since the capillary tests (older, dry
+    // ones end at the capillary stress and have S_r = 0).
+    if (in >> comma) {
+      if (comma != ',' || !(in >> r.saturation))
+        throw core::InputError({(dir / "history.csv").string(), n, 1}, "",
+                               "malformed degree_of_saturation column");
+    }
     r.displacement = d * 1e-3;
     r.tau = tau * 1e3;
     r.sigma_n = sig * 1e3;

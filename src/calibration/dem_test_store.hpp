@@ -33,7 +33,9 @@ std::string canonical_inputs(const dem::DirectShearSpec& spec, long history_ever
 /// 64-bit FNV-1a of the canonical text, as 16 hex digits.
 std::string content_hash(const std::string& canonical);
 
-/// dem_reference/results/calibration/<hash>/ {history.csv, metadata.json, inputs.txt}.
+/// dem_reference/results/calibration/<hash>/ {history.csv, metadata.json, inputs.txt}. history.csv
+/// has one row per record (units in the header); entries made since the capillary tests end with
+/// a degree_of_saturation column (bridge liquid over void volume), older ones without it.
 class DemTestStore {
  public:
   /// `root` is created when a curve is first stored; `commit` is written into new metadata.

@@ -1,6 +1,7 @@
 // Writes a calibrated interface model file (models/<name>.yaml) with its calibration provenance.
 #include "calibration/model_file_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -36,8 +37,37 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
   const drivers::InterfaceDefinition& d = r.fitted;
   const interface::CnsInterfaceParameters& p = d.parameters;
   const io::InputNode start = io::InputNode::load_file(spec.start_model);
+  const bool fitted_de_Gamma_s =
+      std::any_of(r.parameters.begin(), r.parameters.end(),
+                  [](const ParameterOutcome& q) { return q.spec.name == "de_Gamma_s"; });
+  const bool fitted_kappa_int =
+      std::any_of(r.parameters.begin(), r.parameters.end(),
+                  [](const ParameterOutcome& q) { return q.spec.name == "kappa_int"; });
+  const bool new_retention = !r.retention.points.empty();
   std::string soil;
-  if (start.at("soil").is_scalar()) {
+  if (new_retention || fitted_de_Gamma_s) {
+    // The calibration changed soil constants (retention curve, CSL rise with desaturation): the
+    // soil is written inline, the start model's with those replaced.
+    const io::InputNode given = start.include_or_inline("soil");
+    YAML::Node n = YAML::Clone(given.yaml());
+    if (new_retention) {
+      YAML::Node ret;
+      ret["a"] = num(p.swrc.a * 1e3) + " 1/kPa";
+      ret["n"] = num(p.swrc.n);
+      ret["m"] = num(p.swrc.m);
+      ret["source"] =
+          "van Genuchten (m = 1 - 1/n) fitted by aspi calibrate to the DEM's degree "
+          "of saturation at " +
+          std::to_string(r.retention.points.size()) + " suctions (RMS of ln S_r " +
+          num(r.retention.rms_log) + ")";
+      n["retention"] = ret;
+    }
+    if (fitted_de_Gamma_s) n["critical_state"]["rise_with_desaturation"] = num(p.de_Gamma_s);
+    YAML::Emitter e;
+    e << n;  // block style (a clone keeps the file's styles), indented under `soil:`
+    std::istringstream lines(e.c_str());
+    for (std::string line; std::getline(lines, line);) soil += "\n  " + line;
+  } else if (start.at("soil").is_scalar()) {
     const fs::path abs = fs::weakly_canonical(start.path("soil"));
     const fs::path dir = fs::weakly_canonical(fs::absolute(out_file).parent_path());
     soil = fs::relative(abs, dir).generic_string();
@@ -61,18 +91,31 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
   if (spec.dem.length_scale != 1.0)
     prov << ", DEM slips and dilations divided by the particle-size scale f_s = "
          << num(spec.dem.length_scale) << " (CNS stiffness times f_s)";
+  if (std::any_of(spec.tests.begin(), spec.tests.end(),
+                  [](const VirtualTest& t) { return t.suction > 0.0; }))
+    prov << "; tests with suction: Laplace-Young bridges (pendular), DEM gamma_t "
+         << num(spec.dem.capillary.surface_tension) << " N/m x f_s " << num(spec.dem.capillary.f_s)
+         << " (capillary scaling law)";
   prov << ". Start model: " << fs::path(spec.start_model).filename().string()
        << ". Fitted by GSL multifit_nlinear (trust region, " << spec.fit.starts
        << " starts) on whole curves (shear stress, dilation";
   if (spec.fit.normal_stress.weight > 0) prov << ", CNS normal stress";
   prov << ") of the DEM tests:";
   for (const TestOutcome& t : r.tests) {
-    prov << ' ' << t.test.name << " [weight " << num(t.test.weight) << ", DEM";
+    prov << ' ' << t.test.name << " [weight " << num(t.test.weight);
+    if (t.test.suction > 0.0) prov << ", suction " << num(t.test.suction * 1e-3) << " kPa";
+    prov << ", DEM";
     for (const DemCurve& c : t.dem) prov << ' ' << c.hash;
     prov << "; RMSE tau " << num(t.rmse_tau * 1e-3) << " kPa, v " << num(t.rmse_dilation * 1e3)
          << " mm";
     if (t.test.cns) prov << ", sigma_n " << num(t.rmse_sigma * 1e-3) << " kPa";
     prov << "]";
+  }
+  if (new_retention) {
+    prov << ". Retention: van Genuchten a " << num(p.swrc.a * 1e3) << " 1/kPa, n " << num(p.swrc.n)
+         << ", m " << num(p.swrc.m) << " fitted to the DEM's degree of saturation (s kPa: S_r)";
+    for (const SaturationPoint& q : r.retention.points)
+      prov << ' ' << num(q.suction * 1e-3) << ": " << num(q.S_r);
   }
   prov << ". Lab targets:";
   if (r.lab.empty()) prov << " none";
@@ -115,7 +158,10 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
     << "}   # t_s of this model (fitted, or the start model's)\n";
   o << "  unloading_ratio: " << num(d.unloading_ratio) << "\n";
   if (p.c_int != 0.0) o << "  cohesion: " << num(p.c_int * 1e-3) << " kPa\n";
-  if (start.has("unsaturated"))
+  if (fitted_kappa_int)
+    o << "unsaturated:\n  kappa_int: " << num(p.kappa_int)
+      << "\n  source: fitted by aspi calibrate (see provenance)\n";
+  else if (start.has("unsaturated"))
     o << "unsaturated:\n  kappa_int: " << num(p.kappa_int) << "\n  source: start model\n";
   return o.str();
 }

@@ -12,8 +12,8 @@ namespace dim = core::dim;
 
 const std::vector<std::string>& fittable_parameters() {
   static const std::vector<std::string> names = {
-      "delta_cs", "n_b",     "n_d", "A_d",    "h_hat",   "band_thickness", "k_t",
-      "k_n",      "c_alpha", "A_z", "c_zeta", "de_zeta", "psi_formed"};
+      "delta_cs", "n_b", "n_d",    "A_d",     "h_hat",      "band_thickness", "k_t",       "k_n",
+      "c_alpha",  "A_z", "c_zeta", "de_zeta", "psi_formed", "kappa_int",      "de_Gamma_s"};
   return names;
 }
 
@@ -59,6 +59,8 @@ double get_parameter(const drivers::InterfaceDefinition& d, const std::string& n
   if (name == "c_zeta") return p.c_zeta;
   if (name == "de_zeta") return p.de_zeta;
   if (name == "psi_formed") return p.psi_formed;
+  if (name == "kappa_int") return p.kappa_int;
+  if (name == "de_Gamma_s") return p.de_Gamma_s;
   throw std::invalid_argument("not a fittable parameter: " + name);
 }
 
@@ -93,6 +95,11 @@ void set_parameter(drivers::InterfaceDefinition& d, const std::string& name, dou
     p.de_zeta = value;
   } else if (name == "psi_formed") {
     p.psi_formed = value;
+  } else if (name == "kappa_int") {
+    p.kappa_int = value;
+  } else if (name == "de_Gamma_s") {
+    p.de_Gamma_s = value;  // the soil's critical_state.rise_with_desaturation, written with it
+    d.soil.de_Gamma_s = value;
   } else {
     throw std::invalid_argument("not a fittable parameter: " + name);
   }

@@ -122,6 +122,7 @@ ShearCurve model_curve(const drivers::InterfaceDefinition& d, const VirtualTest&
   setup.sigma_n0 = t.sigma_n;
   setup.normal =
       t.cns ? interface::NormalCondition::cns(t.k_cns) : interface::NormalCondition::cnl();
+  setup.external.suction = t.suction;  // the model's S_r(s) follows from its retention curve
   if (t.cycles > 0) {
     setup.protocol.amplitude = t.amplitude;
     setup.protocol.cycles = t.cycles;

@@ -43,7 +43,8 @@ ShearCurve dem_mean_curve(const std::vector<DemCurve>& seeds, const VirtualTest&
                           double f_s = 1.0);
 
 /// The interface model's element test of the same programme (drivers::run_direct_shear, slip
-/// increment `step` [m]) in the same bins. Throws std::runtime_error when the driver fails.
+/// increment `step` [m], at the test's suction) in the same bins. Throws std::runtime_error when
+/// the driver fails.
 ShearCurve model_curve(const drivers::InterfaceDefinition& d, const VirtualTest& t, int points,
                        double step);
 

@@ -8,6 +8,7 @@
 
 #include "calibration/calibration_spec.hpp"
 #include "core/errors.hpp"
+#include "dem/material.hpp"
 
 namespace {
 
@@ -110,14 +111,79 @@ TEST(CalibrationSpec, RejectsStartOutsideBoundsAndUnknownParameter) {
                core::InputError);
 }
 
-TEST(CalibrationSpec, SuctionNeedsACapillarySlotInTheDemShear) {
-  try {
-    read("suction",
-         spec_text("  - {name: s_100, normal_stress: 34 kPa, suction: 100 kPa}", kParam));
-    FAIL() << "expected an InputError";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("capillary"), std::string::npos) << e.what();
-  }
+// A test with suction runs the DEM with suction-controlled Laplace-Young bridges and the
+// prototype's surface tension times f_s (science.md section 6 scaling law); a dry test keeps the
+// base materials and no capillary slot, so its content hash is the one stored before suction.
+TEST(CalibrationSpec, SuctionGivesLaplaceYoungBridgesWithScaledSurfaceTension) {
+  std::string text = spec_text(kTest +
+                                   "\n  - {name: s_100, normal_stress: 34 kPa, suction: 100 kPa}"
+                                   "\n  - {name: s_500, normal_stress: 34 kPa, suction: 0.5 MPa}",
+                               "    - {name: kappa_int, start: 1, min: 0.1, max: 3}");
+  text.replace(text.find("  seeds:"), 0,
+               "  length_scale: 4\n  capillary: {surface_tension: 0.072 N/m, contact_angle: "
+               "10 deg}\n");
+  text += "  retention: dem\n";
+  const auto s = read("suction", text);
+  EXPECT_DOUBLE_EQ(s.tests[1].suction, 100e3);
+  EXPECT_DOUBLE_EQ(s.dem.capillary.f_s, 4.0);  // defaults to length_scale
+  EXPECT_EQ(s.fit.retention, "dem");
+  const auto wet = calibration::dem_spec_of(s, s.tests[1], 1);
+  EXPECT_EQ(wet.capillary, "laplace_young");
+  EXPECT_DOUBLE_EQ(wet.suction, 100e3);
+  EXPECT_NEAR(wet.contact_angle, 10.0 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(wet.soil.surface_tension, 0.072 * 4.0);
+  EXPECT_DOUBLE_EQ(wet.surface.surface_tension, 0.072 * 4.0);
+  const auto dry = calibration::dem_spec_of(s, s.tests[0], 1);
+  EXPECT_EQ(dry.capillary, "none");
+  EXPECT_DOUBLE_EQ(dry.soil.surface_tension, dem::Material{}.surface_tension);
+  EXPECT_DOUBLE_EQ(dry.surface.surface_tension, dem::Material{}.surface_tension);
+}
+
+TEST(CalibrationSpec, CapillaryScaleGivenApartFromTheLengthScale) {
+  std::string text = spec_text(
+                         "  - {name: s_100, normal_stress: 34 kPa, suction: 100 kPa}\n"
+                         "  - {name: s_200, normal_stress: 34 kPa, suction: 200 kPa}",
+                         "    - {name: de_Gamma_s, start: 0.1, min: 0, max: 1}") +
+                     "  retention: dem\n";
+  text.replace(text.find("  seeds:"), 0, "  capillary: {model: laplace_young, f_s: 100}\n");
+  const auto s = read("capillary_fs", text);
+  EXPECT_DOUBLE_EQ(s.dem.length_scale, 1.0);
+  EXPECT_DOUBLE_EQ(calibration::dem_spec_of(s, s.tests[0], 1).soil.surface_tension, 7.3);
+}
+
+TEST(CalibrationSpec, SuctionErrorsNameTheKey) {
+  auto message = [&](const std::string& name, const std::string& text) {
+    try {
+      read(name, text);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Negative suction.
+  std::string m =
+      message("neg", spec_text("  - {name: s, normal_stress: 34 kPa, suction: -1 kPa}", kParam));
+  EXPECT_NE(m.find("suction"), std::string::npos) << m;
+  // The start model has no retention curve: S_r would be 1 at every suction.
+  m = message("noswrc",
+              spec_text("  - {name: s, normal_stress: 34 kPa, suction: 100 kPa}", kParam));
+  EXPECT_NE(m.find("suction"), std::string::npos) << m;
+  EXPECT_NE(m.find("retention"), std::string::npos) << m;
+  // retention: dem needs two suction levels.
+  m = message("onelevel",
+              spec_text("  - {name: s, normal_stress: 34 kPa, suction: 100 kPa}", kParam) +
+                  "  retention: dem\n");
+  EXPECT_NE(m.find("retention"), std::string::npos) << m;
+  // The surface tension is the capillary section's, not a material's.
+  std::string text = spec_text(kTest, kParam);
+  text.replace(text.find("friction: 22 deg}"), 0, "surface_tension: 7.3 N/m, ");
+  m = message("material_gamma", text);
+  EXPECT_NE(m.find("surface_tension"), std::string::npos) << m;
+  // An unknown capillary model.
+  text = spec_text(kTest, kParam);
+  text.replace(text.find("  seeds:"), 0, "  capillary: {model: willett}\n");
+  m = message("willett", text);
+  EXPECT_NE(m.find("model"), std::string::npos) << m;
 }
 
 TEST(CalibrationSpec, DuplicateTestNamesAreAnError) {

@@ -37,6 +37,16 @@ TEST(DemTestStore, CanonicalInputsFollowEveryInput) {
   b.cns = true;
   EXPECT_NE(calibration::canonical_inputs(b, 500), base);
   b = a;
+  b.soil.surface_tension = 7.3;  // a dry test's materials enter the hash as they are
+  EXPECT_NE(calibration::canonical_inputs(b, 500), base);
+  b = a;
+  b.capillary = "laplace_young";  // bridges, with their suction, enter the hash
+  b.suction = 100e3;
+  const std::string wet = calibration::canonical_inputs(b, 500);
+  EXPECT_NE(wet, base);
+  b.suction = 200e3;
+  EXPECT_NE(calibration::canonical_inputs(b, 500), wet);
+  b = a;
   b.across_spacing = 1.07e-3;  // ridges instead of the square grid (the default keeps old hashes)
   EXPECT_NE(calibration::canonical_inputs(b, 500), base);
 }
@@ -65,6 +75,16 @@ TEST(DemTestStore, LoadsAStoredCurveAndReportsMissingOnes) {
   EXPECT_DOUBLE_EQ(c.rows[2].tau, 30e3);
   EXPECT_DOUBLE_EQ(c.rows[2].sigma_n, 33.5e3);
   EXPECT_DOUBLE_EQ(c.rows[2].dilation, 0.05e-3);
+  EXPECT_DOUBLE_EQ(c.rows[2].saturation, 0.0);  // stored before the column existed
+  // Entries with capillary bridges carry the degree of saturation as a last column.
+  std::ofstream(root / "0123456789abcdef" / "history.csv")
+      << "step,time_s,displacement_mm,shear_stress_kPa,normal_stress_kPa,dilation_mm,"
+         "coordination,unbalanced_force_ratio,capillary_stress_zz_kPa,degree_of_saturation\n"
+         "1,0,0,0,34,0,4,0.001,9.5,0.02\n2,0.01,0.5,20,34.5,0.01,4,0.001,9.1,0.018\n"
+         "3,0.02,1.0,30,33.5,0.05,4,0.001,8.8,0.015\n";
+  const calibration::DemCurve w = store.load("0123456789abcdef");
+  EXPECT_DOUBLE_EQ(w.rows[2].capillary_zz, 8.8e3);
+  EXPECT_DOUBLE_EQ(w.rows[2].saturation, 0.015);
   std::ofstream(root / "0123456789abcdef" / "history.csv") << "header\n1,2,x\n";
   EXPECT_THROW(store.load("0123456789abcdef"), core::InputError);
   fs::remove_all(root);

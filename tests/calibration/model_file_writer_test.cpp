@@ -53,4 +53,38 @@ TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
   fs::remove_all(out.parent_path());
 }
 
+// Suction constants: a retention curve fitted to the DEM and a fitted de_Gamma_s are soil
+// constants, so the soil is written inline with them; kappa_int goes to `unsaturated:`.
+TEST(ModelFileWriter, WritesTheSuctionConstantsWithAnInlineSoil) {
+  calibration::CalibrationSpec spec;
+  spec.file = "cases/calibration/test.yaml";
+  spec.name = "test_suction";
+  spec.title = "test";
+  spec.start_model = fs::path(ASPI_SOURCE_DIR) / "models/interfaces/fujian_sand_rough.yaml";
+  spec.start = drivers::read_interface_model(io::InputNode::load_file(spec.start_model));
+  calibration::CalibrationResult r;
+  r.fitted = spec.start;
+  r.fitted.parameters.swrc = {1.25e-4, 2.7, 1.0 - 1.0 / 2.7};
+  r.retention.curve = r.fitted.parameters.swrc;
+  r.retention.points = {{50e3, 0.04, 0.03, 0.05}, {1e6, 2.4e-4, 2e-4, 4e-4}};
+  calibration::set_parameter(r.fitted, "kappa_int", 0.58);
+  calibration::set_parameter(r.fitted, "de_Gamma_s", 0.071);
+  r.parameters.push_back({{"kappa_int", 0.6, 0.02, 5.0}, 0.58, 0.004});
+  r.parameters.push_back({{"de_Gamma_s", 0.05, 0.0, 0.5}, 0.071, 0.002});
+  const fs::path out = fs::temp_directory_path() / "aspi_model_writer_suction" / "m.yaml";
+  fs::create_directories(out.parent_path());
+  std::ofstream(out) << calibration::model_file_text(spec, r, out);
+  const auto d = drivers::read_interface_model(io::InputNode::load_file(out));
+  const auto& p = d.parameters;
+  EXPECT_NEAR(p.swrc.a, 1.25e-4, 1e-9);
+  EXPECT_NEAR(p.swrc.n, 2.7, 1e-5);
+  EXPECT_NEAR(p.swrc.m, 1.0 - 1.0 / 2.7, 1e-5);
+  EXPECT_NEAR(p.kappa_int, 0.58, 1e-6);
+  EXPECT_NEAR(p.de_Gamma_s, 0.071, 1e-6);
+  EXPECT_NEAR(p.e_Gamma, spec.start.parameters.e_Gamma, 1e-9);  // the rest of the soil is kept
+  EXPECT_NEAR(p.e_0, spec.start.parameters.e_0, 1e-9);
+  EXPECT_NEAR(d.soil.d50, spec.start.soil.d50, 1e-12);
+  fs::remove_all(out.parent_path());
+}
+
 }  // namespace
