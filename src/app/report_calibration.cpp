@@ -152,23 +152,37 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
     md << "| " << k + 1 << " | " << f("%.5g", r.fit.starts[k].cost) << " | "
        << r.fit.starts[k].iterations << " | " << r.fit.starts[k].status << " |\n";
 
-  md << "\n## Fit quality per test\n\n| test | control | sigma_n0 kPa | weight | RMSE tau kPa "
-        "| RMSE v mm | RMSE sigma_n kPa | DEM peak kPa | model peak (err) | DEM crit. kPa | "
-        "model crit. (err) | DEM max v mm | model max v mm |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "\n## Fit quality per test\n\n| test | control | sigma_n0 kPa | suction kPa | weight | "
+        "RMSE tau kPa | RMSE v mm | RMSE sigma_n kPa | DEM peak kPa | model peak (err) | DEM crit. "
+        "kPa | model crit. (err) | DEM max v mm | model max v mm |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const TestOutcome& t : r.tests) {
     const auto& d = t.dem_metrics;
     const auto& m = t.fitted_metrics;
     md << "| " << t.test.name << " | " << (t.test.cns ? "CNS" : "CNL")
        << (t.test.cycles > 0 ? " cyclic" : "") << " | " << f("%.0f", t.test.sigma_n * 1e-3) << " | "
-       << t.test.weight << " | " << f("%.2f", t.rmse_tau * 1e-3) << " | "
-       << f("%.3f", t.rmse_dilation * 1e3) << " | "
+       << f("%.0f", t.test.suction * 1e-3) << " | " << t.test.weight << " | "
+       << f("%.2f", t.rmse_tau * 1e-3) << " | " << f("%.3f", t.rmse_dilation * 1e3) << " | "
        << (t.test.cns ? f("%.2f", t.rmse_sigma * 1e-3) : "-") << " | "
        << f("%.2f", d.peak_tau * 1e-3) << " | " << f("%.2f", m.peak_tau * 1e-3) << " ("
        << f("%+.1f %%", pct(m.peak_tau, d.peak_tau)) << ") | " << f("%.2f", d.critical_tau * 1e-3)
        << " | " << f("%.2f", m.critical_tau * 1e-3) << " ("
        << f("%+.1f %%", pct(m.critical_tau, d.critical_tau)) << ") | "
        << f("%.3f", d.max_dilation * 1e3) << " | " << f("%.3f", m.max_dilation * 1e3) << " |\n";
+  }
+  if (!r.retention.points.empty()) {
+    const interface::RetentionCurve& c = r.retention.curve;
+    md << "\n## Retention curve (fit.retention: dem)\n\nVan Genuchten curve (m = 1 - 1/n) fitted "
+          "to the DEM's degree of saturation (bridge liquid over void volume, mean over the shear "
+          "rows of every seed), least squares in ln S_r: a = "
+       << f("%.4g", c.a * 1e3) << " 1/kPa, n = " << f("%.4g", c.n)
+       << ", RMS of ln(S_r model / DEM) " << f("%.3f", r.retention.rms_log)
+       << ".\n\n| suction kPa | DEM S_r | DEM S_r range in shear | model S_r "
+          "|\n|---|---|---|---|\n";
+    for (const auto& q : r.retention.points)
+      md << "| " << f("%.0f", q.suction * 1e-3) << " | " << f("%.5f", q.S_r) << " | "
+         << f("%.5f", q.S_r_min) << "-" << f("%.5f", q.S_r_max) << " | "
+         << f("%.5f", c.degree_of_saturation(q.suction)) << " |\n";
   }
   if (!r.lab.empty()) {
     md << "\n## Lab targets (science.md section 4)\n\n| quantity | sigma_n kPa | measured deg | "
@@ -231,6 +245,7 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
   for (const TestOutcome& t : r.tests) {
     nlohmann::json o;
     o["name"] = t.test.name;
+    o["suction_kPa"] = t.test.suction * 1e-3;
     o["rmse_tau_kPa"] = t.rmse_tau * 1e-3;
     o["rmse_dilation_mm"] = t.rmse_dilation * 1e3;
     o["rmse_sigma_n_kPa"] = t.rmse_sigma * 1e-3;
@@ -250,6 +265,17 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
     o["measured_deg"] = l.target.value * 180 / M_PI;
     o["fitted_deg"] = l.fitted_value * 180 / M_PI;
     j["lab_targets"].push_back(o);
+  }
+  if (!r.retention.points.empty()) {
+    nlohmann::json o;
+    o["a_per_kPa"] = r.retention.curve.a * 1e3;
+    o["n"] = r.retention.curve.n;
+    o["rms_log"] = r.retention.rms_log;
+    for (const auto& q : r.retention.points)
+      o["points"].push_back({{"suction_kPa", q.suction * 1e-3},
+                             {"dem_S_r", q.S_r},
+                             {"model_S_r", r.retention.curve.degree_of_saturation(q.suction)}});
+    j["retention"] = o;
   }
   dir.write_json("calibration.json", j);
   dir.write("calibration.md", md.str());

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -316,6 +317,27 @@ TEST_F(Cli, CalibrateTakesThreadsAndTheOldJobsSpelling) {
   EXPECT_EQ(aspi({"calibrate", spec, "--out", (dir_ / "cal").string(), "--nonsense"}), 2);
   EXPECT_EQ(log().find("absent_spec.yaml"), std::string::npos) << log();
   EXPECT_EQ(aspi({"calibrate", spec, "--out", "x", "--quiet", "--verbose"}), 2);
+}
+
+// A calibration at suction reports every test's suction and the retention curve fitted to the
+// DEM's degree of saturation, in calibration.md and calibration.json (stored DEM curves only).
+TEST_F(Cli, CalibrationAtSuctionReportsTheRetentionFit) {
+  const fs::path out = dir_ / "cal";
+  ASSERT_EQ(aspi({"calibrate", ASPI_SOURCE_DIR "/cases/calibration/dem_rough_pendular.yaml",
+                  "--out", out.string(), "--no-run", "-q"}),
+            0)
+      << log();
+  std::ifstream md_in(out / "calibration.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Retention curve (fit.retention: dem)"), std::string::npos);
+  EXPECT_NE(md.find("| suction kPa |"), std::string::npos);
+  const nlohmann::json j = read_json(out / "calibration.json");
+  ASSERT_EQ(j["retention"]["points"].size(), 5u);  // 50 to 1000 kPa
+  for (const auto& p : j["retention"]["points"])
+    EXPECT_NEAR(p["model_S_r"].get<double>() / p["dem_S_r"].get<double>(), 1.0, 0.25);
+  double largest = 0.0;
+  for (const auto& t : j["tests"]) largest = std::max(largest, t["suction_kPa"].get<double>());
+  EXPECT_DOUBLE_EQ(largest, 1000.0);
 }
 
 TEST_F(Cli, KeysRewritesTheReadmeBlockAndRejectsUnknownKinds) {
