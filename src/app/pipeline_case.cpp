@@ -343,6 +343,8 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   } catch (const std::invalid_argument& e) {
     root.fail("", e.what());
   }
+  for (const io::InputNode::IncludedFile& f : root.included_files())
+    c.included_text += f.file.string() + "\n" + f.text + "\n";
   return c;
 }
 

@@ -27,6 +27,9 @@ struct PipelineSoilZone {
 struct PipelineCase {
   std::filesystem::path file;  ///< the case file
   std::string text;  ///< its text as `aspi run` read it: written as case.yaml, part of the digest
+  /// The files it included (interface models and their soils), each as its path and text, in
+  /// the order read: part of the checkpoint digest too.
+  std::string included_text;
   std::string name;  ///< file stem
   std::string title;
   double element_size = 0.0;  ///< requested element size (m); the mesh uses length/elements

@@ -93,9 +93,10 @@ std::filesystem::path checkpoint_file(const RunOptions& options) {
 /// the folder's checkpoint.
 PipelineCase read_input(const RunOptions& options) {
   PipelineCase c = read_pipeline_case_file(options.case_file);
-  // A checkpoint resumes only the same inputs: the case text and what was read from it.
+  // A checkpoint resumes only the same inputs: the case text, the files it included and what
+  // was read from them.
   c.text = file_text(c.file);
-  c.setup.input_digest = c.text + pipeline_inputs_json(c).dump();
+  c.setup.input_digest = c.text + c.included_text + pipeline_inputs_json(c).dump();
   check_out_folder(options.out);
   if (options.resume && !std::filesystem::exists(checkpoint_file(options)))
     throw core::InputError({}, "--resume",
@@ -141,6 +142,8 @@ void solve(pipeline::PipelineAnalysis& analysis, PipelineOutputs& outputs, RunPr
     analysis.run();
   } catch (const pipeline::PipelineAnalysis::Interrupted&) {
     throw;
+  } catch (const pipeline::PipelineAnalysis::CheckpointRefused& e) {
+    throw core::InputError({}, "--resume", e.what());  // bad input, exit 2
   } catch (const core::ComputationError&) {
     throw;
   } catch (const std::invalid_argument&) {

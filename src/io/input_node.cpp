@@ -142,8 +142,12 @@ bool in_range(double value, double lo, double hi, bool lo_inclusive, bool hi_inc
 
 // --- construction ---------------------------------------------------------------------------
 
-InputNode::InputNode(const YAML::Node& node, std::filesystem::path file, std::string key_path)
-    : node_(node), file_(std::move(file)), key_path_(std::move(key_path)) {}
+InputNode::InputNode(const YAML::Node& node, std::filesystem::path file, std::string key_path,
+                     std::shared_ptr<std::vector<IncludedFile>> included)
+    : node_(node),
+      file_(std::move(file)),
+      key_path_(std::move(key_path)),
+      included_(std::move(included)) {}
 
 InputNode::InputNode(const InputNode& other) = default;
 
@@ -152,11 +156,15 @@ InputNode& InputNode::operator=(const InputNode& other) {
     node_.reset(other.node_);
     file_ = other.file_;
     key_path_ = other.key_path_;
+    included_ = other.included_;
   }
   return *this;
 }
 
-InputNode InputNode::load_file(const std::filesystem::path& file) {
+namespace {
+
+/// The whole text of an input file; InputError without line when it cannot be read.
+std::string read_input_text(const std::filesystem::path& file) {
   std::error_code error;
   if (!fs::exists(file, error)) {
     throw core::InputError(core::SourceLocation{file.string(), 0, 0}, "",
@@ -173,11 +181,19 @@ InputNode InputNode::load_file(const std::filesystem::path& file) {
   }
   std::ostringstream content;
   content << stream.rdbuf();
-  return InputNode(parse_yaml(content.str(), file.string()), file, "");
+  return content.str();
+}
+
+}  // namespace
+
+InputNode InputNode::load_file(const std::filesystem::path& file) {
+  return InputNode(parse_yaml(read_input_text(file), file.string()), file, "",
+                   std::make_shared<std::vector<IncludedFile>>());
 }
 
 InputNode InputNode::from_string(const std::string& yaml, const std::string& pseudo_file) {
-  return InputNode(parse_yaml(yaml, pseudo_file), pseudo_file, "");
+  return InputNode(parse_yaml(yaml, pseudo_file), pseudo_file, "",
+                   std::make_shared<std::vector<IncludedFile>>());
 }
 
 // --- helpers --------------------------------------------------------------------------------
@@ -283,7 +299,7 @@ bool InputNode::has(const std::string& key) const {
 }
 
 InputNode InputNode::at(const std::string& key) const {
-  return InputNode(required(key).value, file_, child_path(key));
+  return InputNode(required(key).value, file_, child_path(key), included_);
 }
 
 std::optional<InputNode> InputNode::find(const std::string& key) const {
@@ -467,7 +483,7 @@ std::filesystem::path InputNode::path(const std::string& key) const {
 InputNode InputNode::include_or_inline(const std::string& key) const {
   const Entry found = required(key);
   if (found.value.IsMap()) {
-    return InputNode(found.value, file_, child_path(key));
+    return InputNode(found.value, file_, child_path(key), included_);
   }
   if (!found.value.IsScalar()) {
     fail_at(found.value, child_path(key),
@@ -478,13 +494,14 @@ InputNode InputNode::include_or_inline(const std::string& key) const {
   if (!fs::is_regular_file(included, error)) {
     fail_at(found.value, child_path(key), "included file '" + included.string() + "' not found");
   }
-  InputNode root = load_file(included);
+  std::string text = read_input_text(included);
+  InputNode root(parse_yaml(text, included.string()), included, child_path(key), included_);
   if (!root.node_.IsMap()) {
     throw core::InputError(
         root.location(), child_path(key),
         "expected a mapping at the top of the included file; got " + node_kind(root.node_));
   }
-  root.key_path_ = child_path(key);
+  included_->push_back({included, std::move(text)});
   return root;
 }
 
@@ -509,7 +526,7 @@ InputNode InputNode::operator[](std::size_t index) const {
             "list has " + std::to_string(node_.size()) + " elements; element " +
                 std::to_string(index) + " requested");
   }
-  return InputNode(node_[index], file_, key_path_ + "[" + std::to_string(index) + "]");
+  return InputNode(node_[index], file_, key_path_ + "[" + std::to_string(index) + "]", included_);
 }
 
 std::vector<std::string> InputNode::keys() const {

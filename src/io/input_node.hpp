@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,6 +96,14 @@ class InputNode {
   /// root mapping, whose key path continues this one ("soil.phi" in the included file); if it
   /// is a mapping, returns it. Anything else is an error.
   InputNode include_or_inline(const std::string& key) const;
+  /// A file read by include_or_inline anywhere under the root this node came from.
+  struct IncludedFile {
+    std::filesystem::path file;  ///< as resolved by path()
+    std::string text;            ///< its whole text as read
+  };
+  /// The files included so far under this node's root (shared by all its nodes, nested
+  /// includes too), in the order read: what a run read besides the root file.
+  const std::vector<IncludedFile>& included_files() const { return *included_; }
 
   // --- sequences and node inspection --------------------------------------------------------
   bool is_sequence() const { return node_.IsSequence(); }
@@ -122,7 +131,8 @@ class InputNode {
   const YAML::Node& yaml() const { return node_; }
 
  private:
-  InputNode(const YAML::Node& node, std::filesystem::path file, std::string key_path);
+  InputNode(const YAML::Node& node, std::filesystem::path file, std::string key_path,
+            std::shared_ptr<std::vector<IncludedFile>> included);
 
   struct Entry {
     YAML::Node key;
@@ -144,6 +154,7 @@ class InputNode {
   YAML::Node node_;
   std::filesystem::path file_;
   std::string key_path_;
+  std::shared_ptr<std::vector<IncludedFile>> included_;  // shared by the root's nodes
 };
 
 }  // namespace aspi::io

@@ -97,6 +97,11 @@ class PipelineAnalysis {
   struct Interrupted : std::runtime_error {
     using std::runtime_error::runtime_error;
   };
+  /// Thrown by run() when the checkpoint to resume from cannot be used: unreadable, of another
+  /// format, or written for other inputs (what() says which).
+  struct CheckpointRefused : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+  };
   /// Position in the load programme: the next increment goes from `lambda` in `stage`.
   struct LoopState {
     int stage = 0;        ///< stage index (-)

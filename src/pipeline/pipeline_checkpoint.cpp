@@ -60,7 +60,7 @@ class Reader {
     return v;
   }
   [[noreturn]] void fail(const std::string& why) const {
-    throw std::invalid_argument("checkpoint " + file_ + ": " + why);
+    throw PipelineAnalysis::CheckpointRefused("checkpoint " + file_ + ": " + why);
   }
 
  private:
@@ -190,7 +190,7 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
 
 PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
   std::ifstream in(resume_file_, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot open checkpoint " + resume_file_);
+  if (!in) throw CheckpointRefused("cannot open checkpoint " + resume_file_);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
   Reader r(bytes, resume_file_);
@@ -203,7 +203,9 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
            std::string(1, magic[sizeof(kMagic) - 1]) + ", this one reads " +
            std::string(1, kMagic[sizeof(kMagic) - 1]) + "); run without --resume");
   if (!(r.get<Fingerprint>() == fingerprint(setup_)))
-    r.fail("written for other inputs (case file, mesh, pipe, loads, ground movement or ends)");
+    r.fail(
+        "written for other inputs (case file, the files it includes, mesh, pipe, loads, ground "
+        "movement or ends)");
   const LoopState at = r.get<LoopState>();
   const std::vector<double> x = r.get_array<double>();
   const std::vector<double> springs = r.get_array<double>();

@@ -587,6 +587,44 @@ TEST_F(PipelineRun, ChordRotationBeyondTheElementValidityIsWarned) {
   EXPECT_GT(s["end_reactions"]["end_force_y_kN"].get<double>(), 0.0);
 }
 
+// An interface model included from a file (and its soil, included from the model) is part of
+// the inputs: editing it between a pause and a resume is refused, as an edit of the case is.
+TEST_F(PipelineRun, ResumeRefusesAnEditedIncludedModel) {
+  const fs::path models = fs::path(ASPI_SOURCE_DIR) / "models";
+  fs::create_directories(dir_ / "interfaces");
+  fs::create_directories(dir_ / "soils");
+  fs::copy_file(models / "interfaces" / "fujian_sand_rough.yaml",
+                dir_ / "interfaces" / "fujian_sand_rough.yaml");
+  fs::copy_file(models / "soils" / "fujian_sand_dense.yaml",
+                dir_ / "soils" / "fujian_sand_dense.yaml");
+  const std::string yaml =
+      replaced(replaced(valid_case(), "      steps: 2\n", "      steps: 4\n"),
+               "    axial: {law: linear, stiffness: 5 MPa}\n",
+               "    axial: {law: interface, model: interfaces/fujian_sand_rough.yaml}\n");
+  const fs::path file = write("included.yaml", yaml), out = dir_ / "out";
+  const PipelineCase c = read_pipeline_case_file(file);
+  EXPECT_NE(c.included_text.find("fujian_sand_rough.yaml\n"), std::string::npos);
+  EXPECT_NE(c.included_text.find("fujian_sand_dense.yaml\n"), std::string::npos);  // nested
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    return run_cli(static_cast<int>(argv.size()), argv.data());
+  };
+  ASSERT_EQ(run({"--max-steps", "1"}), 75) << log_.str();
+  // An edit of the soil file two includes away (the digest takes the text: a comment counts).
+  const fs::path soil = dir_ / "soils" / "fujian_sand_dense.yaml";
+  std::ifstream in(soil);
+  std::ostringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::ofstream(soil) << text.str() << "# edited after the pause\n";
+  log_.str("");
+  EXPECT_EQ(run({"--resume"}), core::kExitInput);
+  EXPECT_NE(log_.str().find("other inputs"), std::string::npos) << log_.str();
+}
+
 // The same end movement with the corotational element on 1 m elements: the chords still turn
 // beyond 0.3 rad, but the elements' own deformation (their local rotation) stays small, so
 // nothing is warned.

@@ -324,5 +324,25 @@ TEST_F(InputNodeFiles, IncludeOrInline) {
   EXPECT_THROW(root.include_or_inline("number"), InputError);
 }
 
+// Every file read by include_or_inline under a root is listed with its text, nested includes
+// too, whichever node of the tree included it; inline mappings are not files.
+TEST_F(InputNodeFiles, IncludedFilesAreListedWithTheirText) {
+  write("models/grain.yaml", "d50: 0.5 mm\n");
+  write("models/sand.yaml", "grain: grain.yaml\nphi: 38\n");
+  write("cases/a.yaml", "zones:\n  - soil: ../models/sand.yaml\ninline_soil: {phi: 30}\n");
+  const InputNode root = InputNode::load_file(dir_ / "cases/a.yaml");
+  EXPECT_TRUE(root.included_files().empty());
+  const InputNode sand = root.at("zones")[0].include_or_inline("soil");
+  sand.include_or_inline("grain");
+  root.include_or_inline("inline_soil");
+  const auto& files = root.included_files();
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].file, (dir_ / "models/sand.yaml").lexically_normal());
+  EXPECT_EQ(files[0].text, "grain: grain.yaml\nphi: 38\n");
+  EXPECT_EQ(files[1].file, (dir_ / "models/grain.yaml").lexically_normal());
+  EXPECT_EQ(files[1].text, "d50: 0.5 mm\n");
+  EXPECT_EQ(&sand.included_files(), &files);  // one list for the whole tree
+}
+
 }  // namespace
 }  // namespace aspi::io
