@@ -469,11 +469,19 @@ class PipelineRun : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
-  int aspi_run(const fs::path& file, const fs::path& out) {
-    std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string(), "-q"};
+  /// `aspi ARGS...` through the CLI entry point; its exit code.
+  static int aspi(std::vector<std::string> args) {
+    args.insert(args.begin(), "aspi");
     std::vector<char*> argv;
     for (auto& s : args) argv.push_back(s.data());
     return run_cli(static_cast<int>(argv.size()), argv.data());
+  }
+  /// `aspi run FILE --out OUT -q EXTRA...`.
+  static int aspi_run(const fs::path& file, const fs::path& out,
+                      const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"run", file.string(), "--out", out.string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return aspi(args);
   }
   fs::path dir_;
   std::ostringstream log_;
@@ -538,11 +546,7 @@ TEST_F(PipelineRun, PausedAndResumedRunWritesTheSameProfiles) {
                            "output: {profiles: every_n_steps, profiles_every: 1}\n";
   const fs::path file = write("stream.yaml", yaml);
   auto run = [&](const fs::path& out, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string(), "-q"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    return run_cli(static_cast<int>(argv.size()), argv.data());
+    return aspi_run(file, out, extra);
   };
   const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
   ASSERT_EQ(run(whole, {}), core::kExitOk) << log_.str();
@@ -571,10 +575,7 @@ TEST_F(PipelineRun, ChordRotationBeyondTheElementValidityIsWarned) {
                "      steps: 2\n", "      ground_factor: 1\n      steps: 2\n");
   const fs::path out = dir_ / "out", file = write("turn.yaml", yaml);
   // Not quiet: a warning is not an error, and -q prints errors only.
-  std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ASSERT_EQ(run_cli(static_cast<int>(argv.size()), argv.data()), core::kExitOk) << log_.str();
+  ASSERT_EQ(aspi({"run", file.string(), "--out", out.string()}), core::kExitOk) << log_.str();
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_GT(s["max_element_chord_rotation_rad"].get<double>(), 0.3);
@@ -605,14 +606,7 @@ TEST_F(PipelineRun, ResumeRefusesAnEditedIncludedModel) {
   const PipelineCase c = read_pipeline_case_file(file);
   EXPECT_NE(c.included_text.find("fujian_sand_rough.yaml\n"), std::string::npos);
   EXPECT_NE(c.included_text.find("fujian_sand_dense.yaml\n"), std::string::npos);  // nested
-  auto run = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string(), "-q"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    return run_cli(static_cast<int>(argv.size()), argv.data());
-  };
-  ASSERT_EQ(run({"--max-steps", "1"}), 75) << log_.str();
+  ASSERT_EQ(aspi_run(file, out, {"--max-steps", "1"}), 75) << log_.str();
   // An edit of the soil file two includes away (the digest takes the text: a comment counts).
   const fs::path soil = dir_ / "soils" / "fujian_sand_dense.yaml";
   std::ifstream in(soil);
@@ -621,7 +615,7 @@ TEST_F(PipelineRun, ResumeRefusesAnEditedIncludedModel) {
   in.close();
   std::ofstream(soil) << text.str() << "# edited after the pause\n";
   log_.str("");
-  EXPECT_EQ(run({"--resume"}), core::kExitInput);
+  EXPECT_EQ(aspi_run(file, out, {"--resume"}), core::kExitInput);
   EXPECT_NE(log_.str().find("other inputs"), std::string::npos) << log_.str();
 }
 
@@ -634,10 +628,7 @@ TEST_F(PipelineRun, CorotationalElementTakesTheLargeRotationWithoutWarning) {
                "      steps: 2\n", "      ground_factor: 1\n      steps: 2\n"),
       "element_size: 10 m\n", "element_size: 1 m\ngeometry: corotational\n");
   const fs::path out = dir_ / "out", file = write("turn.yaml", yaml);
-  std::vector<std::string> args = {"aspi", "run", file.string(), "--out", out.string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ASSERT_EQ(run_cli(static_cast<int>(argv.size()), argv.data()), core::kExitOk) << log_.str();
+  ASSERT_EQ(aspi_run(file, out), core::kExitOk) << log_.str();
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_GT(s["max_element_chord_rotation_rad"].get<double>(), 0.3);

@@ -10,14 +10,11 @@
 #include <Eigen/Geometry>
 
 #include "pipeline/pipeline_analysis.hpp"
+#include "pipeline/spread_fault.hpp"
 
 namespace {
 
 using namespace aspi::pipeline;
-
-SpringFactory linear(double k) {
-  return [k](double) { return std::make_unique<LinearSpring>(k); };
-}
 
 struct ArcResult {
   Eigen::Vector3d tip;     // tip displacement (m)
@@ -82,23 +79,7 @@ TEST(PipelineCorotationalVerify, EndRotationBendsACantileverIntoACircularArc) {
 TEST(PipelineCorotationalVerify, WideFaultStretchesThePipeIntoTheExactChord) {
   const double L = 60.0, Delta = 20.0;
   auto run = [&](PipelineSetup::Geometry g) {
-    PipelineSetup s;
-    s.length = L;
-    s.elements = 30;
-    s.geometry = g;
-    s.lateral = linear(1e12);
-    s.vertical = linear(1e10);
-    GroundPattern fault;
-    fault.kind = GroundPattern::Kind::fault;
-    fault.x_start = 0.5 * L;
-    fault.width = L;
-    fault.angle = 0.5 * M_PI;
-    fault.delta = Delta;
-    s.ground = GroundMovement({fault});
-    s.fixed_start = {true, false, false, true, false, false};
-    s.fixed_end = {true, false, false, false, false, false};
-    s.stages = {LoadStage{"fault", 0.0, 0.0, 1.0, 10}};
-    auto a = std::make_unique<PipelineAnalysis>(s);
+    auto a = std::make_unique<PipelineAnalysis>(test::spread_fault(L, Delta, 30, g, 1e12, 10));
     a->run();
     return a;
   };

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pipeline/pipeline_analysis.hpp"
+#include "pipeline/spread_fault.hpp"
 
 namespace {
 
@@ -24,22 +25,8 @@ SpringFactory linear(double k) {
 // carry the chord's transverse pull N Delta / L (120 kN) and lag the ground by 12 um: 2e-5 of N.
 TEST(PipelineNonlinearVerify, FaultCrossingMatchesNewmarkHall) {
   const double L = 60.0, Delta = 3.0;
-  PipelineSetup s;
-  s.length = L;
-  s.elements = 30;
-  s.geometry = PipelineSetup::Geometry::nonlinear;
-  s.lateral = linear(1e10);
-  s.vertical = linear(1e10);
-  GroundPattern fault;
-  fault.kind = GroundPattern::Kind::fault;
-  fault.x_start = 0.5 * L;
-  fault.width = L;
-  fault.angle = 0.5 * M_PI;
-  fault.delta = Delta;
-  s.ground = GroundMovement({fault});
-  s.fixed_start = {true, false, false, true, false, false};
-  s.fixed_end = {true, false, false, false, false, false};
-  s.stages = {LoadStage{"fault", 0.0, 0.0, 1.0, 5}};
+  const PipelineSetup s =
+      test::spread_fault(L, Delta, 30, PipelineSetup::Geometry::nonlinear, 1e10, 5);
   PipelineAnalysis a(s);
   a.run();
   if (a.rank() != 0) return;
