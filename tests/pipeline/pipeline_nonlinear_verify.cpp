@@ -94,39 +94,44 @@ TEST(PipelineNonlinearVerify, MembraneForceOfTheDeflectedShape) {
 // A fully restrained pressurised pipe (science.md section 9) heated past yield, elastic-
 // perfectly-plastic steel: the axial stress stops on the von Mises ellipse at the compressive
 // yield sigma_h/2 - sqrt(sigma_y^2 - 3 sigma_h^2/4), the von Mises stress equals sigma_y; cooling
-// back unloads elastically by E alpha dT (kinematic hardening, no reverse yield).
+// back unloads elastically by E alpha dT (kinematic hardening, no reverse yield). The same in
+// the fixed-frame and the corotational element, whose local element carries the fibre states.
 TEST(PipelineNonlinearVerify, RestrainedPipeYieldsOnTheVonMisesEllipseAndUnloads) {
-  PipelineSetup s;
-  s.length = 20.0;
-  s.elements = 10;
-  s.geometry = PipelineSetup::Geometry::nonlinear;
-  s.steel.kind = SteelLaw::Kind::bilinear;
-  s.steel.sigma_y = 448e6;
-  s.steel.sigma_u = 448e6;
-  s.lateral = linear(1e6);
-  s.vertical = linear(1e6);
-  s.fixed_start = {true, false, false, true, false, false};
-  s.fixed_end = {true, false, false, false, false, false};
-  const double sh = 0.5 * s.steel.sigma_y, dT = 200.0;
-  const double p = sh * 2.0 * s.pipe.t / s.pipe.D;
-  s.stages = {LoadStage{"pressure", 0.0, p, 0.0, 1}, LoadStage{"heat", dT, p, 0.0, 8},
-              LoadStage{"cool", 0.0, p, 0.0, 4}};
-  s.keep_stage_profiles = true;
-  PipelineAnalysis a(s);
-  a.run();
-  if (a.rank() != 0) return;
-  const double A = s.pipe.area(), sy = s.steel.sigma_y;
-  const double sigma_c = 0.5 * sh - std::sqrt(sy * sy - 0.75 * sh * sh);
-  ASSERT_EQ(a.stage_profiles().size(), 3u);
-  const Profile& hot = a.stage_profiles()[1];
-  const Profile& cold = a.stage_profiles()[2];
-  // Elastic under pressure alone: N = A nu sigma_h (no end cap, restrained).
-  EXPECT_NEAR(a.stage_profiles()[0].N_element[5], A * s.pipe.nu * sh, 1e-6 * A * sy);
-  EXPECT_NEAR(hot.N_element[5], A * sigma_c, 1e-6 * A * sy);
-  EXPECT_NEAR(hot.sigma_vm[5], sy, 1e-6 * sy);
-  const double sigma_res = sigma_c + s.pipe.E * s.pipe.alpha * dT;
-  EXPECT_NEAR(cold.N_element[5], A * sigma_res, 1e-6 * A * sy);
-  EXPECT_LT(cold.sigma_vm[5], sy);
+  for (const auto geometry :
+       {PipelineSetup::Geometry::nonlinear, PipelineSetup::Geometry::corotational}) {
+    SCOPED_TRACE(geometry == PipelineSetup::Geometry::nonlinear ? "nonlinear" : "corotational");
+    PipelineSetup s;
+    s.length = 20.0;
+    s.elements = 10;
+    s.geometry = geometry;
+    s.steel.kind = SteelLaw::Kind::bilinear;
+    s.steel.sigma_y = 448e6;
+    s.steel.sigma_u = 448e6;
+    s.lateral = linear(1e6);
+    s.vertical = linear(1e6);
+    s.fixed_start = {true, false, false, true, false, false};
+    s.fixed_end = {true, false, false, false, false, false};
+    const double sh = 0.5 * s.steel.sigma_y, dT = 200.0;
+    const double p = sh * 2.0 * s.pipe.t / s.pipe.D;
+    s.stages = {LoadStage{"pressure", 0.0, p, 0.0, 1}, LoadStage{"heat", dT, p, 0.0, 8},
+                LoadStage{"cool", 0.0, p, 0.0, 4}};
+    s.keep_stage_profiles = true;
+    PipelineAnalysis a(s);
+    a.run();
+    if (a.rank() != 0) continue;
+    const double A = s.pipe.area(), sy = s.steel.sigma_y;
+    const double sigma_c = 0.5 * sh - std::sqrt(sy * sy - 0.75 * sh * sh);
+    ASSERT_EQ(a.stage_profiles().size(), 3u);
+    const Profile& hot = a.stage_profiles()[1];
+    const Profile& cold = a.stage_profiles()[2];
+    // Elastic under pressure alone: N = A nu sigma_h (no end cap, restrained).
+    EXPECT_NEAR(a.stage_profiles()[0].N_element[5], A * s.pipe.nu * sh, 1e-6 * A * sy);
+    EXPECT_NEAR(hot.N_element[5], A * sigma_c, 1e-6 * A * sy);
+    EXPECT_NEAR(hot.sigma_vm[5], sy, 1e-6 * sy);
+    const double sigma_res = sigma_c + s.pipe.E * s.pipe.alpha * dT;
+    EXPECT_NEAR(cold.N_element[5], A * sigma_res, 1e-6 * A * sy);
+    EXPECT_LT(cold.sigma_vm[5], sy);
+  }
 }
 
 }  // namespace

@@ -55,11 +55,13 @@ loads:
     - {name: shift, ground_factor: 1, steps: 2}
 )";
 
-TEST(PipelineRanks, TwoRanksGiveTheOneRankSummary) {
-  const fs::path dir = fs::temp_directory_path() / ("aspi_ranks_" + std::to_string(::getpid()));
+/// Runs `case_text` on one and on two ranks (in a folder named after `tag`) and compares the
+/// summaries.
+void expect_ranks_agree(std::string text, const std::string& tag) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("aspi_ranks_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::string text = kCase;
   text.replace(text.find("MODEL"), 5, ASPI_SOURCE_DIR "/models/interfaces/fujian_sand_rough.yaml");
   std::ofstream(dir / "case.yaml") << text;
   const std::string aspi = ASPI_BINARY_DIR "/aspi";
@@ -83,6 +85,16 @@ TEST(PipelineRanks, TwoRanksGiveTheOneRankSummary) {
   aspi::test::expect_same_summary(one, two, "summary", compared);
   EXPECT_GT(compared, 10);
   fs::remove_all(dir);
+}
+
+TEST(PipelineRanks, TwoRanksGiveTheOneRankSummary) { expect_ranks_agree(kCase, "fixed_frame"); }
+
+// The corotational element: its ghost elements are computed on both ranks from the same dofs.
+TEST(PipelineRanks, TwoRanksGiveTheOneRankSummaryCorotational) {
+  std::string text = kCase;
+  const std::string mesh = "element_size: 3 m\n";
+  text.replace(text.find(mesh), mesh.size(), mesh + "geometry: corotational\n");
+  expect_ranks_agree(text, "corotational");
 }
 
 }  // namespace
