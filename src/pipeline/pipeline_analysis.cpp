@@ -155,9 +155,10 @@ void PipelineAnalysis::setup_system() {
   }
   // Defaults that suit a banded beam system; every one can be overridden by options.
   petsc_check(SNESSetType(snes_, SNESNEWTONLS), "SNESSetType");
-  SNESLineSearch ls;
-  petsc_check(SNESGetLineSearch(snes_, &ls), "SNESGetLineSearch");
-  petsc_check(SNESLineSearchSetType(ls, SNESLINESEARCHBT), "SNESLineSearchSetType");
+  // Line search and convergence test on norms summed in node order: one rank and several take
+  // the same steps (PETSc's bt line search rounds its reductions by partition).
+  ordered_newton_.block = kDofsPerNode;
+  petsc_check(use_ordered_newton(snes_, &ordered_newton_), "use_ordered_newton");
   // Residuals are nodal forces (N) and moments (N m): atol 1e-6 is far below engineering
   // interest and well above round-off for kilometre pipes.
   petsc_check(SNESSetTolerances(snes_, 1e-6, 1e-10, 1e-12, 50, 10000), "SNESSetTolerances");
@@ -269,6 +270,7 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
   if (any_fail) {
     if (local_fail) PetscCall(PetscInfo(snes_, "trial state refused: %s\n", why.c_str()));
     if (f) PetscCall(SNESSetFunctionDomainError(snes_));
+    if (f) PetscCall(VecSet(f, PETSC_INFINITY));  // no half-assembled residual to the line search
     if (P && !f) PetscCall(SNESSetJacobianDomainError(snes_));
     PetscCall(DMDAVecRestoreArrayRead(da_, xl, &xa));
     PetscCall(DMRestoreLocalVector(da_, &xl));

@@ -11,6 +11,7 @@
 #include "pipeline/beam_element.hpp"
 #include "pipeline/corotational_beam_element.hpp"
 #include "pipeline/node_dofs.hpp"
+#include "pipeline/ordered_newton.hpp"
 #include "pipeline/petsc_compat.hpp"  // mpi.h through PETSc, without OpenMPI's C++ bindings
 #include "pipeline/pipe_beam_element.hpp"
 #include "pipeline/pipeline_setup.hpp"
@@ -225,6 +226,7 @@ class PipelineAnalysis {
   std::vector<int> K_index_;  // per held element
   DM da_ = nullptr;
   SNES snes_ = nullptr;
+  OrderedNewton ordered_newton_;  // context of the line search and convergence test
   Vec X_ = nullptr, X_last_ = nullptr, F_ = nullptr, S_ = nullptr;
   Mat J_ = nullptr;
   Mat K_elements_ = nullptr;  // the elastic linear pipe's element stiffness, assembled once
