@@ -12,6 +12,7 @@
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/wall.hpp"
+#include "dem/wall_list.hpp"
 
 namespace aspi::dem {
 
@@ -64,6 +65,8 @@ class Simulation {
   long steps() const { return steps_; }
   const ContactLaw& law() const { return *law_; }
   const PairList& pairs() const { return pairs_; }
+  /// Candidate spheres of each wall (rebuilt with the pair list and when a wall has moved).
+  const WallList& wall_candidates() const { return wall_list_; }
 
   /// Number of touching contacts (sphere-sphere and sphere-wall) in the last step.
   long contacts() const { return contacts_; }
@@ -98,18 +101,23 @@ class Simulation {
   template <class Kernel>
   void contact_forces();
   void integrate();
+  /// Rebuilds the per-wall candidate spheres and resets the contacts of the others.
+  void rebuild_wall_list();
   double range_of(int a, int b) const;
 
   std::shared_ptr<const ContactLaw> law_;  // immutable, shared by copies
   std::vector<PairConstants> mix_;         // [material_a * n + material_b]
   std::vector<PairConstants> mix_wall_;    // [material * n + wall material]
   PairList pairs_;
-  std::vector<Vec3> pair_f_;               // [N] force on i per pair
+  WallList wall_list_;                     // candidate spheres per wall
+  std::vector<Vec3> pair_f_;               // [N] force on i per pair (read where touching)
   std::vector<Vec3> pair_ti_;              // [N m] torque on i (threaded gather only)
   std::vector<Vec3> pair_tj_;              // [N m] torque on j (threaded gather only)
   std::vector<double> pair_cap_;           // [N] capillary attraction per pair (0 when none)
   std::vector<double> pair_diss_;          // [J] contact dissipation of the step per pair
   std::vector<unsigned char> pair_touch_;  // 1 when touching
+  std::vector<int> active_;                // pairs within reach this step (one thread)
+  std::vector<int> dead_;                  // pairs out of reach this step (one thread)
   std::vector<double> wall_history_;       // [particle][wall] slices of the law's stride
   std::vector<Vec3> wall_f_;               // [N] per particle per wall force on the particle
   std::vector<double> wall_diss_;          // [J] per particle per wall dissipation
