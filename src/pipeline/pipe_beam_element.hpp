@@ -40,11 +40,12 @@ struct BeamPointResult {
 /// A straight element between two nodes. Formulation: total Lagrangian in the element's initial
 /// local frame with moderate rotations (von Karman): axial strain u' + (v'^2 + w'^2)/2, taken as
 /// its element average (the membrane strain is constant along the element, which removes the
-/// membrane locking of linear u with cubic v, w), curvatures v'' and w''. Chosen over a
-/// corotational element because it is exact for the membrane tension of a taut pipe under
-/// transverse ground movement (N = EA (1/L) int w'^2/2 dx), has a simple consistent tangent and
-/// costs little per element; it assumes rotations of each element's chord stay moderate (below
-/// about 0.3 rad), which holds for buried pipes under ground movement. Displacements are cubic
+/// membrane locking of linear u with cubic v, w), curvatures v'' and w''. It gives the membrane
+/// tension of a taut pipe under transverse ground movement (N = EA (1/L) int w'^2/2 dx), has a
+/// simple consistent tangent and costs little per element; it assumes rotations of each
+/// element's chord stay moderate (below about 0.3 rad), as for most buried pipes under ground
+/// movement. Beyond, CorotationalBeamElement carries this element in a frame that follows each
+/// element's rigid motion (geometry: corotational), as its local element. Displacements are cubic
 /// Hermite (v' = theta_3, w' = -theta_2 in the local frame), axial and torsion linear; torsion is
 /// elastic GJ. The section is integrated at Gauss-Lobatto xi = 0, 1/2, 1 (weights 1/6, 2/3,
 /// 1/6), exact for the elastic element, and gives the state at the nodes for output. Dofs are
