@@ -343,8 +343,11 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   } catch (const std::invalid_argument& e) {
     root.fail("", e.what());
   }
-  for (const io::InputNode::IncludedFile& f : root.included_files())
-    c.included_text += f.file.string() + "\n" + f.text + "\n";
+  // The root's own text, then the files it included, as the reader parsed them.
+  const std::vector<io::InputNode::SourceFile>& sources = root.sources();
+  c.text = sources.front().text;
+  for (std::size_t k = 1; k < sources.size(); ++k)
+    c.included_text += sources[k].file.string() + "\n" + sources[k].text + "\n";
   return c;
 }
 

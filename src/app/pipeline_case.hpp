@@ -26,7 +26,7 @@ struct PipelineSoilZone {
 /// A pipeline case, read and checked: nothing left that can fail on input.
 struct PipelineCase {
   std::filesystem::path file;  ///< the case file
-  std::string text;  ///< its text as `aspi run` read it: written as case.yaml, part of the digest
+  std::string text;  ///< its text as the reader parsed it: written as case.yaml, in the digest
   /// The files it included (interface models and their soils), each as its path and text, in
   /// the order read: part of the checkpoint digest too.
   std::string included_text;

@@ -7,9 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,13 +33,6 @@ using Clock = std::chrono::steady_clock;
 
 /// Exit code of a run paused by --max-steps (EX_TEMPFAIL: not finished, continue later).
 constexpr int kExitPaused = 75;
-
-std::string file_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 /// Progress of the load programme: the share of the stages' nominal increments done (a cut
 /// step does not move it back), the cycle k/N inside cycles.
@@ -95,7 +86,6 @@ PipelineCase read_input(const RunOptions& options) {
   PipelineCase c = read_pipeline_case_file(options.case_file);
   // A checkpoint resumes only the same inputs: the case text, the files it included and what
   // was read from them.
-  c.text = file_text(c.file);
   c.setup.input_digest = c.text + c.included_text + pipeline_inputs_json(c).dump();
   check_out_folder(options.out);
   if (options.resume && !std::filesystem::exists(checkpoint_file(options)))

@@ -143,11 +143,11 @@ bool in_range(double value, double lo, double hi, bool lo_inclusive, bool hi_inc
 // --- construction ---------------------------------------------------------------------------
 
 InputNode::InputNode(const YAML::Node& node, std::filesystem::path file, std::string key_path,
-                     std::shared_ptr<std::vector<IncludedFile>> included)
+                     std::shared_ptr<std::vector<SourceFile>> sources)
     : node_(node),
       file_(std::move(file)),
       key_path_(std::move(key_path)),
-      included_(std::move(included)) {}
+      sources_(std::move(sources)) {}
 
 InputNode::InputNode(const InputNode& other) = default;
 
@@ -156,7 +156,7 @@ InputNode& InputNode::operator=(const InputNode& other) {
     node_.reset(other.node_);
     file_ = other.file_;
     key_path_ = other.key_path_;
-    included_ = other.included_;
+    sources_ = other.sources_;
   }
   return *this;
 }
@@ -187,13 +187,17 @@ std::string read_input_text(const std::filesystem::path& file) {
 }  // namespace
 
 InputNode InputNode::load_file(const std::filesystem::path& file) {
-  return InputNode(parse_yaml(read_input_text(file), file.string()), file, "",
-                   std::make_shared<std::vector<IncludedFile>>());
+  std::string text = read_input_text(file);
+  YAML::Node node = parse_yaml(text, file.string());
+  return InputNode(
+      node, file, "",
+      std::make_shared<std::vector<SourceFile>>(std::vector<SourceFile>{{file, std::move(text)}}));
 }
 
 InputNode InputNode::from_string(const std::string& yaml, const std::string& pseudo_file) {
-  return InputNode(parse_yaml(yaml, pseudo_file), pseudo_file, "",
-                   std::make_shared<std::vector<IncludedFile>>());
+  return InputNode(
+      parse_yaml(yaml, pseudo_file), pseudo_file, "",
+      std::make_shared<std::vector<SourceFile>>(std::vector<SourceFile>{{pseudo_file, yaml}}));
 }
 
 // --- helpers --------------------------------------------------------------------------------
@@ -299,7 +303,7 @@ bool InputNode::has(const std::string& key) const {
 }
 
 InputNode InputNode::at(const std::string& key) const {
-  return InputNode(required(key).value, file_, child_path(key), included_);
+  return InputNode(required(key).value, file_, child_path(key), sources_);
 }
 
 std::optional<InputNode> InputNode::find(const std::string& key) const {
@@ -483,7 +487,7 @@ std::filesystem::path InputNode::path(const std::string& key) const {
 InputNode InputNode::include_or_inline(const std::string& key) const {
   const Entry found = required(key);
   if (found.value.IsMap()) {
-    return InputNode(found.value, file_, child_path(key), included_);
+    return InputNode(found.value, file_, child_path(key), sources_);
   }
   if (!found.value.IsScalar()) {
     fail_at(found.value, child_path(key),
@@ -495,13 +499,13 @@ InputNode InputNode::include_or_inline(const std::string& key) const {
     fail_at(found.value, child_path(key), "included file '" + included.string() + "' not found");
   }
   std::string text = read_input_text(included);
-  InputNode root(parse_yaml(text, included.string()), included, child_path(key), included_);
+  InputNode root(parse_yaml(text, included.string()), included, child_path(key), sources_);
   if (!root.node_.IsMap()) {
     throw core::InputError(
         root.location(), child_path(key),
         "expected a mapping at the top of the included file; got " + node_kind(root.node_));
   }
-  included_->push_back({included, std::move(text)});
+  sources_->push_back({included, std::move(text)});
   return root;
 }
 
@@ -526,7 +530,7 @@ InputNode InputNode::operator[](std::size_t index) const {
             "list has " + std::to_string(node_.size()) + " elements; element " +
                 std::to_string(index) + " requested");
   }
-  return InputNode(node_[index], file_, key_path_ + "[" + std::to_string(index) + "]", included_);
+  return InputNode(node_[index], file_, key_path_ + "[" + std::to_string(index) + "]", sources_);
 }
 
 std::vector<std::string> InputNode::keys() const {

@@ -96,14 +96,16 @@ class InputNode {
   /// root mapping, whose key path continues this one ("soil.phi" in the included file); if it
   /// is a mapping, returns it. Anything else is an error.
   InputNode include_or_inline(const std::string& key) const;
-  /// A file read by include_or_inline anywhere under the root this node came from.
-  struct IncludedFile {
-    std::filesystem::path file;  ///< as resolved by path()
-    std::string text;            ///< its whole text as read
+  /// A file this node's tree was read from.
+  struct SourceFile {
+    std::filesystem::path file;  ///< as given to load_file (from_string: the pseudo file) or
+                                 ///< as resolved by path() for an include
+    std::string text;            ///< its whole text as read and parsed
   };
-  /// The files included so far under this node's root (shared by all its nodes, nested
-  /// includes too), in the order read: what a run read besides the root file.
-  const std::vector<IncludedFile>& included_files() const { return *included_; }
+  /// The files read so far for this node's tree (shared by all its nodes), in the order read:
+  /// the root first, then every file included by include_or_inline under it, nested includes
+  /// too. What a run read, as it read it.
+  const std::vector<SourceFile>& sources() const { return *sources_; }
 
   // --- sequences and node inspection --------------------------------------------------------
   bool is_sequence() const { return node_.IsSequence(); }
@@ -132,7 +134,7 @@ class InputNode {
 
  private:
   InputNode(const YAML::Node& node, std::filesystem::path file, std::string key_path,
-            std::shared_ptr<std::vector<IncludedFile>> included);
+            std::shared_ptr<std::vector<SourceFile>> sources);
 
   struct Entry {
     YAML::Node key;
@@ -154,7 +156,7 @@ class InputNode {
   YAML::Node node_;
   std::filesystem::path file_;
   std::string key_path_;
-  std::shared_ptr<std::vector<IncludedFile>> included_;  // shared by the root's nodes
+  std::shared_ptr<std::vector<SourceFile>> sources_;  // shared by the root's nodes
 };
 
 }  // namespace aspi::io

@@ -324,24 +324,32 @@ TEST_F(InputNodeFiles, IncludeOrInline) {
   EXPECT_THROW(root.include_or_inline("number"), InputError);
 }
 
-// Every file read by include_or_inline under a root is listed with its text, nested includes
-// too, whichever node of the tree included it; inline mappings are not files.
-TEST_F(InputNodeFiles, IncludedFilesAreListedWithTheirText) {
+// Every file a tree is read from is listed with its text: the root first, then each file read
+// by include_or_inline, nested includes too, whichever node of the tree included it; inline
+// mappings are not files.
+TEST_F(InputNodeFiles, SourceFilesAreListedWithTheirText) {
   write("models/grain.yaml", "d50: 0.5 mm\n");
   write("models/sand.yaml", "grain: grain.yaml\nphi: 38\n");
-  write("cases/a.yaml", "zones:\n  - soil: ../models/sand.yaml\ninline_soil: {phi: 30}\n");
+  const std::string case_text = "zones:\n  - soil: ../models/sand.yaml\ninline_soil: {phi: 30}\n";
+  write("cases/a.yaml", case_text);
   const InputNode root = InputNode::load_file(dir_ / "cases/a.yaml");
-  EXPECT_TRUE(root.included_files().empty());
+  ASSERT_EQ(root.sources().size(), 1u);
+  EXPECT_EQ(root.sources()[0].file, dir_ / "cases/a.yaml");
+  EXPECT_EQ(root.sources()[0].text, case_text);
   const InputNode sand = root.at("zones")[0].include_or_inline("soil");
   sand.include_or_inline("grain");
   root.include_or_inline("inline_soil");
-  const auto& files = root.included_files();
-  ASSERT_EQ(files.size(), 2u);
-  EXPECT_EQ(files[0].file, (dir_ / "models/sand.yaml").lexically_normal());
-  EXPECT_EQ(files[0].text, "grain: grain.yaml\nphi: 38\n");
-  EXPECT_EQ(files[1].file, (dir_ / "models/grain.yaml").lexically_normal());
-  EXPECT_EQ(files[1].text, "d50: 0.5 mm\n");
-  EXPECT_EQ(&sand.included_files(), &files);  // one list for the whole tree
+  const auto& files = root.sources();
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[1].file, (dir_ / "models/sand.yaml").lexically_normal());
+  EXPECT_EQ(files[1].text, "grain: grain.yaml\nphi: 38\n");
+  EXPECT_EQ(files[2].file, (dir_ / "models/grain.yaml").lexically_normal());
+  EXPECT_EQ(files[2].text, "d50: 0.5 mm\n");
+  EXPECT_EQ(&sand.sources(), &files);  // one list for the whole tree
+  const InputNode text = InputNode::from_string("a: 1\n", "pseudo.yaml");
+  ASSERT_EQ(text.sources().size(), 1u);
+  EXPECT_EQ(text.sources()[0].file, "pseudo.yaml");
+  EXPECT_EQ(text.sources()[0].text, "a: 1\n");
 }
 
 }  // namespace
