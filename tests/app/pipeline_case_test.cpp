@@ -508,6 +508,11 @@ TEST_F(PipelineRun, ShortRunWritesSummaryHistoryAndProfiles) {
   EXPECT_EQ(s["kind"], "pipeline");
   EXPECT_EQ(s["steps"].get<int>(), 2);
   EXPECT_GE(s["newton_iterations"].get<int>(), 2);
+  // case.yaml is the case's text as it was read.
+  std::ifstream case_copy(out / "case.yaml", std::ios::binary);
+  std::ostringstream copied;
+  copied << case_copy.rdbuf();
+  EXPECT_EQ(copied.str(), valid_case());
   // Heating pushes the ends outwards and puts the middle in compression, below the fully
   // restrained force EA alpha dT.
   EXPECT_LT(s["start_axial_displacement_mm"].get<double>(), 0.0);
