@@ -123,7 +123,7 @@ Vec3<S> spin_tangent_inverse_transpose_times(const Vec3<S>& psi, const V& f) {
 
 /// Rotation vector psi (rad) of the rotation matrix R, |psi| in [0, pi): the inverse of exp_map.
 /// Accurate to round-off for angles up to about 3 rad; near pi the axis is ill-conditioned, so
-/// callers keep angles well below (`angle_of` tells).
+/// callers keep angles well below it.
 template <class S>
 Vec3<S> log_map(const Mat3<S>& R) {
   using namespace detail;
@@ -139,12 +139,6 @@ Vec3<S> log_map(const Mat3<S>& R) {
     f = atan2(y, c) / y;
   }
   return f * s;
-}
-
-/// Rotation angle (rad, in [0, pi]) of R, for diagnostics (not differentiable at 0).
-inline double angle_of(const Mat3<double>& R) {
-  const double c = 0.5 * (R.trace() - 1.0);
-  return std::atan2(skew_axial(R).norm(), c);
 }
 
 }  // namespace aspi::pipeline::rotation

@@ -26,7 +26,6 @@ TEST(RotationVectorVerify, ExponentialAndLogarithmAreInverse) {
     EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
     EXPECT_NEAR((R * kAxis - kAxis).norm(), 0.0, 1e-15);  // the axis stays
     EXPECT_NEAR((rotation::log_map<double>(R) - psi).norm(), 0.0, 1e-14 * (1.0 + angle));
-    EXPECT_NEAR(rotation::angle_of(R), angle, 1e-14);
   }
   // A quarter turn about z takes x to y (right-hand rule).
   const Matrix3d Rz = rotation::exp_map<double>(Vector3d(0, 0, M_PI / 2));
