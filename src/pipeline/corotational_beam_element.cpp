@@ -157,8 +157,7 @@ Vector7 CorotationalBeamElement::deformation(const Vector12& u, Matrix7x12* B) c
 bool CorotationalBeamElement::compute(const BeamContext& ctx, const Vector12& u,
                                       const FibreState* c, FibreState* t, Vector12& f,
                                       Matrix12* K) const {
-  if (u.segment<3>(3).norm() > kMaxNodalRotation || u.segment<3>(9).norm() > kMaxNodalRotation)
-    return false;
+  if (!in_range(u.segment<3>(3)) || !in_range(u.segment<3>(9))) return false;
   Matrix7x12 B;
   const Vector7 p = deformation(u, &B);
   Vector12 f_local;

@@ -35,6 +35,8 @@ class CorotationalBeamElement {
  public:
   /// Largest total nodal rotation (rad) the parametrisation accepts.
   static constexpr double kMaxNodalRotation = 3.0;
+  /// Whether a nodal rotation vector psi (rad) is within kMaxNodalRotation.
+  static bool in_range(const Eigen::Vector3d& psi) { return psi.norm() <= kMaxNodalRotation; }
 
   CorotationalBeamElement() = default;
   /// Element from node positions x1 to x2 (m, global); throws std::invalid_argument if they

@@ -155,9 +155,9 @@ void PipelineAnalysis::commit_elements() { fibres_committed_ = fibres_trial_; }
 bool PipelineAnalysis::rotations_in_range(const NodeDofs* xa, std::string& why) const {
   if (corotational_.empty()) return true;
   for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
-    const double psi = std::sqrt(xa[i].rx * xa[i].rx + xa[i].ry * xa[i].ry + xa[i].rz * xa[i].rz);
-    if (psi > CorotationalBeamElement::kMaxNodalRotation) {
-      why = "node " + std::to_string(i) + ": rotation " + std::to_string(psi) +
+    const Eigen::Vector3d psi(xa[i].rx, xa[i].ry, xa[i].rz);
+    if (!CorotationalBeamElement::in_range(psi)) {
+      why = "node " + std::to_string(i) + ": rotation " + std::to_string(psi.norm()) +
             " rad beyond the corotational element's " +
             std::to_string(CorotationalBeamElement::kMaxNodalRotation) + " rad";
       return false;
