@@ -37,12 +37,11 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
   const drivers::InterfaceDefinition& d = r.fitted;
   const interface::CnsInterfaceParameters& p = d.parameters;
   const io::InputNode start = io::InputNode::load_file(spec.start_model);
-  const bool fitted_de_Gamma_s =
-      std::any_of(r.parameters.begin(), r.parameters.end(),
-                  [](const ParameterOutcome& q) { return q.spec.name == "de_Gamma_s"; });
-  const bool fitted_kappa_int =
-      std::any_of(r.parameters.begin(), r.parameters.end(),
-                  [](const ParameterOutcome& q) { return q.spec.name == "kappa_int"; });
+  auto fitted = [&r](const std::string& name) {
+    return std::any_of(r.parameters.begin(), r.parameters.end(),
+                       [&name](const ParameterOutcome& q) { return q.spec.name == name; });
+  };
+  const bool fitted_de_Gamma_s = fitted("de_Gamma_s"), fitted_kappa_int = fitted("kappa_int");
   const bool new_retention = !r.retention.points.empty();
   std::string soil;
   if (new_retention || fitted_de_Gamma_s) {
