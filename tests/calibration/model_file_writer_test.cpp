@@ -14,13 +14,19 @@ namespace {
 using namespace aspi;
 namespace fs = std::filesystem;
 
-TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
+/// A spec named `name` whose start model is the repository's rough Fujian-sand interface.
+calibration::CalibrationSpec rough_spec(const std::string& name) {
   calibration::CalibrationSpec spec;
   spec.file = "cases/calibration/test.yaml";
-  spec.name = "test_model";
+  spec.name = name;
   spec.title = "test";
   spec.start_model = fs::path(ASPI_SOURCE_DIR) / "models/interfaces/fujian_sand_rough.yaml";
   spec.start = drivers::read_interface_model(io::InputNode::load_file(spec.start_model));
+  return spec;
+}
+
+TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
+  const calibration::CalibrationSpec spec = rough_spec("test_model");
   calibration::CalibrationResult r;
   r.commit = "abc123";
   r.date = "2026-12-13T00:00:00Z";
@@ -56,12 +62,7 @@ TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
 // Suction constants: a retention curve fitted to the DEM and a fitted de_Gamma_s are soil
 // constants, so the soil is written inline with them; kappa_int goes to `unsaturated:`.
 TEST(ModelFileWriter, WritesTheSuctionConstantsWithAnInlineSoil) {
-  calibration::CalibrationSpec spec;
-  spec.file = "cases/calibration/test.yaml";
-  spec.name = "test_suction";
-  spec.title = "test";
-  spec.start_model = fs::path(ASPI_SOURCE_DIR) / "models/interfaces/fujian_sand_rough.yaml";
-  spec.start = drivers::read_interface_model(io::InputNode::load_file(spec.start_model));
+  const calibration::CalibrationSpec spec = rough_spec("test_suction");
   calibration::CalibrationResult r;
   r.fitted = spec.start;
   r.fitted.parameters.swrc = {1.25e-4, 2.7, 1.0 - 1.0 / 2.7};
