@@ -12,12 +12,15 @@
 # of 34 kPa and below the seed scatter: no trend to calibrate.
 # DEM results (two seeds, tau referred to 34 kPa): peak 38 kPa dry, 56 kPa at 50 kPa suction,
 # then falling to 50 kPa at 1000 kPa; critical 25 kPa dry, 35-41 kPa wet; S_r 4 % at 50 kPa to
-# 0.024 % at 1000 kPa. The model follows the rise, not the fall: see
-# tests/calibration/calibration_suction_validate.cpp.
+# 0.024 % at 1000 kPa. As the bridges shrink the curves grow lower, broader and longer-dilating.
 # The model keeps the DEM's lengths (length_scale 1, as fujian_sand_rough.yaml), so the start model
 # is that spec's fitted dry set and only the suction constants are fitted here: the retention curve
-# from the DEM's own degree of saturation (fit.retention: dem), then kappa_int (chi_int =
-# S_r^kappa_int) and de_Gamma_s (CSL rise with desaturation) on the whole curves.
+# from the DEM's own degree of saturation (fit.retention: dem), then on the whole curves kappa_int
+# (chi_int = S_r^kappa_int), de_Gamma_s (CSL rise with desaturation) and the pendular bridges'
+# c_s (capillary cohesion c_s (1 - S_r)), h_b (hardening h_hat (1 + h_b (1 - S_r))) and t_b (band
+# thickness t_s S_r^(-t_b)). The model follows the rise from dry and the fall at high suction (by
+# half: 2.8 of the DEM's 5.9 kPa): see tests/calibration/calibration_suction_validate.cpp.
+# The fitted model is models/interfaces/fujian_sand_rough_dem_pendular.yaml.
 # Suctions: below about 50 kPa the bridges of these particles (s R / gamma_t ~ 5) leave the
 # pendular regime (S_r above ~15 %); 1000 kPa is the issue's upper end. Two seeds per level (the
 # dry level reuses seeds 1 and 2 of fujian_sand_rough.yaml's stored cnl_34).
@@ -52,8 +55,11 @@ tests:
 fit:
   retention: dem
   parameters:
-    - {name: kappa_int, start: 0.6, min: 0.02, max: 5}
+    - {name: kappa_int, start: 0.55, min: 0.02, max: 5}
     - {name: de_Gamma_s, start: 0.05, min: 0, max: 0.5}
+    - {name: c_s, start: 2 kPa, min: 0 kPa, max: 20 kPa}
+    - {name: h_b, start: 2, min: 0, max: 20}
+    - {name: t_b, start: 0.1, min: 0, max: 1}
   curves:
     shear_stress: {weight: 1.0}
     dilation: {weight: 0.5}

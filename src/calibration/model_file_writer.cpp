@@ -157,11 +157,19 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
     << "}   # t_s of this model (fitted, or the start model's)\n";
   o << "  unloading_ratio: " << num(d.unloading_ratio) << "\n";
   if (p.c_int != 0.0) o << "  cohesion: " << num(p.c_int * 1e-3) << " kPa\n";
-  if (fitted_kappa_int)
-    o << "unsaturated:\n  kappa_int: " << num(p.kappa_int)
-      << "\n  source: fitted by aspi calibrate (see provenance)\n";
-  else if (start.has("unsaturated"))
-    o << "unsaturated:\n  kappa_int: " << num(p.kappa_int) << "\n  source: start model\n";
+  const bool fitted_unsaturated =
+      fitted_kappa_int || fitted("c_s") || fitted("h_b") || fitted("t_b");
+  if (fitted_unsaturated || start.has("unsaturated")) {
+    o << "unsaturated:\n  kappa_int: " << num(p.kappa_int) << "\n";
+    if (p.c_s != 0.0) o << "  capillary_cohesion: " << num(p.c_s * 1e-3) << " kPa\n";
+    if (p.h_b != 0.0) o << "  hardening_stiffening: " << num(p.h_b) << "\n";
+    if (p.t_b != 0.0) o << "  band_thickening: " << num(p.t_b) << "\n";
+    o << "  source: "
+      << (fitted_unsaturated ? "fitted by aspi calibrate where the provenance says so, else the "
+                               "start model's"
+                             : "start model")
+      << "\n";
+  }
   return o.str();
 }
 

@@ -13,7 +13,8 @@ namespace dim = core::dim;
 const std::vector<std::string>& fittable_parameters() {
   static const std::vector<std::string> names = {
       "delta_cs", "n_b", "n_d",    "A_d",     "h_hat",      "band_thickness", "k_t",       "k_n",
-      "c_alpha",  "A_z", "c_zeta", "de_zeta", "psi_formed", "kappa_int",      "de_Gamma_s"};
+      "c_alpha",  "A_z", "c_zeta", "de_zeta", "psi_formed", "kappa_int",      "de_Gamma_s",
+      "c_s",      "h_b", "t_b"};
   return names;
 }
 
@@ -21,6 +22,7 @@ core::Dimension parameter_dimension(const std::string& name) {
   if (name == "delta_cs") return dim::angle;
   if (name == "band_thickness") return dim::length;
   if (name == "k_t" || name == "k_n") return dim::stiffness_per_area;
+  if (name == "c_s") return dim::pressure;
   if (name == "c_alpha" || name == "c_zeta") return dim::inverse_length;
   for (const auto& n : fittable_parameters())
     if (n == name) return dim::dimensionless;
@@ -33,6 +35,7 @@ std::string parameter_unit(const std::string& name) {
   if (d == dim::length) return "mm";
   if (d == dim::stiffness_per_area) return "kPa/mm";
   if (d == dim::inverse_length) return "1/m";
+  if (d == dim::pressure) return "kPa";
   return "";
 }
 
@@ -41,6 +44,7 @@ double to_display_unit(const std::string& name, double si) {
   if (d == dim::angle) return si * 180.0 / M_PI;
   if (d == dim::length) return si * 1e3;
   if (d == dim::stiffness_per_area) return si * 1e-6;  // Pa/m -> kPa/mm
+  if (d == dim::pressure) return si * 1e-3;            // Pa -> kPa
   return si;
 }
 
@@ -61,6 +65,9 @@ double get_parameter(const drivers::InterfaceDefinition& d, const std::string& n
   if (name == "psi_formed") return p.psi_formed;
   if (name == "kappa_int") return p.kappa_int;
   if (name == "de_Gamma_s") return p.de_Gamma_s;
+  if (name == "h_b") return p.h_b;
+  if (name == "t_b") return p.t_b;
+  if (name == "c_s") return p.c_s;
   throw std::invalid_argument("not a fittable parameter: " + name);
 }
 
@@ -100,6 +107,12 @@ void set_parameter(drivers::InterfaceDefinition& d, const std::string& name, dou
   } else if (name == "de_Gamma_s") {
     p.de_Gamma_s = value;  // the soil's critical_state.rise_with_desaturation, written with it
     d.soil.de_Gamma_s = value;
+  } else if (name == "h_b") {
+    p.h_b = value;
+  } else if (name == "t_b") {
+    p.t_b = value;
+  } else if (name == "c_s") {
+    p.c_s = value;
   } else {
     throw std::invalid_argument("not a fittable parameter: " + name);
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/dimension.hpp"
 #include "drivers/direct_shear.hpp"
@@ -139,6 +140,12 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   if (auto u = node.find("unsaturated")) {
     schema.section("unsaturated").expect_keys(*u);
     p.kappa_int = u->number_in("kappa_int", 0.0, 10.0);
+    // Pendular bridges beyond the Bishop shift (CnsInterfaceParameters::c_s, h_b, t_b).
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (u->has("capillary_cohesion"))
+      p.c_s = u->quantity_in("capillary_cohesion", dim::pressure, 0.0, inf);
+    if (u->has("hardening_stiffening")) p.h_b = u->number_in("hardening_stiffening", 0.0, inf);
+    if (u->has("band_thickening")) p.t_b = u->number_in("band_thickening", 0.0, 1.0);
   }
 
   // n_b: a number, or `auto` = the value for which CNL direct shear peaks at delta_peak.

@@ -140,6 +140,12 @@ io::InputSchema build_interface() {
       InputSection("unsaturated", "",
                    {
                        {"kappa_int", "number", "required", "chi_int = S_r^kappa_int, in [0, 10]"},
+                       {"capillary_cohesion", "pressure", "0 kPa",
+                        "c_s: cohesion c_int' + c_s (1 - S_r) of the bridges at grain contacts"},
+                       {"hardening_stiffening", "number", "0",
+                        "h_b: the bridges stiffen the hardening, h_hat (1 + h_b (1 - S_r)), >= 0"},
+                       {"band_thickening", "number", "0",
+                        "t_b: the band thickens as the bridges shrink, t_s S_r^(-t_b), in [0, 1]"},
                        {"source", "text", "none", "where the values come from"},
                    }));
   return io::InputSchema(

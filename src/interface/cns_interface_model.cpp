@@ -70,9 +70,9 @@ void residual(const CnsInterfaceParameters& p, const CnsStepConstants& c, const 
   if (in.plastic) {
     R(2) = (r.K_p * dl - in.s * ((tau - in.tau0) - r.eta * (sigma - in.sigma0))) / scale;
   } else {
-    R(2) = dl * p.h;
+    R(2) = dl * c.h;
   }
-  R(3) = e - in.e0 - (1.0 + e) * opening / p.t_s;
+  R(3) = e - in.e0 - (1.0 + e) * opening / c.t_s;
   R(4) = alpha - back_stress_after<Ad>(p, in.s, in.alpha0, dl);
   using std::exp;
   R(5) = (1.0 - zeta) - (1.0 - in.zeta0) * exp(-p.c_zeta * p.A_z * r.room * r.formed * against);
@@ -181,9 +181,14 @@ CnsInterfaceModel::CnsInterfaceModel(CnsInterfaceParameters parameters, std::str
 CnsStepConstants CnsInterfaceModel::constants_at(const ExternalState& external) const {
   CnsStepConstants c;
   const double S_r = p_.swrc.degree_of_saturation(external.suction);
+  const double air = 1.0 - S_r;  // no bridges in saturated (or dry, s = 0) soil
   c.bishop_shift = std::pow(S_r, p_.kappa_int) * external.suction;
-  c.attraction = p_.c_int / p_.M_c;
-  c.e_Gamma = p_.e_Gamma + p_.de_Gamma_s * (1.0 - S_r);
+  c.attraction = (p_.c_int + p_.c_s * air) / p_.M_c;
+  c.e_Gamma = p_.e_Gamma + p_.de_Gamma_s * air;
+  // The band thickens as the bridges shrink; h = h_hat / t_s follows it, and the bridges'
+  // stiffening multiplies h_hat. Exactly t_s and h when t_b = h_b = 0.
+  c.t_s = p_.t_b == 0.0 ? p_.t_s : p_.t_s * std::pow(S_r, -p_.t_b);
+  c.h = p_.h * (1.0 + p_.h_b * air) * (p_.t_s / c.t_s);
   return c;
 }
 
@@ -274,7 +279,7 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
     data.tangent = {dxdq(0, 0), dxdq(0, 1), dxdq(1, 0), dxdq(1, 1)};
   }
   // A step much longer than the hardening length 1/h is integrated but not vouched for.
-  data.rdt = std::min(10.0, 0.5 / std::max(p_.h * dl, 1e-30));
+  data.rdt = std::min(10.0, 0.5 / std::max(c.h * dl, 1e-30));
   data.message.clear();
   return IntegrationStatus::reliable;
 }

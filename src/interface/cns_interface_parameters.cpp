@@ -35,6 +35,9 @@ void CnsInterfaceParameters::validate() const {
   require(c_alpha >= 0.0 && A_z >= 0.0 && c_zeta >= 0.0 && de_zeta >= 0.0,
           "cyclic memory parameters must be >= 0");
   require(kappa_int >= 0.0, "kappa_int must be >= 0");
+  require(c_s >= 0.0, "c_s must be >= 0");
+  require(h_b >= 0.0, "h_b must be >= 0");
+  require(t_b >= 0.0 && t_b <= 1.0, "t_b must be in [0, 1]");
   require(swrc.a >= 0.0 && swrc.n > 0.0 && swrc.m > 0.0, "retention curve (a, n, m)");
 }
 

@@ -51,6 +51,19 @@ struct CnsInterfaceParameters {
   RetentionCurve swrc;      ///< S_r(s) of the soil at the interface
   double kappa_int = 1.0;   ///< chi_int = S_r^kappa_int (-)
   double de_Gamma_s = 0.0;  ///< CSL rise with desaturation: e_Gamma + de_Gamma_s (1 - S_r) (-)
+  // Capillary bridges beyond the Bishop shift (science.md section 10 item 9: cohesion and
+  // suction-dependent constants), calibrated on the pendular DEM (cases/calibration/
+  // dem_rough_pendular.yaml). All vanish at S_r = 1, i.e. in saturated and in dry (s = 0) soil.
+  /// Capillary cohesion, c_int + c_s (1 - S_r) (Pa). A pendular bridge between touching grains
+  /// pulls with about 2 pi R gamma_t whatever its volume, so this part of the suction's strength
+  /// stays as the bridges shrink at high suction, while chi_int s fades with S_r.
+  double c_s = 0.0;
+  /// Bridges stiffen the band's hardening: h_hat (1 + h_b (1 - S_r)) (-).
+  double h_b = 0.0;
+  /// The band thickens as the bridges shrink: t_s S_r^(-t_b) (-). Thinner bridges bind fewer
+  /// grains into the moving block, the shear zone spreads, and the band loosens more slowly
+  /// per unit of opening: a lower, broader peak and a longer dilation at high suction.
+  double t_b = 0.0;
 
   /// Throws std::invalid_argument naming the first parameter out of its physical range.
   void validate() const;

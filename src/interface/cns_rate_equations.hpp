@@ -11,11 +11,14 @@
 namespace aspi::interface {
 
 /// Conditions that stay fixed through a step (suction is constant while shearing, science.md
-/// section 5): the Bishop shift chi_int*s and the suction-dependent CSL intercept.
+/// section 5): the Bishop shift chi_int*s, the apparent cohesion, the suction-dependent CSL
+/// intercept, and the band's hardening factor and thickness at this suction.
 struct CnsStepConstants {
   double bishop_shift = 0.0;  ///< chi_int * s (Pa), added to sigma_n for the effective stress
-  double attraction = 0.0;    ///< c_int / M_c (Pa), the apparent-cohesion shift of the stress axis
+  double attraction = 0.0;    ///< (c_int + c_s (1 - S_r)) / M_c (Pa), cohesion's shift of the axis
   double e_Gamma = 0.0;       ///< CSL intercept at this suction (-)
+  double h = 0.0;             ///< plastic modulus factor at this suction (1/m)
+  double t_s = 0.0;           ///< shear-band thickness at this suction (m)
 };
 
 /// Internal state of one point, in the order ModelInfo lists it.
@@ -71,7 +74,7 @@ CnsRates<T> cns_rates(const CnsInterfaceParameters& p, const CnsStepConstants& c
   r.psi = e - e_c;
   r.M_b = p.M_c * exp(-p.n_b * r.psi);
   const T M_d = p.M_c * exp(p.n_d * r.psi);
-  r.K_p = p.h * r.sigma_star * (r.M_b - s * r.eta);
+  r.K_p = c.h * r.sigma_star * (r.M_b - s * r.eta);
   const T against = positive_part(T(-s * alpha)) / p.M_c;  // slip opposing the back-stress
   // Contraction needs room to compact: it fades as the band approaches its densest packing
   // e_min, which bounds cyclic densification (dilation is not limited this way).
@@ -82,7 +85,7 @@ CnsRates<T> cns_rates(const CnsInterfaceParameters& p, const CnsStepConstants& c
   const T d_fabric = -p.A_z * against;                   // reversal contraction
   r.d_stress = d_stress > T(0.0) ? d_stress : T(d_stress * room);
   r.d = r.d_stress + d_fabric * room;
-  r.de = (1.0 + e) * r.d / p.t_s;
+  r.de = (1.0 + e) * r.d / c.t_s;
   r.dalpha = p.c_alpha * (s * p.M_c - alpha);
   // A formed shear band (one sheared close to critical state, psi > -psi_formed) whose slip
   // reverses collapses its force chains and rebuilds them in a denser cyclic structure: the

@@ -34,7 +34,7 @@ struct Level {
 };
 
 /// The calibration of cases/calibration/dem_rough_pendular.yaml, run once per binary on the
-/// stored curves (the fit of two parameters on six mean curves takes seconds).
+/// stored curves (the fit of five parameters on six mean curves takes seconds).
 struct Pendular {
   calibration::CalibrationSpec spec;
   calibration::CalibrationResult result;
@@ -135,19 +135,17 @@ TEST(CalibrationPendularDem, PeakStrengthRisesFromDryIntoThePendularRegime) {
 // critical (last-fifth mean) shear stress within 10 % (issue 5's tolerance, as for the dry
 // curves in calibration_validate.cpp) at every suction level.
 //
-// DISABLED: the interface model cannot do either (2026-12-14, dem_rough_pendular.yaml). The DEM's
-// peak falls from 55.95 kPa at 50 kPa suction to 50.01 kPa at 1000 kPa (resolved against 3.5 kPa
-// of seed noise) while its critical strength rises from 35.4 to 38.9 kPa. The model has one
-// suction term for both, the Bishop shift chi_int s = S_r^kappa_int s: with the DEM's own S_r
-// (4 % at 50 kPa to 0.024 % at 1000 kPa, van Genuchten n 2.71) it falls with s only for
-// kappa_int > 1/(n - 1) = 0.585, and is then at most 7.6 kPa, where the DEM's critical strengths
-// need 11-16 kPa (tau_cs / M_c - 34 kPa); de_Gamma_s (1 - S_r) is the same at every pendular S_r.
-// The whole-curve fit settles at kappa_int 0.579 (chi_int s 7.7-8.1 kPa, flat), de_Gamma_s 0.071:
-// model peak 57.7-58.5 kPa
-// (+3 % at 50 kPa to +17 % at 1000 kPa), critical 35.7-36.0 kPa (-13 % at 200 kPa), and a rise
-// of +0.8 kPa where the DEM falls by 5.95 kPa. Enable when the model has a suction mechanism
-// that lowers the peak relative to critical state as the bridges shrink.
-TEST(CalibrationPendularDem, DISABLED_FollowsTheDemInThePendularRegime) {
+// The DEM's peak falls from 55.95 kPa at 50 kPa suction to 50.01 kPa at 1000 kPa (resolved
+// against 3.5 kPa of seed noise) while its critical strength rises from 35.4 to 38.9 kPa: its
+// curves grow lower, broader and longer-dilating as the bridges shrink (S_r 4 % to 0.024 %).
+// The Bishop shift S_r^kappa_int s alone cannot do this (one term for peak and critical; the
+// fit gave a flat peak of 58 kPa, +17 % at 1000 kPa). The model's pendular bridges do
+// (CnsInterfaceParameters c_s, h_b, t_b): a capillary cohesion that stays as chi_int s fades, a
+// stiffer hardening, and a band that thickens as S_r^(-t_b). Fitted (2026-12-18): kappa_int 0.70,
+// de_Gamma_s 0.025, c_s 3.0 kPa, h_b 1.52, t_b 0.082; model peak 55.8 falling to 53.0 kPa (the
+// DEM's fall is 5.9 kPa, the model's 2.8), every level within 10 % (worst: the dry critical,
+// +9.9 %, which is the start model's; of the wet levels the peak at 1000 kPa, +6.0 %).
+TEST(CalibrationPendularDem, FollowsTheDemInThePendularRegime) {
   const Pendular& p = pendular();
   for (const Level& l : p.levels) {
     std::printf(

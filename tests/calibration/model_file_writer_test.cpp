@@ -60,7 +60,8 @@ TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
 }
 
 // Suction constants: a retention curve fitted to the DEM and a fitted de_Gamma_s are soil
-// constants, so the soil is written inline with them; kappa_int goes to `unsaturated:`.
+// constants, so the soil is written inline with them; kappa_int and the pendular bridges'
+// c_s, h_b and t_b go to `unsaturated:`.
 TEST(ModelFileWriter, WritesTheSuctionConstantsWithAnInlineSoil) {
   const calibration::CalibrationSpec spec = rough_spec("test_suction");
   calibration::CalibrationResult r;
@@ -72,6 +73,12 @@ TEST(ModelFileWriter, WritesTheSuctionConstantsWithAnInlineSoil) {
   calibration::set_parameter(r.fitted, "de_Gamma_s", 0.071);
   r.parameters.push_back({{"kappa_int", 0.6, 0.02, 5.0}, 0.58, 0.004});
   r.parameters.push_back({{"de_Gamma_s", 0.05, 0.0, 0.5}, 0.071, 0.002});
+  calibration::set_parameter(r.fitted, "c_s", 3.03e3);
+  calibration::set_parameter(r.fitted, "h_b", 1.52);
+  calibration::set_parameter(r.fitted, "t_b", 0.0815);
+  r.parameters.push_back({{"c_s", 2e3, 0.0, 20e3}, 3.03e3, 0.9e3});
+  r.parameters.push_back({{"h_b", 2.0, 0.0, 20.0}, 1.52, 0.12});
+  r.parameters.push_back({{"t_b", 0.1, 0.0, 1.0}, 0.0815, 0.004});
   const fs::path out = fs::temp_directory_path() / "aspi_model_writer_suction" / "m.yaml";
   fs::create_directories(out.parent_path());
   std::ofstream(out) << calibration::model_file_text(spec, r, out);
@@ -82,6 +89,9 @@ TEST(ModelFileWriter, WritesTheSuctionConstantsWithAnInlineSoil) {
   EXPECT_NEAR(p.swrc.m, 1.0 - 1.0 / 2.7, 1e-5);
   EXPECT_NEAR(p.kappa_int, 0.58, 1e-6);
   EXPECT_NEAR(p.de_Gamma_s, 0.071, 1e-6);
+  EXPECT_NEAR(p.c_s, 3.03e3, 1e-3);
+  EXPECT_NEAR(p.h_b, 1.52, 1e-6);
+  EXPECT_NEAR(p.t_b, 0.0815, 1e-6);
   EXPECT_NEAR(p.e_Gamma, spec.start.parameters.e_Gamma, 1e-9);  // the rest of the soil is kept
   EXPECT_NEAR(p.e_0, spec.start.parameters.e_0, 1e-9);
   EXPECT_NEAR(d.soil.d50, spec.start.soil.d50, 1e-12);

@@ -105,4 +105,48 @@ TEST(DirectShearVersusCvode, LongStepsThroughLargeCycles) {
   compare(interface::NormalCondition::cns(3e7), protocol, 23e3, 3.5e-2, 0.1e-3);
 }
 
+// The pendular bridges' constants are what CnsInterfaceParameters says they are: a model with
+// c_s, h_b and t_b at suction s shears as the plain model whose cohesion, h_hat and band
+// thickness are the closed forms at S_r(s), c_int + c_s (1 - S_r), h_hat (1 + h_b (1 - S_r)) and
+// t_s S_r^(-t_b); and a dry test (s = 0, S_r = 1) does not see them at all.
+TEST(DirectShearPendularBridges, AreTheDocumentedConstantsAtTheSuction) {
+  interface::CnsInterfaceParameters bridged = dense_rough_sand();
+  bridged.kappa_int = 0.70;
+  bridged.swrc = {0.125e-3, 2.71, 1.0 - 1.0 / 2.71};
+  bridged.c_s = 3.0e3;
+  bridged.h_b = 1.5;
+  bridged.t_b = 0.08;
+  const double s = 200e3;
+  const double S_r = bridged.swrc.degree_of_saturation(s);
+  interface::CnsInterfaceParameters plain = bridged;
+  plain.c_s = plain.h_b = plain.t_b = 0.0;
+  plain.c_int = bridged.c_int + bridged.c_s * (1.0 - S_r);
+  plain.t_s = bridged.t_s * std::pow(S_r, -bridged.t_b);
+  plain.h = bridged.h * bridged.t_s * (1.0 + bridged.h_b * (1.0 - S_r)) / plain.t_s;
+  drivers::DirectShearSetup setup;
+  setup.protocol.monotonic_displacement = 4e-3;
+  setup.external.suction = s;
+  const auto a = drivers::run_direct_shear(interface::CnsInterfaceModel(bridged), setup);
+  const auto b = drivers::run_direct_shear(interface::CnsInterfaceModel(plain), setup);
+  ASSERT_EQ(a.size(), b.size());
+  double tau_peak = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    tau_peak = std::max(tau_peak, a[i].tau);
+    worst = std::max({worst, std::abs(a[i].tau - b[i].tau), std::abs(a[i].v - b[i].v) * 1e7});
+  }
+  EXPECT_LT(worst, 1e-9 * tau_peak);
+  // The bridges changed the curve: more than 10 % stronger than without them.
+  interface::CnsInterfaceParameters none = bridged;
+  none.c_s = none.h_b = none.t_b = 0.0;
+  const auto c = drivers::run_direct_shear(interface::CnsInterfaceModel(none), setup);
+  EXPECT_GT(tau_peak, 1.1 * std::max_element(c.begin(), c.end(), [](auto& x, auto& y) {
+                              return x.tau < y.tau;
+                            })->tau);
+  setup.external.suction = 0.0;
+  const auto dry_bridged = drivers::run_direct_shear(interface::CnsInterfaceModel(bridged), setup);
+  const auto dry_none = drivers::run_direct_shear(interface::CnsInterfaceModel(none), setup);
+  ASSERT_EQ(dry_bridged.size(), dry_none.size());
+  for (std::size_t i = 0; i < dry_none.size(); ++i) EXPECT_EQ(dry_bridged[i].tau, dry_none[i].tau);
+}
+
 }  // namespace

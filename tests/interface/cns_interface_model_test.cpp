@@ -105,4 +105,37 @@ TEST(CnsInterfaceModel, SuctionAddsBishopStress) {
   EXPECT_GT(wet.bishop_shift, 0.0);
 }
 
+// The pendular bridges' constants are the closed forms CnsInterfaceParameters documents, and
+// vanish where S_r = 1 (dry, s = 0): there the step constants are bitwise the plain model's.
+TEST(CnsInterfaceModel, PendularBridgeConstants) {
+  CnsInterfaceParameters p;
+  p.kappa_int = 0.7;
+  p.swrc = {0.125e-3, 2.71, 1.0 - 1.0 / 2.71};
+  p.c_int = 1e3;
+  p.c_s = 3e3;
+  p.h_b = 1.5;
+  p.t_b = 0.08;
+  const CnsInterfaceModel model(p);
+  const CnsStepConstants dry = model.constants_at({0.0});
+  EXPECT_EQ(dry.h, p.h);
+  EXPECT_EQ(dry.t_s, p.t_s);
+  EXPECT_EQ(dry.attraction, p.c_int / p.M_c);
+  const double s = 500e3;
+  const double S_r = p.swrc.degree_of_saturation(s);
+  ASSERT_LT(S_r, 1e-2);  // pendular
+  const CnsStepConstants wet = model.constants_at({s});
+  EXPECT_NEAR(wet.attraction * p.M_c, 1e3 + 3e3 * (1.0 - S_r), 1e-9);
+  const double t_s = p.t_s / std::pow(S_r, 0.08);
+  EXPECT_NEAR(wet.t_s, t_s, 1e-12 * t_s);
+  EXPECT_GT(wet.t_s, 1.4 * p.t_s);  // S_r^-0.08 at S_r ~ 1e-3
+  EXPECT_NEAR(wet.h * wet.t_s, p.h * p.t_s * (1.0 + 1.5 * (1.0 - S_r)), 1e-9 * p.h * p.t_s);
+  // A model without them keeps h and t_s at any suction.
+  CnsInterfaceParameters plain = p;
+  plain.c_s = plain.h_b = plain.t_b = 0.0;
+  const CnsStepConstants q = CnsInterfaceModel(plain).constants_at({s});
+  EXPECT_EQ(q.h, p.h);
+  EXPECT_EQ(q.t_s, p.t_s);
+  EXPECT_EQ(q.attraction, p.c_int / p.M_c);
+}
+
 }  // namespace

@@ -109,4 +109,22 @@ TEST(CnsTangentVersusFiniteDifferences, UnsaturatedWithCohesion) {
   check_tangent(model, s0, ext, 10e-6, 0.5e-6);
 }
 
+// The pendular bridges' suction-dependent constants (c_s, h_b, t_b) enter the rate equations, so
+// the consistent tangent must follow them too: the DEM-calibrated pendular set at 500 kPa.
+TEST(CnsTangentVersusFiniteDifferences, PendularBridges) {
+  CnsInterfaceParameters p = rough_sand();
+  p.kappa_int = 0.70;
+  p.swrc = {0.125e-3, 2.71, 1.0 - 1.0 / 2.71};
+  p.de_Gamma_s = 0.025;
+  p.c_s = 3.0e3;
+  p.h_b = 1.5;
+  p.t_b = 0.08;
+  const CnsInterfaceModel model(p);
+  const ExternalState ext{500e3};
+  std::vector<std::pair<double, double>> path;
+  for (int k = 1; k <= 100; ++k) path.push_back({k * 10e-6, k * 0.5e-6});
+  const PointState s0 = drive(model, 34e3, ext, path);
+  check_tangent(model, s0, ext, 10e-6, 0.5e-6);
+}
+
 }  // namespace
