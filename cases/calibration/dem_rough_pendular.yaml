@@ -28,6 +28,7 @@ kind: calibration
 name: dem_rough_pendular
 title: Rough reduced DEM box at 34 kPa, pendular capillary bridges at 0-1000 kPa suction
 start_model: ../../models/interfaces/fujian_sand_rough_dem.yaml
+model_out: ../../models/interfaces/fujian_sand_rough_dem_pendular.yaml
 dem:
   specimen: {length: 17.01 mm, width: 12.76 mm, height: 10 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.40}
   soil:                      # science.md section 6, soil column (the clayey-sand DEM has the same)

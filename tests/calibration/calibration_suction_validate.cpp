@@ -13,6 +13,8 @@
 #include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
 #include "calibration/shear_curve.hpp"
+#include "drivers/interface_model_file.hpp"
+#include "io/input_node.hpp"
 
 namespace {
 
@@ -159,6 +161,35 @@ TEST(CalibrationPendularDem, FollowsTheDemInThePendularRegime) {
   }
   ASSERT_GE(p.levels.size(), 3u);
   expect_same_trend(p.levels, 1, p.levels.size(), /*pairs_with_first_only=*/false);
+}
+
+// The committed model (models/interfaces/fujian_sand_rough_dem_pendular.yaml, the spec's
+// model_out) is this fit: its pendular constants are the fitted ones and it gives the same peak
+// and critical strength at every level within 0.1 % (the file keeps six digits), and its
+// provenance names every DEM curve it was fitted to.
+TEST(CalibrationPendularDem, CommittedModelIsTheFit) {
+  const Pendular& p = pendular();
+  const drivers::InterfaceDefinition model =
+      drivers::read_interface_model(io::InputNode::load_file(p.spec.model_out));
+  const interface::CnsInterfaceParameters& a = model.parameters;
+  const interface::CnsInterfaceParameters& b = p.result.fitted.parameters;
+  for (const auto& [x, y] : {std::pair{a.kappa_int, b.kappa_int}, {a.de_Gamma_s, b.de_Gamma_s},
+                             {a.c_s, b.c_s}, {a.h_b, b.h_b}, {a.t_b, b.t_b}, {a.swrc.a, b.swrc.a},
+                             {a.swrc.n, b.swrc.n}})
+    EXPECT_NEAR(x, y, 1e-5 * std::abs(y));
+  const calibration::DemTestStore store(p.spec.store, "test");
+  const auto curves = calibration::dem_curves(p.spec, store, /*run_missing=*/false, 1, nullptr);
+  const auto tests = calibration::evaluate_tests(p.spec, curves, p.spec.start, model);
+  ASSERT_EQ(tests.size(), p.result.tests.size());
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    const auto& m = tests[i].fitted_metrics;
+    const auto& f = p.result.tests[i].fitted_metrics;
+    EXPECT_NEAR(m.peak_tau, f.peak_tau, 1e-3 * f.peak_tau) << tests[i].test.name;
+    EXPECT_NEAR(m.critical_tau, f.critical_tau, 1e-3 * f.critical_tau) << tests[i].test.name;
+  }
+  const std::string provenance = io::InputNode::load_file(p.spec.model_out).text("provenance");
+  for (const auto& t : p.result.tests)
+    for (const auto& d : t.dem) EXPECT_NE(provenance.find(d.hash), std::string::npos) << d.label;
 }
 
 }  // namespace
