@@ -12,7 +12,9 @@ namespace aspi::dem {
 
 namespace {
 
-constexpr std::uint64_t kMagic = 0x31504b43444d4541ULL;  // "AEMDCKP1"
+// "AEMDCKP2": version 2 writes Settings and Domain field by field (version 1 wrote them as raw
+// structs, padding bytes included, so equal states could give different files).
+constexpr std::uint64_t kMagic = 0x32504b43444d4541ULL;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
@@ -64,8 +66,16 @@ void Simulation::save(std::ostream& out) const {
   put(out, time_);
   put(out, steps_);
   put(out, ledger_);
-  put(out, settings);
-  put(out, domain);
+  put(out, settings.dt);
+  put(out, settings.gravity);
+  put(out, settings.local_damping);
+  put(out, settings.skin);
+  put(out, settings.skin_ratio);
+  put(out, settings.threads);
+  put(out, settings.track_energy);
+  put(out, domain.lo);
+  put(out, domain.hi);
+  for (bool p : domain.periodic) put(out, p);
   const Particles& P = particles;
   put_vec(out, P.x);
   put_vec(out, P.v);
@@ -142,10 +152,17 @@ void Simulation::load(std::istream& in) {
   get(in, time_);
   get(in, steps_);
   get(in, ledger_);
-  const int threads = settings.threads;  // the thread count stays the caller's choice
-  get(in, settings);
-  settings.threads = threads;
-  get(in, domain);
+  get(in, settings.dt);
+  get(in, settings.gravity);
+  get(in, settings.local_damping);
+  get(in, settings.skin);
+  get(in, settings.skin_ratio);
+  int threads_written = 0;  // the thread count stays the caller's choice
+  get(in, threads_written);
+  get(in, settings.track_energy);
+  get(in, domain.lo);
+  get(in, domain.hi);
+  for (bool& p : domain.periodic) get(in, p);
   Particles& P = particles;
   get_vec(in, P.x);
   get_vec(in, P.v);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <new>
 #include <random>
 #include <sstream>
 
@@ -180,6 +181,30 @@ TEST(Determinism, CheckpointAndRestartContinueIdentically) {
   b.run(1500);
   EXPECT_TRUE(same_state(a, b));
   EXPECT_EQ(a.time(), b.time());
+}
+
+// A checkpoint is a function of the state alone: settings and domain whose padding bytes differ
+// (made in buffers filled with 0x00 and 0xff) give the same file, byte for byte.
+TEST(Determinism, CheckpointBytesDoNotDependOnPadding) {
+  auto saved = [](unsigned char fill) {
+    alignas(Settings) unsigned char sb[sizeof(Settings)];
+    alignas(Domain) unsigned char db[sizeof(Domain)];
+    std::memset(sb, fill, sizeof sb);
+    std::memset(db, fill, sizeof db);
+    Settings* set = new (sb) Settings;
+    Domain* dom = new (db) Domain;
+    set->dt = 1e-7;
+    set->local_damping = 0.2;
+    dom->hi = {1e-2, 1e-2, 1e-2};
+    dom->periodic = {true, false, true};
+    Simulation sim(full_law(), {frictional()}, *dom, *set);
+    sim.particles.add({5e-3, 5e-3, 5e-3}, 1e-3, 0, 2650.0);
+    sim.initialise();
+    std::ostringstream out;
+    sim.save(out);
+    return out.str();
+  };
+  EXPECT_EQ(saved(0x00), saved(0xff));
 }
 
 }  // namespace
