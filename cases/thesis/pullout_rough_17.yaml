@@ -13,4 +13,5 @@ step: 0.01 mm
 measured:
   peak_resistance: 5.63 kN/m
   critical_displacement: 2.85 mm          # Audibert-Nyman
+  peak_displacement: 5 mm                 # 'reaches its peak near 5 mm'
   source: science.md section 5

@@ -36,6 +36,9 @@ CLI::App* add_calibrate_command(CLI::App& app, CalibrateOptions& options) {
       ->required();
   c->add_option("--out,-o", options.out, "Output directory for calibration.md and its plots")
       ->required();
+  c->add_option("--model-out", options.model_out,
+                "Write the fitted model file here instead of the spec's model_out (e.g. to "
+                "compare a refit without touching models/)");
   c->add_option("--threads,-j,--jobs", options.threads,
                 "DEM tests run at once, one thread each (default 1; --jobs is an old name)")
       ->check(CLI::Range(1, 64));
@@ -82,8 +85,10 @@ int calibrate_command(const CalibrateOptions& options) {
                           options.no_run ? Phase::input : Phase::computation);
   }
   std::string report_file;
-  const fs::path model_file =
-      spec->model_out.empty() ? fs::path(options.out) / (spec->name + ".yaml") : spec->model_out;
+  const fs::path model_file = !options.model_out.empty() ? fs::path(options.model_out)
+                              : spec->model_out.empty()
+                                  ? fs::path(options.out) / (spec->name + ".yaml")
+                                  : spec->model_out;
   try {
     const io::RunDirectory dir(options.out);
     const std::string text = calibration::model_file_text(*spec, *result, model_file);

@@ -8,11 +8,12 @@
 namespace aspi::app {
 
 struct CalibrateOptions {
-  std::string spec;     ///< the calibration spec (YAML)
-  std::string out;      ///< output directory (report, curves, calibration.json)
-  int threads = 1;      ///< DEM tests run at once, each on one thread (--threads, alias --jobs)
-  bool no_run = false;  ///< use stored DEM curves only; a missing one is bad input
-  bool report = false;  ///< also write DIR/report.html (the report as one HTML page)
+  std::string spec;       ///< the calibration spec (YAML)
+  std::string out;        ///< output directory (report, curves, calibration.json)
+  std::string model_out;  ///< the fitted model file instead of the spec's model_out ("" = it)
+  int threads = 1;        ///< DEM tests run at once, each on one thread (--threads, alias --jobs)
+  bool no_run = false;    ///< use stored DEM curves only; a missing one is bad input
+  bool report = false;    ///< also write DIR/report.html (the report as one HTML page)
   bool quiet = false;
   bool verbose = false;  ///< also print the fit quality of each test
 };

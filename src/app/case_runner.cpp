@@ -93,14 +93,21 @@ void parallel_for(std::size_t n, int threads, Job job) {
 
 }  // namespace
 
-std::vector<BatchOutcome> run_cases(const std::vector<std::filesystem::path>& files, int threads) {
+std::vector<BatchOutcome> run_cases(const std::vector<std::filesystem::path>& files, int threads,
+                                    const CaseEdit& edit) {
   const std::size_t n = files.size();
   std::vector<std::optional<PreparedCase>> prepared(n);
   std::vector<BatchOutcome> outcomes(n);
   // Reading a model calibrates n_b by direct shears, so preparation runs in parallel too.
   parallel_for(n, threads, [&](std::size_t i) {
     try {
-      prepared[i] = prepare_case(files[i]);
+      if (edit) {
+        drivers::CaseDefinition d = drivers::read_case_file(files[i]);
+        edit(d);
+        prepared[i] = prepare_case(std::move(d));
+      } else {
+        prepared[i] = prepare_case(files[i]);
+      }
     } catch (...) {
       outcomes[i] = failure(files[i], std::current_exception(), Phase::input);
     }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,10 +51,13 @@ struct BatchOutcome {
   std::string message;  ///< one-line reason when exit_code != 0
 };
 
+/// A change made to each case as read, before it is prepared (e.g. another interface model).
+using CaseEdit = std::function<void(drivers::CaseDefinition&)>;
+
 /// Prepares and runs every file in `threads` std::threads (the model is const and thread safe),
-/// longest protocols first. Outcomes come back in the order of `files`; failures do not stop
-/// the other cases.
+/// longest protocols first, each after `edit` when one is given. Outcomes come back in the order
+/// of `files`; failures do not stop the other cases.
 std::vector<BatchOutcome> run_cases(const std::vector<std::filesystem::path>& files,
-                                    int threads = 2);
+                                    int threads = 2, const CaseEdit& edit = nullptr);
 
 }  // namespace aspi::app

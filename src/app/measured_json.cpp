@@ -18,6 +18,7 @@ nlohmann::json measured_json(const drivers::MeasuredResults& m) {
   const double deg = core::pi / 180.0;
   put("peak_resistance_kN_per_m", m.peak_resistance, 1e3);
   put("critical_displacement_mm", m.critical_displacement, 1e-3);
+  put("peak_displacement_mm", m.peak_displacement, 1e-3);
   put("residual_resistance_kN_per_m", m.residual_resistance, 1e3);
   put("degradation_factor", m.degradation_factor, 1.0);
   put("post_cyclic_factor", m.post_cyclic_factor, 1.0);

@@ -25,6 +25,7 @@ nlohmann::json pullout_summary(const CaseResult& result) {
                  result.pullout.front().mean_pressure / kPa);
   io::put_number(s, "peak_resistance_kN_per_m", m.peak_resistance / kN_per_m);
   io::put_number(s, "critical_displacement_mm", m.critical_displacement / mm);
+  io::put_number(s, "peak_displacement_mm", m.peak_displacement / mm);
   io::put_number(s, "residual_resistance_kN_per_m", m.residual_resistance / kN_per_m);
   io::put_number(s, "final_settlement_mm", m.final_settlement / mm);
   s["steps"] = result.pullout.size() - 1;

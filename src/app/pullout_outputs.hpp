@@ -11,7 +11,7 @@ namespace aspi::app {
 
 /// summary.json of a pull-out run: case, title, kind, interface_model, the loading
 /// (nominal_pressure_kPa, suction_kPa, diameter_mm, k_cns_kPa_per_mm), and the results
-/// peak_resistance_kN_per_m, critical_displacement_mm (Audibert-Nyman),
+/// peak_resistance_kN_per_m, critical_displacement_mm (Audibert-Nyman), peak_displacement_mm,
 /// residual_resistance_kN_per_m (after 20 mm of first pull, or its end), final_settlement_mm (down
 /// +), initial_mean_contact_pressure_kPa, steps; for cyclic runs `cycles` ([{cycle,
 /// loading_peak_kN_per_m, unloading_peak_kN_per_m}]), degradation_factor (T_u/T_1) and, with a

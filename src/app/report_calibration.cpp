@@ -193,6 +193,20 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
          << f("%.2f", l.start_value * 180 / M_PI) << " | " << f("%.2f", l.fitted_value * 180 / M_PI)
          << " |\n";
   }
+  if (!r.pullout.empty()) {
+    md << "\n## Pull-out targets (science.md section 5)\n\n| case | quantity | measured | "
+          "weight | start model | fitted |\n|---|---|---|---|---|---|\n";
+    for (const auto& t : r.pullout) {
+      const std::string& q = t.target.quantity;
+      const std::string u = calibration::pullout_display_unit(q);
+      auto show = [&](double si) {
+        return f("%.3f", calibration::pullout_display_value(q, si)) + (u.empty() ? "" : " " + u);
+      };
+      md << "| `" << t.target.case_file.filename().string() << "` | " << q << " | "
+         << show(t.target.value) << " | " << t.target.weight << " | " << show(t.start_value)
+         << " | " << show(t.fitted_value) << " |\n";
+    }
+  }
   md << "\n## DEM runs\n\n| test | seed | hash | R_n realised | particles | wall s | commit | "
         "source |\n|---|---|---|---|---|---|---|---|\n";
   for (const TestOutcome& t : r.tests)
@@ -265,6 +279,17 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
     o["measured_deg"] = l.target.value * 180 / M_PI;
     o["fitted_deg"] = l.fitted_value * 180 / M_PI;
     j["lab_targets"].push_back(o);
+  }
+  for (const auto& t : r.pullout) {
+    nlohmann::json o;
+    o["case"] = t.target.case_file.filename().string();
+    o["quantity"] = t.target.quantity;
+    o["unit"] = calibration::pullout_display_unit(t.target.quantity);
+    o["measured"] = calibration::pullout_display_value(t.target.quantity, t.target.value);
+    o["start_model"] = calibration::pullout_display_value(t.target.quantity, t.start_value);
+    o["fitted"] = calibration::pullout_display_value(t.target.quantity, t.fitted_value);
+    o["weight"] = t.target.weight;
+    j["pullout_targets"].push_back(o);
   }
   if (!r.retention.points.empty()) {
     nlohmann::json o;

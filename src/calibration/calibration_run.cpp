@@ -160,6 +160,14 @@ std::vector<double> calibration_residuals(const CalibrationSpec& spec,
       r.push_back(w);
     }
   }
+  for (const PulloutTarget& t : f.pullout_targets) {
+    const double w = std::sqrt(t.weight);
+    try {
+      r.push_back(w * (model_pullout_value(t, d) - t.value) / t.value);
+    } catch (const std::exception&) {
+      r.push_back(w);
+    }
+  }
   return r;
 }
 
@@ -239,9 +247,18 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, const DemTestStor
   FitOptions options;
   options.starts = spec.fit.starts;
   options.max_iterations = spec.fit.max_iterations;
-  if (progress)
+  if (progress) {
     progress("fitting " + std::to_string(bounded.size()) + " parameters to " + std::to_string(n) +
              " residuals from " + std::to_string(options.starts) + " start(s)");
+    for (const BoundedParameter& q : bounded) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "  %-14s first start %.6g, start model's %.6g %s",
+                    q.name.c_str(), to_display_unit(q.name, q.start),
+                    to_display_unit(q.name, get_parameter(start, q.name)),
+                    parameter_unit(q.name).c_str());
+      progress(buf);
+    }
+  }
   const auto t0 = std::chrono::steady_clock::now();
   result.fit = fit_least_squares(fn, bounded, options);
   result.fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -270,6 +287,14 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, const DemTestStor
     const FrictionAngles b = model_friction_angles(result.fitted, l.sigma_n, spec.fit.model_step);
     const bool peak = l.quantity == "peak_friction_angle";
     result.lab.push_back({l, peak ? a.peak : a.critical, peak ? b.peak : b.critical});
+  }
+  for (const PulloutTarget& t : spec.fit.pullout_targets) {
+    try {
+      result.pullout.push_back(
+          {t, model_pullout_value(t, start), model_pullout_value(t, result.fitted)});
+    } catch (const std::exception& e) {
+      throw core::ComputationError("pull-out target " + t.case_file.filename().string(), e.what());
+    }
   }
   return result;
 }

@@ -39,6 +39,12 @@ struct LabOutcome {
   double fitted_value = 0.0;  ///< fitted model's angle [rad]
 };
 
+struct PulloutOutcome {
+  PulloutTarget target;
+  double start_value = 0.0;   ///< start model's value (SI)
+  double fitted_value = 0.0;  ///< fitted model's value (SI)
+};
+
 struct CalibrationResult {
   std::string commit;  ///< engine commit of this run
   std::string date;    ///< UTC, ISO 8601
@@ -46,6 +52,7 @@ struct CalibrationResult {
   std::vector<TestOutcome> tests;
   std::vector<ParameterOutcome> parameters;
   std::vector<LabOutcome> lab;
+  std::vector<PulloutOutcome> pullout;
   FitResult fit;
   /// fit.retention: dem: the DEM's (s, S_r) and the van Genuchten curve the model was given
   /// (empty points otherwise).
@@ -70,7 +77,8 @@ std::vector<std::vector<DemCurve>> dem_curves(const CalibrationSpec& spec,
 /// sqrt(w_test w_curve / N) (model - DEM) / scale (shear stress with compare: shape: the model
 /// scaled by DEM/model critical tau first), scale the DEM curve's peak magnitude (with
 /// floors 0.05 mm for dilation and 0.1 sigma_n0 for the CNS stress change); then per lab target
-/// sqrt(w) (angle - measured)/measured. A model failure counts as a relative error of 1.
+/// sqrt(w) (angle - measured)/measured, and per pull-out target sqrt(w) (value - measured)/
+/// measured from the case run with the candidate. A model failure counts as a relative error of 1.
 std::vector<double> calibration_residuals(const CalibrationSpec& spec,
                                           const std::vector<TestOutcome>& tests,
                                           const drivers::InterfaceDefinition& d);

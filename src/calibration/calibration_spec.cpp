@@ -155,6 +155,26 @@ LabTarget read_lab_target(const io::InputNode& t) {
   return l;
 }
 
+PulloutTarget read_pullout_target(const io::InputNode& t) {
+  schema("fit.pullout_targets[]").expect_keys(t);
+  PulloutTarget p;
+  p.case_file = t.path("case");
+  p.pullout = drivers::read_case_file(p.case_file);
+  if (p.pullout.kind != drivers::CaseKind::pullout) t.fail("case", "must be a pull-out case");
+  p.quantity = schema("fit.pullout_targets[]").choice(t, "quantity");
+  const std::optional<double> v = measured_value(p.pullout, p.quantity);
+  if (!v) t.fail("quantity", "the case gives no measured." + p.quantity);
+  const drivers::ShearProtocol& pr = p.pullout.protocol;
+  const bool cyclic_quantity =
+      p.quantity == "degradation_factor" || p.quantity == "post_cyclic_factor";
+  if (cyclic_quantity && pr.cycles == 0) t.fail("quantity", p.quantity + " needs a cyclic case");
+  if (p.quantity == "post_cyclic_factor" && !(pr.post_cyclic_displacement > 0.0))
+    t.fail("quantity", "post_cyclic_factor needs a case with a post-cyclic pull");
+  p.value = *v;
+  p.weight = t.has("weight") ? t.number_in("weight", 0.0, 1e6) : 1.0;
+  return p;
+}
+
 FitSettings read_fit(const io::InputNode& f) {
   schema("fit").expect_keys(f);
   FitSettings s;
@@ -182,6 +202,11 @@ FitSettings read_fit(const io::InputNode& f) {
   if (auto l = f.find("lab_targets")) {
     if (!l->is_sequence()) f.fail("lab_targets", "must be a list");
     for (std::size_t i = 0; i < l->size(); ++i) s.lab_targets.push_back(read_lab_target((*l)[i]));
+  }
+  if (auto l = f.find("pullout_targets")) {
+    if (!l->is_sequence()) f.fail("pullout_targets", "must be a list");
+    for (std::size_t i = 0; i < l->size(); ++i)
+      s.pullout_targets.push_back(read_pullout_target((*l)[i]));
   }
   if (f.has("retention")) s.retention = schema("fit").choice(f, "retention");
   s.points = f.integer_or("points", s.points);

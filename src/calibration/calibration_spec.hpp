@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/pullout_target.hpp"
 #include "dem/direct_shear.hpp"
 #include "drivers/interface_model_file.hpp"
 
@@ -59,6 +60,7 @@ struct FitSettings {
   CurveWeight dilation{0.5};       ///< v vs travel, normalised by the DEM curve's peak |v|
   CurveWeight normal_stress{0.5};  ///< sigma_n vs travel (CNS tests only), by its peak
   std::vector<LabTarget> lab_targets;
+  std::vector<PulloutTarget> pullout_targets;  ///< measured pull-outs (science.md section 5)
   /// Where the model's van Genuchten S_r(s) comes from: "start_model" (kept), or "dem": fitted
   /// (Mualem m = 1 - 1/n, least squares in ln S_r) to the DEM's own degree of saturation of the
   /// tests with suction (mean over each test's shear phase and seeds) before the curve fit.

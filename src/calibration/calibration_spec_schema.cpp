@@ -141,6 +141,8 @@ io::InputSchema build() {
           {"parameters", "list", "required", "the model parameters fitted (`fit.parameters[].*`)"},
           {"curves", "mapping", "defaults below", "weights of the curve kinds"},
           {"lab_targets", "list", "none", "lab data the fitted model must also reproduce"},
+          {"pullout_targets", "list", "none",
+           "measured pull-outs (cases with `measured:`) the fitted model must also reproduce"},
           {"retention",
            "",
            "start_model",
@@ -192,6 +194,15 @@ io::InputSchema build() {
           {"value", "angle", "required", "measured angle, in (0, 90) deg"},
           {"weight", "number", "1", "weight against one whole DEM curve"},
           {"source", "text", "none", "where the value comes from"},
+      }));
+  s.push_back(InputSection(
+      "fit.pullout_targets[]", "",
+      {
+          {"case", "path", "required",
+           "a pull-out case (kind: pullout) whose `measured:` block gives the quantity; run with "
+           "the candidate interface in place of its own"},
+          {"quantity", "", "required", "the measured result", pullout_target_quantities()},
+          {"weight", "number", "1", "weight against one whole DEM curve"},
       }));
   return io::InputSchema(
       "calibration", "Calibration specs (`kind: calibration`)",

@@ -122,6 +122,15 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
     prov << ' ' << l.target.quantity << " at " << num(l.target.sigma_n * 1e-3) << " kPa "
          << num(l.target.value * 180 / M_PI) << " deg (weight " << num(l.target.weight)
          << ", fitted " << num(l.fitted_value * 180 / M_PI) << " deg)";
+  if (!r.pullout.empty()) prov << ". Pull-out targets:";
+  for (const PulloutOutcome& t : r.pullout) {
+    const std::string& q = t.target.quantity;
+    const std::string u = pullout_display_unit(q);
+    prov << ' ' << t.target.case_file.filename().string() << ' ' << q << ' '
+         << num(pullout_display_value(q, t.target.value)) << (u.empty() ? "" : " " + u)
+         << " (weight " << num(t.target.weight) << ", fitted "
+         << num(pullout_display_value(q, t.fitted_value)) << ")";
+  }
   prov << ". Fitted:";
   for (const ParameterOutcome& q : r.parameters)
     prov << ' ' << q.spec.name << ' ' << num(to_display_unit(q.spec.name, q.value)) << " +- "

@@ -112,6 +112,7 @@ MeasuredResults read_measured(const io::InputNode& root, CaseKind kind) {
       optional_quantity(n, "peak_resistance", dim::force_per_length, 0.0, kInf, false);
   m.critical_displacement =
       optional_quantity(n, "critical_displacement", dim::length, 0.0, 1.0, false);
+  m.peak_displacement = optional_quantity(n, "peak_displacement", dim::length, 0.0, 1.0, false);
   m.residual_resistance =
       optional_quantity(n, "residual_resistance", dim::force_per_length, 0.0, kInf);
   m.degradation_factor = optional_number(n, "degradation_factor", 0.0, 10.0, false);

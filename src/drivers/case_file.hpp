@@ -41,6 +41,7 @@ inline constexpr double kDefaultStep = 1e-5;
 struct MeasuredResults {
   std::optional<double> peak_resistance;        ///< T_1, peak axial resistance (N/m)
   std::optional<double> critical_displacement;  ///< Audibert-Nyman u_c of the test (m)
+  std::optional<double> peak_displacement;      ///< displacement at the peak T_1 (m)
   std::optional<double> residual_resistance;    ///< resistance after the softening (N/m)
   std::optional<double> degradation_factor;     ///< T_u/T_1 (-)
   std::optional<double> post_cyclic_factor;     ///< T_p/T_1 (-)

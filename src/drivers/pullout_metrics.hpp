@@ -16,6 +16,7 @@ struct CycleForces {
 struct PulloutMetrics {
   double peak_resistance;        ///< T_1: peak of the first pull (N/m)
   double critical_displacement;  ///< Audibert-Nyman u_c of the first pull (m)
+  double peak_displacement;      ///< displacement at T_1, the first pull's peak (m)
   double residual_resistance;  ///< T at the end of the first 20 mm of pull, or its last point (N/m)
   double final_settlement;     ///< (m), down +
   std::vector<CycleForces> cycles;           ///< empty for monotonic tests

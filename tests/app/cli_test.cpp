@@ -321,12 +321,19 @@ TEST_F(Cli, CalibrateTakesThreadsAndTheOldJobsSpelling) {
 
 // A calibration at suction reports every test's suction and the retention curve fitted to the
 // DEM's degree of saturation, in calibration.md and calibration.json (stored DEM curves only).
+// --model-out keeps the spec's model_out (models/) untouched.
 TEST_F(Cli, CalibrationAtSuctionReportsTheRetentionFit) {
   const fs::path out = dir_ / "cal";
+  const fs::path model = dir_ / "pendular.yaml";
+  const fs::path committed =
+      ASPI_SOURCE_DIR "/models/interfaces/fujian_sand_rough_dem_pendular.yaml";
+  const auto committed_time = fs::last_write_time(committed);
   ASSERT_EQ(aspi({"calibrate", ASPI_SOURCE_DIR "/cases/calibration/dem_rough_pendular.yaml",
-                  "--out", out.string(), "--no-run", "-q"}),
+                  "--out", out.string(), "--model-out", model.string(), "--no-run", "-q"}),
             0)
       << log();
+  EXPECT_TRUE(fs::exists(model));
+  EXPECT_EQ(fs::last_write_time(committed), committed_time) << "the committed model was written";
   std::ifstream md_in(out / "calibration.md");
   const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
   EXPECT_NE(md.find("## Retention curve (fit.retention: dem)"), std::string::npos);

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -13,6 +15,8 @@
 
 #include "app/case_runner.hpp"
 #include "app/validation_table.hpp"
+#include "drivers/interface_model_file.hpp"
+#include "io/input_node.hpp"
 
 namespace aspi::app {
 namespace {
@@ -21,17 +25,39 @@ namespace fs = std::filesystem;
 
 const fs::path kThesis = fs::path(ASPI_SOURCE_DIR) / "cases" / "thesis";
 
+/// The model the rough-pipe cases run with (Fujian sand on turned steel): the case files' own,
+/// the hand-calibrated models/interfaces/fujian_sand_rough.yaml, or a calibrated set in its place
+/// (issue 5 section 3: the calibrated sets must pass these validations too).
+struct RoughModel {
+  const char* label;
+  const char* file;  ///< relative to the source tree; "" = as the case files say
+};
+
 /// Thesis cases run on demand through the code `aspi validate` uses (run_cases, 2 threads) and
 /// kept for the life of the test binary, so each case runs at most once per binary, and a test
 /// run alone (ctest starts one process per test) runs only the cases it needs.
 class Programme {
  public:
+  explicit Programme(const RoughModel& rough) {
+    if (*rough.file)
+      rough_ = drivers::read_interface_model(
+          io::InputNode::load_file(fs::path(ASPI_SOURCE_DIR) / rough.file));
+  }
   /// Runs those of `names` (case file stems) not run yet, together, in 2 threads.
   void need(const std::vector<std::string>& names) {
     std::vector<fs::path> files;
     for (const auto& name : names)
       if (outcomes_.find(name) == outcomes_.end()) files.push_back(kThesis / (name + ".yaml"));
-    for (auto& o : run_cases(files, 2)) outcomes_.emplace(o.file.stem().string(), std::move(o));
+    CaseEdit edit;
+    if (rough_)
+      edit = [this](drivers::CaseDefinition& d) {
+        if (d.interface.surface != rough_->surface || d.interface.soil.name != rough_->soil.name)
+          return;
+        d.interface = *rough_;
+        replaced_.insert(d.name);
+      };
+    for (auto& o : run_cases(files, 2, edit))
+      outcomes_.emplace(o.file.stem().string(), std::move(o));
   }
   const BatchOutcome& outcome(const std::string& name) {
     need({name});
@@ -43,15 +69,34 @@ class Programme {
       throw std::runtime_error("case " + name + " did not run: " + o.message);
     return *o.result->metrics;
   }
+  bool replaces() const { return rough_.has_value(); }
+  /// The cases that ran with the replacement model.
+  const std::set<std::string>& replaced() const { return replaced_; }
 
  private:
+  std::optional<drivers::InterfaceDefinition> rough_;
   std::map<std::string, BatchOutcome> outcomes_;
+  std::set<std::string> replaced_;
 };
 
-Programme& programme() {
-  static Programme p;
-  return p;
-}
+class ThesisProgramme : public ::testing::TestWithParam<RoughModel> {
+ protected:
+  static Programme& programme() {
+    static std::map<std::string, Programme> programmes;
+    const RoughModel& m = GetParam();
+    return programmes.try_emplace(m.label, m).first->second;
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(
+    , ThesisProgramme,
+    ::testing::Values(
+        RoughModel{"CaseFiles", ""},
+        // Calibrated by cases/calibration/fujian_sand_rough_programme.yaml on the DEM curve
+        // shapes, the lab angles and three of these cases (Rough-34's peak, R-34-A20's T_u/T_1,
+        // R-34-A2.5's T_p/T_1); every other check below validates it.
+        RoughModel{"CalibratedProgramme", "models/interfaces/fujian_sand_rough_programme.yaml"}),
+    [](const ::testing::TestParamInfo<RoughModel>& i) { return std::string(i.param.label); });
 
 std::vector<std::string> all_thesis_cases() {
   std::vector<std::string> names;
@@ -63,7 +108,7 @@ std::vector<std::string> all_thesis_cases() {
 
 double kN(double newton_per_m) { return newton_per_m / 1e3; }
 
-TEST(ThesisProgramme, EveryCaseRuns) {
+TEST_P(ThesisProgramme, EveryCaseRuns) {
   const std::vector<std::string> names = all_thesis_cases();
   EXPECT_EQ(names.size(), 27u);
   programme().need(names);
@@ -72,10 +117,12 @@ TEST(ThesisProgramme, EveryCaseRuns) {
     EXPECT_TRUE(o.result.has_value()) << name << ": " << o.message;
     if (o.result) std::printf("%-24s %6.2f s\n", name.c_str(), o.result->seconds);
   }
+  // A replacement model must have replaced the rough pipe's model in its nine cases.
+  if (programme().replaces()) EXPECT_EQ(programme().replaced().size(), 9u);
 }
 
 // Rough pipe peak at 17/34/50 kPa within 15 % of 5.63/9.49/14.02 kN/m, with softening.
-TEST(ThesisProgramme, RoughPeaksWithin15PercentWithSoftening) {
+TEST_P(ThesisProgramme, RoughPeaksWithin15PercentWithSoftening) {
   const std::map<int, double> measured = {{17, 5.63e3}, {34, 9.49e3}, {50, 14.02e3}};
   programme().need({"pullout_rough_17", "pullout_rough_34", "pullout_rough_50"});
   for (const auto& [kPa, T] : measured) {
@@ -89,7 +136,7 @@ TEST(ThesisProgramme, RoughPeaksWithin15PercentWithSoftening) {
 }
 
 // Rough/smooth peak ratio between 2.4 and 3.1 at each pressure.
-TEST(ThesisProgramme, RoughToSmoothPeakRatio) {
+TEST_P(ThesisProgramme, RoughToSmoothPeakRatio) {
   programme().need({"pullout_rough_17", "pullout_rough_34", "pullout_rough_50", "pullout_smooth_17",
                     "pullout_smooth_34", "pullout_smooth_50"});
   for (int kPa : {17, 34, 50}) {
@@ -106,7 +153,7 @@ TEST(ThesisProgramme, RoughToSmoothPeakRatio) {
 }
 
 // Cyclic, 20 mm amplitude: T_u/T_1 = 0.62 +- 0.08 smooth and 0.32 +- 0.06 rough at every pressure.
-TEST(ThesisProgramme, DegradationFactorsAt20mm) {
+TEST_P(ThesisProgramme, DegradationFactorsAt20mm) {
   programme().need({"cyclic_S-17-A20", "cyclic_S-34-A20", "cyclic_S-50-A20", "cyclic_R-17-A20",
                     "cyclic_R-34-A20", "cyclic_R-50-A20"});
   for (int kPa : {17, 34, 50}) {
@@ -123,7 +170,7 @@ TEST(ThesisProgramme, DegradationFactorsAt20mm) {
 // "Most of it within two cycles", read as: more than half of the total drop T_1 - T_u has
 // happened by the end of cycle 2, i.e. T_1 - T_2 > 0.5 (T_1 - T_u) with T_2 the loading peak of
 // the second cycle and T_u that of the last.
-TEST(ThesisProgramme, MostDegradationWithinTwoCycles) {
+TEST_P(ThesisProgramme, MostDegradationWithinTwoCycles) {
   programme().need({"cyclic_S-17-A20", "cyclic_S-34-A20", "cyclic_S-50-A20", "cyclic_R-17-A20",
                     "cyclic_R-34-A20", "cyclic_R-50-A20"});
   for (const char* pipe : {"S", "R"}) {
@@ -144,7 +191,7 @@ TEST(ThesisProgramme, MostDegradationWithinTwoCycles) {
 }
 
 // Changing the pressure from 17 to 50 kPa moves the factor by less than 15 %.
-TEST(ThesisProgramme, DegradationFactorHardlyDependsOnPressure) {
+TEST_P(ThesisProgramme, DegradationFactorHardlyDependsOnPressure) {
   programme().need({"cyclic_S-17-A20", "cyclic_S-50-A20", "cyclic_R-17-A20", "cyclic_R-50-A20"});
   for (const char* pipe : {"S", "R"}) {
     const auto& low = programme().metrics(std::string("cyclic_") + pipe + "-17-A20");
@@ -159,7 +206,7 @@ TEST(ThesisProgramme, DegradationFactorHardlyDependsOnPressure) {
 }
 
 // Post-cyclic, rough pipe: T_p/T_1 > 1.05 after 2.5 mm cycles, < 0.95 after 5 and 10 mm cycles.
-TEST(ThesisProgramme, PostCyclicFactorsOfTheRoughPipe) {
+TEST_P(ThesisProgramme, PostCyclicFactorsOfTheRoughPipe) {
   programme().need({"cyclic_R-34-A2.5", "cyclic_R-34-A5", "cyclic_R-34-A10"});
   const auto factor = [](const std::string& name) {
     const auto& m = programme().metrics(name);
@@ -175,7 +222,7 @@ TEST(ThesisProgramme, PostCyclicFactorsOfTheRoughPipe) {
 
 // Unsaturated, 17 kPa: saturated peak within 15 % of 4.44 kN/m, s = 70.2 kPa within 15 % of
 // 11.95 kN/m, peaks increasing with suction, and less settlement (magnitude) when unsaturated.
-TEST(ThesisProgramme, UnsaturatedPeaksAndSettlement) {
+TEST_P(ThesisProgramme, UnsaturatedPeaksAndSettlement) {
   const std::vector<std::string> tests = {"unsat_P17Wsat", "unsat_P17W17", "unsat_P17W15",
                                           "unsat_P17W14"};
   programme().need(tests);
@@ -199,7 +246,7 @@ TEST(ThesisProgramme, UnsaturatedPeaksAndSettlement) {
 }
 
 // aspi's RMSE of T/(pi D) is below ALA 2001's and the thesis closed form's on each set.
-TEST(ThesisProgramme, AspiBeatsBothBaselinesOnEachSet) {
+TEST_P(ThesisProgramme, AspiBeatsBothBaselinesOnEachSet) {
   std::vector<std::string> names;
   for (const auto& file : validation_case_files(kThesis)) names.push_back(file.stem().string());
   programme().need(names);

@@ -190,4 +190,41 @@ TEST(CalibrationSpec, DuplicateTestNamesAreAnError) {
   EXPECT_THROW(read("dup", spec_text(kTest + "\n" + kTest, kParam)), core::InputError);
 }
 
+// Pull-out targets take their value from the case's `measured:` block and name the key when the
+// case cannot give the quantity.
+TEST(CalibrationSpec, PulloutTargetsReadTheirCasesMeasuredValue) {
+  const std::string thesis = std::string(ASPI_SOURCE_DIR) + "/cases/thesis/";
+  auto with_targets = [&](const std::string& lines) {
+    return spec_text(kTest, kParam) + "  pullout_targets:\n" + lines;
+  };
+  const auto s = read(
+      "pullout_ok", with_targets("    - {case: " + thesis +
+                                 "pullout_rough_34.yaml, quantity: peak_resistance, weight: 20}\n"
+                                 "    - {case: " +
+                                 thesis + "cyclic_R-34-A20.yaml, quantity: degradation_factor}\n"));
+  ASSERT_EQ(s.fit.pullout_targets.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.fit.pullout_targets[0].value, 9.49e3);
+  EXPECT_DOUBLE_EQ(s.fit.pullout_targets[0].weight, 20.0);
+  EXPECT_DOUBLE_EQ(s.fit.pullout_targets[1].value, 0.32);
+  EXPECT_DOUBLE_EQ(s.fit.pullout_targets[1].weight, 1.0);
+  auto message = [&](const std::string& name, const std::string& line) {
+    try {
+      read(name, with_targets(line));
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // The monotonic case measured no degradation factor.
+  std::string m = message("pullout_nomeasured", "    - {case: " + thesis +
+                                                    "pullout_rough_34.yaml, quantity: "
+                                                    "degradation_factor}\n");
+  EXPECT_NE(m.find("quantity"), std::string::npos) << m;
+  EXPECT_NE(m.find("measured.degradation_factor"), std::string::npos) << m;
+  // An unknown quantity lists the known ones.
+  m = message("pullout_unknown",
+              "    - {case: " + thesis + "pullout_rough_34.yaml, quantity: peak}\n");
+  EXPECT_NE(m.find("peak_resistance"), std::string::npos) << m;
+}
+
 }  // namespace

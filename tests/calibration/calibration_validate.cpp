@@ -89,7 +89,8 @@ TEST(CalibrationRoughDemShape, ReproducesTheLabFrictionAngles) {
 
 // The model file's provenance names every DEM curve it was fitted to, so model and store agree.
 TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
-  for (const char* name : {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml"}) {
+  for (const char* name : {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml",
+                           "fujian_sand_rough_programme.yaml"}) {
     const Calibrated& c = calibrated(name);
     const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");
     for (const auto& t : c.tests)
