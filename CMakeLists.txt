@@ -11,6 +11,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ASPI_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The DEM engine compiled for this machine's CPU (-march=native): about 15 % faster here, for
+# benchmarks and long DEM runs on the machine that builds it. Its results differ from the default
+# build's in the last bits, and a DEM amplifies that, so stored DEM curves come from the default.
+option(ASPI_DEM_NATIVE "Compile the DEM engine with -march=native" OFF)
 
 # --- dependencies (all from Debian 12; see scripts/install-deps) -----------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

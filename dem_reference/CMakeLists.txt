@@ -11,6 +11,10 @@ if(OpenMP_CXX_FOUND)
 endif()
 # sqrt and friends without errno: the same correctly rounded results, no branch per call.
 target_compile_options(aspi_dem PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
+if(ASPI_DEM_NATIVE)
+  target_compile_options(aspi_dem PRIVATE -march=native)
+  target_compile_definitions(aspi_dem PUBLIC ASPI_DEM_NATIVE=1)
+endif()
 
 add_executable(aspi-dem ${CMAKE_CURRENT_SOURCE_DIR}/app/aspi_dem_main.cpp)
 target_link_libraries(aspi-dem PRIVATE aspi_dem)

@@ -10,6 +10,14 @@
 
 namespace {
 
+/// How the engine was compiled, for the bench line: "native" with ASPI_DEM_NATIVE (-march=native),
+/// else "default".
+#ifdef ASPI_DEM_NATIVE
+constexpr const char* kBuild = "native";
+#else
+constexpr const char* kBuild = "default";
+#endif
+
 const char* const kRunUsage =
     "usage: aspi-dem run CASE.yaml --out DIR [--resume] [--threads N]\n"
     "  -o, --out DIR    output directory: history.csv, summary.json, snapshots/, checkpoint.bin\n"
@@ -125,9 +133,10 @@ int bench(int argc, char** argv) {
   std::printf(
       "{\"particles\": %d, \"threads\": %d, \"steps\": %ld, \"physics\": \"%s\", "
       "\"contacts_mean\": %.1f, \"pairs_mean\": %.1f, \"rebuilds\": %ld, \"porosity\": %.4f, "
-      "\"seconds\": %.3f, \"cpu_seconds\": %.3f, \"particle_steps_per_second\": %.4g}\n",
+      "\"seconds\": %.3f, \"cpu_seconds\": %.3f, \"build\": \"%s\", "
+      "\"particle_steps_per_second\": %.4g}\n",
       r.particles, r.threads, r.steps, opt.physics.c_str(), r.contacts_mean, r.pairs_mean,
-      r.rebuilds, r.porosity, r.seconds, r.cpu_seconds, r.particle_steps_per_second);
+      r.rebuilds, r.porosity, r.seconds, r.cpu_seconds, kBuild, r.particle_steps_per_second);
   return 0;
 }
 
