@@ -8,6 +8,7 @@
 #include "drivers/interface_model_file.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "interface/cvode_reference.hpp"
+#include "interface/pendular_bridges.hpp"
 
 namespace {
 
@@ -110,12 +111,8 @@ TEST(DirectShearVersusCvode, LongStepsThroughLargeCycles) {
 // thickness are the closed forms at S_r(s), c_int + c_s (1 - S_r), h_hat (1 + h_b (1 - S_r)) and
 // t_s S_r^(-t_b); and a dry test (s = 0, S_r = 1) does not see them at all.
 TEST(DirectShearPendularBridges, AreTheDocumentedConstantsAtTheSuction) {
-  interface::CnsInterfaceParameters bridged = dense_rough_sand();
-  bridged.kappa_int = 0.70;
-  bridged.swrc = {0.125e-3, 2.71, 1.0 - 1.0 / 2.71};
-  bridged.c_s = 3.0e3;
-  bridged.h_b = 1.5;
-  bridged.t_b = 0.08;
+  const interface::CnsInterfaceParameters bridged =
+      interface::test::with_pendular_bridges(dense_rough_sand());
   const double s = 200e3;
   const double S_r = bridged.swrc.degree_of_saturation(s);
   interface::CnsInterfaceParameters plain = bridged;

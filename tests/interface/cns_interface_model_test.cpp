@@ -6,6 +6,7 @@
 
 #include "interface/cns_interface_model.hpp"
 #include "interface/material_point_state.hpp"
+#include "interface/pendular_bridges.hpp"
 
 namespace {
 
@@ -108,13 +109,8 @@ TEST(CnsInterfaceModel, SuctionAddsBishopStress) {
 // The pendular bridges' constants are the closed forms CnsInterfaceParameters documents, and
 // vanish where S_r = 1 (dry, s = 0): there the step constants are bitwise the plain model's.
 TEST(CnsInterfaceModel, PendularBridgeConstants) {
-  CnsInterfaceParameters p;
-  p.kappa_int = 0.7;
-  p.swrc = {0.125e-3, 2.71, 1.0 - 1.0 / 2.71};
+  CnsInterfaceParameters p = test::with_pendular_bridges({});
   p.c_int = 1e3;
-  p.c_s = 3e3;
-  p.h_b = 1.5;
-  p.t_b = 0.08;
   const CnsInterfaceModel model(p);
   const CnsStepConstants dry = model.constants_at({0.0});
   EXPECT_EQ(dry.h, p.h);
@@ -124,11 +120,11 @@ TEST(CnsInterfaceModel, PendularBridgeConstants) {
   const double S_r = p.swrc.degree_of_saturation(s);
   ASSERT_LT(S_r, 1e-2);  // pendular
   const CnsStepConstants wet = model.constants_at({s});
-  EXPECT_NEAR(wet.attraction * p.M_c, 1e3 + 3e3 * (1.0 - S_r), 1e-9);
-  const double t_s = p.t_s / std::pow(S_r, 0.08);
+  EXPECT_NEAR(wet.attraction * p.M_c, p.c_int + p.c_s * (1.0 - S_r), 1e-9);
+  const double t_s = p.t_s / std::pow(S_r, p.t_b);
   EXPECT_NEAR(wet.t_s, t_s, 1e-12 * t_s);
   EXPECT_GT(wet.t_s, 1.4 * p.t_s);  // S_r^-0.08 at S_r ~ 1e-3
-  EXPECT_NEAR(wet.h * wet.t_s, p.h * p.t_s * (1.0 + 1.5 * (1.0 - S_r)), 1e-9 * p.h * p.t_s);
+  EXPECT_NEAR(wet.h * wet.t_s, p.h * p.t_s * (1.0 + p.h_b * (1.0 - S_r)), 1e-9 * p.h * p.t_s);
   // A model without them keeps h and t_s at any suction.
   CnsInterfaceParameters plain = p;
   plain.c_s = plain.h_b = plain.t_b = 0.0;

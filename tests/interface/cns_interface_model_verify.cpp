@@ -5,6 +5,7 @@
 
 #include "interface/cns_interface_model.hpp"
 #include "interface/material_point_state.hpp"
+#include "interface/pendular_bridges.hpp"
 
 namespace {
 
@@ -95,36 +96,30 @@ TEST(CnsTangentVersusFiniteDifferences, AfterReversal) {
   check_tangent(model, s0, {}, -10e-6, -1e-6);
 }
 
+/// Shears a point at suction `ext` from sigma_n0 (Pa) through 1 mm of slip with 0.05 mm of opening
+/// and checks the consistent tangent there.
+void check_tangent_at_suction(const CnsInterfaceParameters& p, double sigma_n0,
+                              const ExternalState& ext) {
+  const CnsInterfaceModel model(p);
+  std::vector<std::pair<double, double>> path;
+  for (int k = 1; k <= 100; ++k) path.push_back({k * 10e-6, k * 0.5e-6});
+  const PointState s0 = drive(model, sigma_n0, ext, path);
+  check_tangent(model, s0, ext, 10e-6, 0.5e-6);
+}
+
 TEST(CnsTangentVersusFiniteDifferences, UnsaturatedWithCohesion) {
   CnsInterfaceParameters p = rough_sand();
   p.c_int = 7.7e3;
   p.kappa_int = 2.5;
   p.swrc = {0.1554e-3, 1.1415, 0.124};
   p.de_Gamma_s = 0.5;
-  const CnsInterfaceModel model(p);
-  const ExternalState ext{50e3};
-  std::vector<std::pair<double, double>> path;
-  for (int k = 1; k <= 100; ++k) path.push_back({k * 10e-6, k * 0.5e-6});
-  const PointState s0 = drive(model, 12e3, ext, path);
-  check_tangent(model, s0, ext, 10e-6, 0.5e-6);
+  check_tangent_at_suction(p, 12e3, {50e3});
 }
 
 // The pendular bridges' suction-dependent constants (c_s, h_b, t_b) enter the rate equations, so
 // the consistent tangent must follow them too: the DEM-calibrated pendular set at 500 kPa.
 TEST(CnsTangentVersusFiniteDifferences, PendularBridges) {
-  CnsInterfaceParameters p = rough_sand();
-  p.kappa_int = 0.70;
-  p.swrc = {0.125e-3, 2.71, 1.0 - 1.0 / 2.71};
-  p.de_Gamma_s = 0.025;
-  p.c_s = 3.0e3;
-  p.h_b = 1.5;
-  p.t_b = 0.08;
-  const CnsInterfaceModel model(p);
-  const ExternalState ext{500e3};
-  std::vector<std::pair<double, double>> path;
-  for (int k = 1; k <= 100; ++k) path.push_back({k * 10e-6, k * 0.5e-6});
-  const PointState s0 = drive(model, 34e3, ext, path);
-  check_tangent(model, s0, ext, 10e-6, 0.5e-6);
+  check_tangent_at_suction(test::with_pendular_bridges(rough_sand()), 34e3, {500e3});
 }
 
 }  // namespace
