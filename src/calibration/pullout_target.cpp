@@ -10,49 +10,75 @@
 
 namespace aspi::calibration {
 
-const std::vector<std::string>& pullout_target_quantities() {
-  static const std::vector<std::string> q = {"peak_resistance", "peak_displacement",
-                                             "critical_displacement", "degradation_factor",
-                                             "post_cyclic_factor"};
+namespace {
+
+/// One quantity a target may name: where the case's measured value and the model's are, and how
+/// reports print it.
+struct Quantity {
+  const char* name;
+  std::optional<double> drivers::MeasuredResults::*measured;
+  std::optional<double> (*model)(const drivers::PulloutMetrics&);
+  double display_scale;  ///< SI -> the printed unit
+  const char* unit;
+};
+
+const std::vector<Quantity>& quantities() {
+  using drivers::MeasuredResults;
+  using drivers::PulloutMetrics;
+  using Value = std::optional<double>;
+  static const std::vector<Quantity> q = {
+      {"peak_resistance", &MeasuredResults::peak_resistance,
+       [](const PulloutMetrics& m) -> Value { return m.peak_resistance; }, 1e-3, "kN/m"},
+      {"peak_displacement", &MeasuredResults::peak_displacement,
+       [](const PulloutMetrics& m) -> Value { return m.peak_displacement; }, 1e3, "mm"},
+      {"critical_displacement", &MeasuredResults::critical_displacement,
+       [](const PulloutMetrics& m) -> Value { return m.critical_displacement; }, 1e3, "mm"},
+      {"degradation_factor", &MeasuredResults::degradation_factor,
+       [](const PulloutMetrics& m) { return m.degradation_factor; }, 1.0, ""},
+      {"post_cyclic_factor", &MeasuredResults::post_cyclic_factor,
+       [](const PulloutMetrics& m) { return m.post_cyclic_factor; }, 1.0, ""},
+  };
   return q;
+}
+
+const Quantity& quantity_named(const std::string& name) {
+  for (const Quantity& q : quantities())
+    if (name == q.name) return q;
+  throw std::invalid_argument("not a pull-out target quantity: " + name);
+}
+
+}  // namespace
+
+const std::vector<std::string>& pullout_target_quantities() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Quantity& q : quantities()) n.push_back(q.name);
+    return n;
+  }();
+  return names;
 }
 
 std::optional<double> measured_value(const drivers::CaseDefinition& c,
                                      const std::string& quantity) {
-  if (quantity == "peak_resistance") return c.measured.peak_resistance;
-  if (quantity == "peak_displacement") return c.measured.peak_displacement;
-  if (quantity == "critical_displacement") return c.measured.critical_displacement;
-  if (quantity == "degradation_factor") return c.measured.degradation_factor;
-  if (quantity == "post_cyclic_factor") return c.measured.post_cyclic_factor;
-  throw std::invalid_argument("not a pull-out target quantity: " + quantity);
+  return c.measured.*quantity_named(quantity).measured;
 }
 
 double pullout_display_value(const std::string& quantity, double si) {
-  if (quantity == "peak_resistance") return si * 1e-3;  // N/m -> kN/m
-  if (quantity == "peak_displacement" || quantity == "critical_displacement")
-    return si * 1e3;  // m -> mm
-  return si;
+  return si * quantity_named(quantity).display_scale;
 }
 
 std::string pullout_display_unit(const std::string& quantity) {
-  if (quantity == "peak_resistance") return "kN/m";
-  if (quantity == "peak_displacement" || quantity == "critical_displacement") return "mm";
-  return "";
+  return quantity_named(quantity).unit;
 }
 
 double model_pullout_value(const PulloutTarget& t, const drivers::InterfaceDefinition& interface) {
+  const Quantity& q = quantity_named(t.quantity);
   drivers::CaseDefinition c = t.pullout;
   c.interface = interface;
   const drivers::PulloutSetup setup = drivers::make_pullout_setup(c);
   const interface::CnsInterfaceModel model(interface.parameters);
-  const drivers::PulloutMetrics m =
-      drivers::pullout_metrics(drivers::run_pullout(model, setup), setup.protocol);
-  std::optional<double> v;
-  if (t.quantity == "peak_resistance") v = m.peak_resistance;
-  if (t.quantity == "peak_displacement") v = m.peak_displacement;
-  if (t.quantity == "critical_displacement") v = m.critical_displacement;
-  if (t.quantity == "degradation_factor") v = m.degradation_factor;
-  if (t.quantity == "post_cyclic_factor") v = m.post_cyclic_factor;
+  const std::optional<double> v =
+      q.model(drivers::pullout_metrics(drivers::run_pullout(model, setup), setup.protocol));
   if (!v) throw std::runtime_error(t.case_file.string() + " gives no " + t.quantity);
   return *v;
 }
