@@ -44,9 +44,9 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
   const bool fitted_de_Gamma_s = fitted("de_Gamma_s"), fitted_kappa_int = fitted("kappa_int");
   const bool new_retention = !r.retention.points.empty();
   std::string soil;
-  if (new_retention || fitted_de_Gamma_s) {
-    // The calibration changed soil constants (retention curve, CSL rise with desaturation): the
-    // soil is written inline, the start model's with those replaced.
+  if (new_retention || fitted_de_Gamma_s || !start.at("soil").is_scalar()) {
+    // An inline soil, or one whose constants the calibration changed (retention curve, CSL rise
+    // with desaturation), is written inline: the start model's, with those replaced.
     const io::InputNode given = start.include_or_inline("soil");
     YAML::Node n = YAML::Clone(given.yaml());
     if (new_retention) {
@@ -63,17 +63,15 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
     }
     if (fitted_de_Gamma_s) n["critical_state"]["rise_with_desaturation"] = num(p.de_Gamma_s);
     YAML::Emitter e;
-    e << n;  // block style (a clone keeps the file's styles), indented under `soil:`
+    e << YAML::BeginMap;
+    for (const auto& kv : n) e << YAML::Key << kv.first << YAML::Value << kv.second;
+    e << YAML::EndMap;  // block style, indented under `soil:`
     std::istringstream lines(e.c_str());
     for (std::string line; std::getline(lines, line);) soil += "\n  " + line;
-  } else if (start.at("soil").is_scalar()) {
+  } else {
     const fs::path abs = fs::weakly_canonical(start.path("soil"));
     const fs::path dir = fs::weakly_canonical(fs::absolute(out_file).parent_path());
     soil = fs::relative(abs, dir).generic_string();
-  } else {
-    YAML::Emitter e;
-    e << YAML::Flow << start.at("soil").yaml();
-    soil = e.c_str();
   }
   std::ostringstream o;
   o << "# " << spec.name << ".yaml, " << d.surface

@@ -98,4 +98,29 @@ TEST(ModelFileWriter, WritesTheSuctionConstantsWithAnInlineSoil) {
   fs::remove_all(out.parent_path());
 }
 
+// A start model whose soil is written inline (the pendular set) keeps it inline, as a block
+// mapping under `soil:`, when the calibration changed no soil constant (this wrote malformed YAML
+// once: the flow-style copy came out in block style on the `soil:` line).
+TEST(ModelFileWriter, KeepsAnInlineSoilOfTheStartModel) {
+  calibration::CalibrationSpec spec = rough_spec("test_inline_soil");
+  spec.start_model =
+      fs::path(ASPI_SOURCE_DIR) / "models/interfaces/fujian_sand_rough_dem_pendular.yaml";
+  spec.start = drivers::read_interface_model(io::InputNode::load_file(spec.start_model));
+  calibration::CalibrationResult r;
+  r.fitted = spec.start;
+  calibration::set_parameter(r.fitted, "c_alpha", 800.0);
+  r.parameters.push_back({{"c_alpha", 500.0, 10.0, 1e5}, 800.0, 30.0});
+  const fs::path out = fs::temp_directory_path() / "aspi_model_writer_inline" / "m.yaml";
+  fs::create_directories(out.parent_path());
+  std::ofstream(out) << calibration::model_file_text(spec, r, out);
+  const auto d = drivers::read_interface_model(io::InputNode::load_file(out));
+  EXPECT_NEAR(d.parameters.c_alpha, 800.0, 1e-6);
+  EXPECT_EQ(d.soil.name, spec.start.soil.name);
+  EXPECT_NEAR(d.soil.d50, spec.start.soil.d50, 1e-12);
+  EXPECT_NEAR(d.parameters.swrc.a, spec.start.parameters.swrc.a,
+              1e-6 * spec.start.parameters.swrc.a);
+  EXPECT_NEAR(d.parameters.t_b, spec.start.parameters.t_b, 1e-6);
+  fs::remove_all(out.parent_path());
+}
+
 }  // namespace
