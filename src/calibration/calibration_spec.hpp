@@ -112,9 +112,9 @@ struct CalibrationSpec {
 
 /// Names of the model parameters a spec may fit: delta_cs (rad, sets M_c = tan delta_cs), n_b,
 /// n_d, A_d, h_hat (-), band_thickness (t_s, m; h_hat kept), k_t, k_n (Pa/m), c_alpha, c_zeta
-/// (1/m), A_z, de_zeta, psi_formed (-); for suction, kappa_int (chi_int = S_r^kappa_int),
-/// de_Gamma_s (CSL rise e_Gamma + de_Gamma_s (1 - S_r)), h_b and t_b (-), and c_s (Pa)
-/// (CnsInterfaceParameters).
+/// (1/m), A_z, de_zeta, psi_formed (-), c_int (apparent cohesion, Pa); for suction, kappa_int
+/// (chi_int = S_r^kappa_int), de_Gamma_s (CSL rise e_Gamma + de_Gamma_s (1 - S_r)), h_b and t_b
+/// (-), and c_s (Pa) (CnsInterfaceParameters).
 const std::vector<std::string>& fittable_parameters();
 
 /// Reads a spec; every error is a core::InputError with file, line and column. Relative paths

@@ -12,9 +12,9 @@ namespace dim = core::dim;
 
 const std::vector<std::string>& fittable_parameters() {
   static const std::vector<std::string> names = {
-      "delta_cs", "n_b", "n_d",    "A_d",     "h_hat",      "band_thickness", "k_t",       "k_n",
-      "c_alpha",  "A_z", "c_zeta", "de_zeta", "psi_formed", "kappa_int",      "de_Gamma_s",
-      "c_s",      "h_b", "t_b"};
+      "delta_cs",   "n_b",     "n_d", "A_d",    "h_hat",   "band_thickness", "k_t",
+      "k_n",        "c_alpha", "A_z", "c_zeta", "de_zeta", "psi_formed",     "kappa_int",
+      "de_Gamma_s", "c_s",     "h_b", "t_b",    "c_int"};
   return names;
 }
 
@@ -22,7 +22,7 @@ core::Dimension parameter_dimension(const std::string& name) {
   if (name == "delta_cs") return dim::angle;
   if (name == "band_thickness") return dim::length;
   if (name == "k_t" || name == "k_n") return dim::stiffness_per_area;
-  if (name == "c_s") return dim::pressure;
+  if (name == "c_s" || name == "c_int") return dim::pressure;
   if (name == "c_alpha" || name == "c_zeta") return dim::inverse_length;
   for (const auto& n : fittable_parameters())
     if (n == name) return dim::dimensionless;
@@ -68,6 +68,7 @@ double get_parameter(const drivers::InterfaceDefinition& d, const std::string& n
   if (name == "h_b") return p.h_b;
   if (name == "t_b") return p.t_b;
   if (name == "c_s") return p.c_s;
+  if (name == "c_int") return p.c_int;
   throw std::invalid_argument("not a fittable parameter: " + name);
 }
 
@@ -113,6 +114,8 @@ void set_parameter(drivers::InterfaceDefinition& d, const std::string& name, dou
     p.t_b = value;
   } else if (name == "c_s") {
     p.c_s = value;
+  } else if (name == "c_int") {
+    p.c_int = value;
   } else {
     throw std::invalid_argument("not a fittable parameter: " + name);
   }

@@ -1,0 +1,51 @@
+# Calibration of the smooth Fujian-sand interface (R_n 0.04, science.md section 4) on reduced DEM
+# direct shear, as fujian_sand_rough.yaml does for the rough one (issue 5 section 1: roughness from
+# R_n 0.01 to 1.4 in the matrix): the same box, particles and micro-parameters, the surface clump
+# at R_n 0.04; CNL at 17, 34, 50 kPa and CNS at 34 kPa (50 kPa/mm), two seeds each. All model
+# constants the DEM curves inform are fitted, the friction too: the model of the virtual
+# laboratory, whose smooth box is stronger than the lab (issue 4: 23.2 / 21.6 deg against
+# 18.4 / 17.3 in the calibrated 60 x 20 x 20 mm box).
+kind: calibration
+name: fujian_sand_smooth_dem
+title: Fujian sand on smooth steel, fitted to reduced DEM direct shear
+start_model: ../../models/interfaces/fujian_sand_smooth.yaml
+model_out: ../../models/interfaces/fujian_sand_smooth_dem.yaml
+dem:
+  specimen: {length: 17.01 mm, width: 12.76 mm, height: 10 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.40}
+  soil:                      # science.md section 6, soil column
+    density: 2650 kg/m^3
+    kn_over_r: 60 MPa
+    ks_over_kn: 0.3
+    friction: 22 deg
+    rolling_stiffness: 0.8
+    rolling_strength: 0.8
+  surface:
+    sphere_diameter: 4.5 mm
+    roughness: 0.04          # R_n of the smooth pipe (science.md section 4)
+    material: {kn_over_r: 300 MPa, friction: 20 deg, rolling_stiffness: 0.7, rolling_strength: 0.8}
+  loading: {velocity: 50 mm/s, displacement: 6 mm}
+  seeds: [1, 2]
+  history_every: 500
+tests:
+  - {name: cnl_17, control: cnl, normal_stress: 17 kPa}
+  - {name: cnl_34, control: cnl, normal_stress: 34 kPa}
+  - {name: cnl_50, control: cnl, normal_stress: 50 kPa}
+  - {name: cns_34, control: cns, normal_stress: 34 kPa, cns_stiffness: 50 kPa/mm}
+fit:
+  parameters:
+    - {name: delta_cs, start: 20 deg, min: 10 deg, max: 40 deg}
+    - {name: c_int, start: 0.5 kPa, min: 0 kPa, max: 10 kPa}
+    - {name: n_b, start: 1.0, min: 0.05, max: 15}
+    - {name: h_hat, start: 6, min: 0.2, max: 200}
+    - {name: band_thickness, start: 3 mm, min: 0.3 mm, max: 40 mm}
+    - {name: A_d, start: 0.5, min: 0.01, max: 10}
+    - {name: n_d, start: 2.0, min: 0.05, max: 20}
+    - {name: k_t, start: 200 kPa/mm, min: 10 kPa/mm, max: 20000 kPa/mm}
+  curves:
+    shear_stress: {weight: 1.0}
+    dilation: {weight: 0.5}
+    normal_stress: {weight: 0.5}
+  points: 60
+  starts: 3
+  max_iterations: 60
+  model_step: 0.01 mm
