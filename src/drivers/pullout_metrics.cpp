@@ -21,7 +21,7 @@ PulloutMetrics pullout_metrics(const std::vector<PulloutRecord>& history,
   const auto an = guidelines::audibert_nyman(u1, T1);
   m.peak_resistance = an.F_peak;
   m.critical_displacement = an.u_c;
-  m.peak_displacement = u1[std::max_element(T1.begin(), T1.end()) - T1.begin()];
+  m.peak_displacement = an.u_peak;
   // Residual: the resistance after 20 mm of first pull, or at the end of the first pull.
   m.residual_resistance = T1.back();
   for (std::size_t i = 0; i < u1.size(); ++i)
