@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -51,10 +50,8 @@ class Programme {
     CaseEdit edit;
     if (rough_)
       edit = [this](drivers::CaseDefinition& d) {
-        if (d.interface.surface != rough_->surface || d.interface.soil.name != rough_->soil.name)
-          return;
-        d.interface = *rough_;
-        replaced_.insert(d.name);
+        if (d.interface.surface == rough_->surface && d.interface.soil.name == rough_->soil.name)
+          d.interface = *rough_;
       };
     for (auto& o : run_cases(files, 2, edit))
       outcomes_.emplace(o.file.stem().string(), std::move(o));
@@ -70,13 +67,17 @@ class Programme {
     return *o.result->metrics;
   }
   bool replaces() const { return rough_.has_value(); }
-  /// The cases that ran with the replacement model.
-  const std::set<std::string>& replaced() const { return replaced_; }
+  /// How many of the cases run so far ran with the replacement model (by its name).
+  std::size_t replaced() const {
+    std::size_t n = 0;
+    for (const auto& [name, o] : outcomes_)
+      n += rough_ && o.result && o.result->prepared.definition.interface.name == rough_->name;
+    return n;
+  }
 
  private:
   std::optional<drivers::InterfaceDefinition> rough_;
   std::map<std::string, BatchOutcome> outcomes_;
-  std::set<std::string> replaced_;
 };
 
 class ThesisProgramme : public ::testing::TestWithParam<RoughModel> {
@@ -90,12 +91,13 @@ class ThesisProgramme : public ::testing::TestWithParam<RoughModel> {
 
 INSTANTIATE_TEST_SUITE_P(
     , ThesisProgramme,
-    ::testing::Values(
-        RoughModel{"CaseFiles", ""},
-        // Calibrated by cases/calibration/fujian_sand_rough_programme.yaml on the DEM curve
-        // shapes, the lab angles and three of these cases (Rough-34's peak, R-34-A20's T_u/T_1,
-        // R-34-A2.5's T_p/T_1); every other check below validates it.
-        RoughModel{"CalibratedProgramme", "models/interfaces/fujian_sand_rough_programme.yaml"}),
+    ::testing::Values(RoughModel{"CaseFiles", ""},
+                      // Calibrated by cases/calibration/fujian_sand_rough_programme.yaml on the DEM
+                      // curve shapes, the lab angles and seven results of these cases (the
+                      // Rough-17/34/50 peaks, Rough-34's peak displacement and u_c, R-34-A20's
+                      // T_u/T_1, R-34-A2.5's T_p/T_1); the other checks below validate it.
+                      RoughModel{"CalibratedProgramme",
+                                 "models/interfaces/fujian_sand_rough_programme.yaml"}),
     [](const ::testing::TestParamInfo<RoughModel>& i) { return std::string(i.param.label); });
 
 std::vector<std::string> all_thesis_cases() {
@@ -118,7 +120,7 @@ TEST_P(ThesisProgramme, EveryCaseRuns) {
     if (o.result) std::printf("%-24s %6.2f s\n", name.c_str(), o.result->seconds);
   }
   // A replacement model must have replaced the rough pipe's model in its nine cases.
-  if (programme().replaces()) EXPECT_EQ(programme().replaced().size(), 9u);
+  if (programme().replaces()) EXPECT_EQ(programme().replaced(), 9u);
 }
 
 // Rough pipe peak at 17/34/50 kPa within 15 % of 5.63/9.49/14.02 kN/m, with softening.
