@@ -10,7 +10,8 @@
 # A_z, c_zeta, de_zeta, psi_formed) and the monotonic ones the cycles depend on (A_d, n_d, t_s,
 # h_hat). Fitting the cyclic constants alone leaves the first cycles ratcheting to 0.75 mm of
 # dilation where the DEM dilates about 0.25 mm on every half-cycle and contracts back on each
-# reversal (cost 1.35 against 0.066 with the monotonic constants free).
+# reversal (on the cyclic tests alone: cost 1.35, against 0.066 with the monotonic constants
+# free too).
 # The DEM cycles degrade little (loading peaks 54 to 45 kPa dry, 77 to 70 kPa wet over 5 cycles);
 # the set's result against them is in models/README.md.
 kind: calibration

@@ -168,11 +168,9 @@ io::InputSchema build() {
       },
       "delta_cs is an angle, band_thickness a length, k_t and k_n pressure/length, c_alpha and "
       "c_zeta 1/length, c_int (the apparent cohesion c_int') and c_s pressures; the others are "
-      "plain "
-      "numbers; each name at most once. "
-      "For suction: kappa_int (chi_int = S_r^kappa_int), de_Gamma_s (e_Gamma + de_Gamma_s "
-      "(1 - S_r)), and the pendular bridges' c_s (cohesion c_s (1 - S_r)), h_b (h_hat (1 + h_b "
-      "(1 - S_r))) and t_b (t_s S_r^(-t_b))."));
+      "plain numbers; each name at most once. For suction: kappa_int (chi_int = S_r^kappa_int), "
+      "de_Gamma_s (e_Gamma + de_Gamma_s (1 - S_r)), and the pendular bridges' c_s (cohesion "
+      "c_s (1 - S_r)), h_b (h_hat (1 + h_b (1 - S_r))) and t_b (t_s S_r^(-t_b))."));
   s.push_back(InputSection(
       "fit.curves", "",
       {
