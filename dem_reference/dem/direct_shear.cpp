@@ -89,16 +89,11 @@ DirectShear::DirectShear(const DirectShearSpec& s) : spec_(s) {
       radii.push_back(R);
     }
   sim.clumps.add(sim.particles, centres, radii, kSurface, s.surface.density, Motion::prescribed);
-  Wall wb;
+  Wall wb = Wall::axis_plane(2, 1, 0.0);
   wb.name = "bottom";
-  wb.axis = 2;
-  wb.side = 1;
-  wb.position = 0.0;
   wb.material = kBottomWall;
-  Wall wt = wb;
+  Wall wt = Wall::axis_plane(2, -1, z_top);
   wt.name = "top";
-  wt.side = -1;
-  wt.position = z_top;
   wt.material = kTopWall;
   sim.walls = {wb, wt};
 }
@@ -178,7 +173,7 @@ void DirectShear::prepare() {
 void DirectShear::start_shear() {
   Simulation& sim = *sim_;
   Wall& tw = sim.walls[kTop];
-  tw.position_0 = tw.position;
+  tw.point_0 = tw.point;
   if (spec_.cns) {
     tw.control = WallControl::spring;
     tw.k_cns = spec_.k_cns;
@@ -219,7 +214,7 @@ double DirectShear::free_volume() const {
   // union volume of the clump, symmetric about the plane through the centres).
   const Simulation& sim = *sim_;
   const double solid = 0.5 * sim.clumps.m[0] / spec_.surface.density;
-  return area_ * sim.walls[kTop].position - solid;
+  return area_ * sim.walls[kTop].point.z - solid;
 }
 
 ShearRecord DirectShear::record() const {
@@ -235,7 +230,7 @@ ShearRecord DirectShear::record() const {
   r.dilation = phase_ == Phase::setup ? 0.0 : tw.dilation();
   r.coordination = sim.coordination();
   r.unbalanced = sim.unbalanced_force_ratio();
-  const double volume = area_ * (tw.position - 0.0);
+  const double volume = area_ * (tw.point.z - 0.0);
   r.capillary_zz = sim.capillary_stress(volume)(2, 2);
   double solid = 0.0;  // [m^3] free particles (overlaps neglected)
   for (std::size_t a = 0; a < sim.particles.size(); ++a)

@@ -62,17 +62,18 @@ void Simulation::initialise() {
     if (!(domain.hi[k] > domain.lo[k]))
       throw std::invalid_argument("simulation: domain hi must exceed lo on every axis");
   for (auto& w : walls) {
-    if (w.axis < 0 || w.axis > 2 || (w.side != 1 && w.side != -1))
-      throw std::invalid_argument("wall '" + w.name + "': axis must be 0..2, side +1 or -1");
-    if (domain.periodic[w.axis])
-      throw std::invalid_argument("wall '" + w.name + "': normal to a periodic axis");
+    if (!(std::fabs(norm(w.n) - 1.0) <= 1e-12))
+      throw std::invalid_argument("wall '" + w.name + "': the normal must be a unit vector");
+    for (int k = 0; k < 3; ++k)
+      if (domain.periodic[k] && w.n[k] != 0.0)  // the plane must map onto itself across k
+        throw std::invalid_argument("wall '" + w.name + "': not parallel to periodic axis " +
+                                    std::string(1, "xyz"[k]));
     if (w.material < 0 || w.material >= nm)
       throw std::invalid_argument("wall '" + w.name + "': unknown material");
-    if (w.area <= 0.0) {
-      const int a1 = (w.axis + 1) % 3;
-      const int a2 = (w.axis + 2) % 3;
-      w.area = domain.length(a1) * domain.length(a2);
-    }
+    const int axis = w.aligned_axis();
+    if (w.area <= 0.0 && axis < 0)
+      throw std::invalid_argument("wall '" + w.name + "': a tilted wall needs its loaded area");
+    if (w.area <= 0.0) w.area = domain.length((axis + 1) % 3) * domain.length((axis + 2) % 3);
     if (w.control != WallControl::prescribed && !(w.gain > 0.0))
       throw std::invalid_argument("wall '" + w.name + "': servo gain must be > 0");
   }
@@ -256,7 +257,7 @@ void Simulation::integrate() {
   for (auto& w : walls) {
     w.update_control();
     if (track) boundary_work -= dot(w.force, w.velocity) * dt;
-    w.position += w.velocity[w.axis] * dt;
+    w.point += dt * w.velocity;
   }
   if (track) {
     ledger_.dissipated_damping += damping_work;

@@ -12,9 +12,12 @@ namespace aspi::dem {
 
 namespace {
 
-// "AEMDCKP2": version 2 writes Settings and Domain field by field (version 1 wrote them as raw
-// structs, padding bytes included, so equal states could give different files).
-constexpr std::uint64_t kMagic = 0x32504b43444d4541ULL;
+// "AEMDCKP3": version 3 writes each wall as a plane (normal and point); version 2 wrote
+// axis-aligned walls (axis, side, coordinate). Both write Settings and Domain field by field;
+// version 1 wrote them as raw structs, padding bytes included, so equal states could give
+// different files. Older versions are refused: rerun their case.
+constexpr std::uint64_t kMagic = 0x33504b43444d4541ULL;
+constexpr std::uint64_t kMagicV2 = 0x32504b43444d4541ULL;
 
 template <class T>
 void put(std::ostream& out, const T& v) {
@@ -111,9 +114,8 @@ void Simulation::save(std::ostream& out) const {
   put<std::uint64_t>(out, walls.size());
   for (const Wall& w : walls) {
     put_str(out, w.name);
-    put(out, w.axis);
-    put(out, w.side);
-    put(out, w.position);
+    put(out, w.n);
+    put(out, w.point);
     put(out, w.velocity);
     put(out, w.material);
     put(out, w.control);
@@ -121,7 +123,7 @@ void Simulation::save(std::ostream& out) const {
     put(out, w.k_cns);
     put(out, w.gain);
     put(out, w.max_speed);
-    put(out, w.position_0);
+    put(out, w.point_0);
     put(out, w.area);
     put(out, w.force);
     put(out, w.sigma);
@@ -143,6 +145,9 @@ void Simulation::save(std::ostream& out) const {
 void Simulation::load(std::istream& in) {
   std::uint64_t magic = 0;
   get(in, magic);
+  if (magic == kMagicV2)
+    throw std::runtime_error(
+        "checkpoint: written by an older aspi-dem (format 2, axis-aligned walls); rerun its case");
   if (magic != kMagic) throw std::runtime_error("checkpoint: not an aspi-dem checkpoint");
   if (get_str(in) != law_signature(law_->spec()))
     throw std::runtime_error("checkpoint: written with another contact law");
@@ -200,9 +205,8 @@ void Simulation::load(std::istream& in) {
   walls.assign(nw, Wall{});
   for (Wall& w : walls) {
     w.name = get_str(in);
-    get(in, w.axis);
-    get(in, w.side);
-    get(in, w.position);
+    get(in, w.n);
+    get(in, w.point);
     get(in, w.velocity);
     get(in, w.material);
     get(in, w.control);
@@ -210,7 +214,7 @@ void Simulation::load(std::istream& in) {
     get(in, w.k_cns);
     get(in, w.gain);
     get(in, w.max_speed);
-    get(in, w.position_0);
+    get(in, w.point_0);
     get(in, w.area);
     get(in, w.force);
     get(in, w.sigma);

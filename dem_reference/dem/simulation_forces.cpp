@@ -207,7 +207,7 @@ void Simulation::contact_forces() {
       const std::size_t slot = static_cast<std::size_t>(a) * nw + wi;
       double* h = wall_history_.data() + slot * st;
       wall_f_[slot] = {};
-      const double dist = (P.x[a][w.axis] - w.position) * w.side;  // [m] centre to plane
+      const double dist = w.distance(P.x[a]);  // [m] centre to plane
       const double delta = P.r[a] - dist;
       const PairConstants& pc = mix_w[P.material[a] * nm];
       const double range = cap ? 0.5 * law.interaction_range(P.r[a], P.r[a], pc.gamma_t) : 0.0;
@@ -216,7 +216,7 @@ void Simulation::contact_forces() {
         continue;
       }
       ContactGeometry g;
-      g.n = -1.0 * w.normal();
+      g.n = -1.0 * w.n;
       g.delta = delta;
       g.r_a = g.r_b = P.r[a];
       g.dt = dt;
@@ -243,7 +243,7 @@ void Simulation::contact_forces() {
       touching_walls += (fw.x != 0.0 || fw.y != 0.0 || fw.z != 0.0) ? 1 : 0;
     }
     w.force = fsum;
-    w.sigma = -dot(fsum, w.normal()) / w.area;
+    w.sigma = -dot(fsum, w.n) / w.area;
   }
 
   long touching_pairs = 0;

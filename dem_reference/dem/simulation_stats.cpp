@@ -82,9 +82,9 @@ Energy Simulation::energy() const {
   for (std::size_t a = 0; a < P.size(); ++a)
     for (int wi = 0; wi < nw; ++wi) {
       const Wall& w = walls[wi];
-      const double pos = sync ? w.position - dt * w.velocity[w.axis] : w.position;
+      const Vec3 point = sync ? w.point - dt * w.velocity : w.point;  // at the spheres' time
       ContactGeometry g;
-      g.delta = P.r[a] - (x_t(a)[w.axis] - pos) * w.side;
+      g.delta = P.r[a] - dot(x_t(a) - point, w.n);
       if (g.delta <= 0.0) continue;
       g.r_a = g.r_b = P.r[a];
       const PairParams pp = pair_params(mix_wall_[P.material[a] * nm + w.material], g.r_a, g.r_a);
@@ -132,7 +132,7 @@ double Simulation::liquid_volume() const {
       ContactGeometry g;
       g.wall = true;
       g.r_a = g.r_b = P.r[a];
-      g.delta = P.r[a] - (P.x[a][w.axis] - w.position) * w.side;
+      g.delta = P.r[a] - w.distance(P.x[a]);
       v += cap.bridge_volume(g,
                              pair_params(mix_wall_[P.material[a] * nm + w.material], g.r_a, g.r_a));
     }

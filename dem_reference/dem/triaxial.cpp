@@ -44,11 +44,8 @@ Triaxial::Triaxial(const TriaxialSpec& s) : spec_(s) {
   sim_ = std::make_unique<Simulation>(law, std::vector<Material>{s.soil, wall}, dom, set);
   for (int axis = 0; axis < 3; ++axis)
     for (int side : {1, -1}) {
-      Wall w;
+      Wall w = Wall::axis_plane(axis, side, side > 0 ? 0.0 : s.side);
       w.name = std::string(1, "xyz"[axis]) + (side > 0 ? "-" : "+");
-      w.axis = axis;
-      w.side = side;
-      w.position = side > 0 ? 0.0 : s.side;
       w.material = 1;
       sim_->walls.push_back(w);
     }
@@ -56,15 +53,15 @@ Triaxial::Triaxial(const TriaxialSpec& s) : spec_(s) {
 
 double Triaxial::box_volume() const {
   const auto& w = sim_->walls;
-  return (w[1].position - w[0].position) * (w[3].position - w[2].position) *
-         (w[5].position - w[4].position);
+  return (w[1].point.x - w[0].point.x) * (w[3].point.y - w[2].point.y) *
+         (w[5].point.z - w[4].point.z);
 }
 
 void Triaxial::update_areas() {
   auto& w = sim_->walls;
-  const double lx = w[1].position - w[0].position;
-  const double ly = w[3].position - w[2].position;
-  const double lz = w[5].position - w[4].position;
+  const double lx = w[1].point.x - w[0].point.x;
+  const double ly = w[3].point.y - w[2].point.y;
+  const double lz = w[5].point.z - w[4].point.z;
   w[0].area = w[1].area = ly * lz;
   w[2].area = w[3].area = lx * lz;
   w[4].area = w[5].area = lx * ly;
@@ -121,7 +118,7 @@ void Triaxial::prepare() {
       throw std::runtime_error("triaxial: consolidation to sigma_3 did not converge");
   }
   auto& w = sim.walls;
-  h0_ = w[kTop].position - w[kBottom].position;
+  h0_ = w[kTop].point.z - w[kBottom].point.z;
   v0_ = box_volume();
   w[kBottom].control = WallControl::prescribed;
   w[kBottom].velocity = {};
@@ -141,7 +138,7 @@ Triaxial::Phase Triaxial::advance(long n) {
   for (long k = 0; k < n; ++k) {
     update_areas();
     sim.step();
-    const double h = sim.walls[kTop].position - sim.walls[kBottom].position;
+    const double h = sim.walls[kTop].point.z - sim.walls[kBottom].point.z;
     if ((h0_ - h) / h0_ >= spec_.axial_strain) {
       phase_ = Phase::done;
       break;
@@ -156,7 +153,7 @@ TriaxialRecord Triaxial::record() const {
   TriaxialRecord r;
   r.step = sim.steps();
   r.time = sim.time();
-  const double h = w[kTop].position - w[kBottom].position;
+  const double h = w[kTop].point.z - w[kBottom].point.z;
   const double v = box_volume();
   r.axial_strain = h0_ > 0.0 ? (h0_ - h) / h0_ : 0.0;
   r.volumetric_strain = v0_ > 0.0 ? 1.0 - v / v0_ : 0.0;

@@ -1,4 +1,4 @@
-// Axis-aligned planar walls with friction and their control laws (prescribed, CNL servo, CNS).
+// Planar walls of any orientation with friction, and their control laws (prescribed, CNL, CNS).
 #pragma once
 
 #include <string>
@@ -14,38 +14,45 @@ enum class WallControl {
   spring,      ///< CNS: target sigma = sigma_0 + k_cns * dilation, then servo to it
 };
 
-/// A plane x[axis] = position whose normal side*e_axis points into the particles.
+/// An infinite plane through `point` whose unit normal `n` points into the particles: a sphere
+/// at x is on the particle side when distance(x) = (x - point) . n > 0.
 struct Wall {
   std::string name = "wall";
-  int axis = 2;           ///< 0, 1, 2 for x, y, z
-  int side = 1;           ///< +1: particles at x[axis] > position; -1: below
-  double position = 0.0;  ///< [m] plane coordinate
-  Vec3 velocity;          ///< [m/s] wall velocity (normal part set by the control)
+  Vec3 n{0.0, 0.0, 1.0};  ///< unit normal, pointing into the particles
+  Vec3 point;             ///< [m] a point of the plane; it moves with `velocity`
+  Vec3 velocity;          ///< [m/s] wall velocity (its normal part is set by the control)
   int material = 0;       ///< index into the material table (its friction angle is used)
   WallControl control = WallControl::prescribed;
-  double sigma_0 = 0.0;     ///< [Pa] target normal stress (servo) or initial stress (spring)
-  double k_cns = 0.0;       ///< [Pa/m] CNS stiffness: d sigma / d dilation
-  double gain = 0.0;        ///< [m/(s Pa)] servo gain
-  double max_speed = 0.0;   ///< [m/s] servo speed limit (0: none)
-  double position_0 = 0.0;  ///< [m] position when the control started (dilation reference)
-  double area = 0.0;        ///< [m^2] loaded area for stresses (set by the engine)
+  double sigma_0 = 0.0;    ///< [Pa] target normal stress (servo) or initial stress (spring)
+  double k_cns = 0.0;      ///< [Pa/m] CNS stiffness: d sigma / d dilation
+  double gain = 0.0;       ///< [m/(s Pa)] servo gain
+  double max_speed = 0.0;  ///< [m/s] servo speed limit (0: none)
+  Vec3 point_0;            ///< [m] `point` when the control started (dilation reference)
+  double area = 0.0;       ///< [m^2] loaded area for stresses (axis-aligned: set by the engine)
 
   // measured in the last step
   Vec3 force;          ///< [N] total force of the particles on the wall
   double sigma = 0.0;  ///< [Pa] normal stress on the wall, compression +
 
-  Vec3 normal() const {
-    Vec3 n;
-    n[axis] = static_cast<double>(side);
-    return n;
-  }
-  /// [m] dilation: outward motion of the wall since position_0 (away from the particles).
-  double dilation() const { return -(position - position_0) * side; }
+  /// The plane x[axis] = position with the particles on side +1 (x[axis] > position) or -1.
+  static Wall axis_plane(int axis, int side, double position);
+  /// The plane through `point` with normal along `normal` (normalised here, must be non-zero).
+  static Wall plane(const Vec3& normal, const Vec3& point);
+
+  /// [m] signed distance of x from the plane, positive on the particle side.
+  double distance(const Vec3& x) const { return dot(x - point, n); }
+  /// [m] the plane's offset along its normal: distance(x) = x . n - offset().
+  double offset() const { return dot(point, n); }
+  /// [m] dilation: outward motion of the wall since point_0 (away from the particles).
+  double dilation() const { return dot(point_0 - point, n); }
+  /// The axis the normal lies along (0, 1, 2), or -1 for a tilted wall.
+  int aligned_axis() const;
   /// [Pa] current target stress of the control.
   double target_stress() const {
     return control == WallControl::spring ? sigma_0 + k_cns * dilation() : sigma_0;
   }
-  /// Sets the normal velocity from the control law (servo and spring) for the next step.
+  /// Sets the normal velocity from the control law (servo and spring) for the next step; the
+  /// tangential part of `velocity` is kept.
   void update_control();
 };  // struct Wall
 

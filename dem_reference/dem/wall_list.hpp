@@ -18,8 +18,9 @@ namespace aspi::dem {
 struct WallList {
   std::vector<int> first;    ///< CSR: candidates of wall w are spheres[first[w] .. first[w+1])
   std::vector<int> spheres;  ///< sphere indices, increasing within a wall
-  std::vector<double> position_build;  ///< [m] wall plane coordinates at the build
-  double skin = 0.0;                   ///< [m] Verlet skin of the build
+  std::vector<double> offset_build;  ///< [m] wall offsets (Wall::offset) at the build
+  std::vector<Vec3> normal_build;    ///< wall normals at the build
+  double skin = 0.0;                 ///< [m] Verlet skin of the build
   long builds = 0;
 
   /// Candidates of wall w.
@@ -34,8 +35,8 @@ using WallRange = std::function<double(int, int)>;
 void build_wall_list(WallList& list, const Particles& p, const std::vector<Wall>& walls,
                      double skin, const WallRange& range);
 
-/// True when a wall moved more than skin/2 along its normal since the build (or the walls
-/// changed, or none was made).
+/// True when a wall moved more than skin/2 along its normal since the build (or turned, or the
+/// walls changed, or none was made). Motion within its plane does not matter.
 bool wall_list_stale(const WallList& list, const std::vector<Wall>& walls);
 
 }  // namespace aspi::dem

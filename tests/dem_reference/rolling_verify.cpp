@@ -30,9 +30,7 @@ TEST(RollingResistance, StoppingDistanceMatchesClosedForm) {
     const double m = mat.density * 4.0 / 3.0 * M_PI * r * r * r;
     const double k = mat.kn_over_r * r;
     sim.particles.add({0, 0, r - m * g / k}, r, 0, mat.density);  // resting overlap
-    Wall floor;
-    floor.axis = 2;
-    floor.side = 1;
+    const Wall floor = Wall::axis_plane(2, 1, 0.0);
     sim.walls.push_back(floor);
     sim.settings.dt = sim.critical_time_step();
     sim.initialise();

@@ -16,18 +16,18 @@ namespace {
 
 double uniform(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
 
+/// Bottom and top walls, a wall across x (to check that the axis is honoured) and a tilted one.
 std::vector<Wall> box_walls(double top) {
-  Wall bottom;
-  bottom.axis = 2;
-  bottom.side = 1;
-  bottom.position = 0.0;
-  Wall upper = bottom;
-  upper.side = -1;
-  upper.position = top;
-  Wall left = bottom;  // a wall across x, to check that the axis is honoured
-  left.axis = 0;
-  left.position = 0.004;
-  return {bottom, upper, left};
+  const Wall bottom = Wall::axis_plane(2, 1, 0.0);
+  const Wall upper = Wall::axis_plane(2, -1, top);
+  const Wall left = Wall::axis_plane(0, 1, 0.004);
+  const Wall tilted = Wall::plane({-1.0, 0.5, -2.0}, {0.008, 0.0, 0.008});
+  return {bottom, upper, left, tilted};
+}
+
+/// [m] centre-to-plane distance, written out.
+double plane_distance(const Vec3& x, const Wall& w) {
+  return (x.x - w.point.x) * w.n.x + (x.y - w.point.y) * w.n.y + (x.z - w.point.z) * w.n.z;
 }
 
 TEST(WallList, CandidatesAreTheSpheresWithinReachPlusTwoSkins) {
@@ -45,7 +45,7 @@ TEST(WallList, CandidatesAreTheSpheresWithinReachPlusTwoSkins) {
   for (int w = 0; w < static_cast<int>(walls.size()); ++w) {
     std::vector<int> expected;
     for (int a = 0; a < static_cast<int>(p.size()); ++a) {
-      const double dist = (p.x[a][walls[w].axis] - walls[w].position) * walls[w].side;
+      const double dist = plane_distance(p.x[a], walls[w]);
       if (dist < p.r[a] + range(a, w) + 2.0 * skin) expected.push_back(a);
     }
     EXPECT_EQ(std::vector<int>(list.begin(w), list.end(w)), expected) << "wall " << w;
@@ -63,13 +63,23 @@ TEST(WallList, StaleWhenAWallMovedMoreThanHalfTheSkin) {
   EXPECT_TRUE(wall_list_stale(list, walls));  // never built
   build_wall_list(list, p, walls, skin, [](int, int) { return 0.0; });
   EXPECT_FALSE(wall_list_stale(list, walls));
-  walls[1].position -= 0.4 * skin;
-  walls[1].velocity = {1.0, 1.0, 0.0};  // motion along the plane does not count
+  walls[1].point.z -= 0.4 * skin;
+  walls[1].point.x += 10.0 * skin;  // motion along the plane does not count
   EXPECT_FALSE(wall_list_stale(list, walls));
-  walls[1].position -= 0.2 * skin;
+  walls[1].point.z -= 0.2 * skin;
   EXPECT_TRUE(wall_list_stale(list, walls));
   build_wall_list(list, p, walls, skin, [](int, int) { return 0.0; });
   EXPECT_FALSE(wall_list_stale(list, walls));
+  Wall& tilted = walls[3];
+  const Vec3 along = cross(tilted.n, {0.0, 1.0, 0.0});  // a direction within the plane
+  tilted.point += (20.0 * skin) * along + (0.45 * skin) * tilted.n;
+  EXPECT_FALSE(wall_list_stale(list, walls));
+  tilted.point += (0.1 * skin) * tilted.n;
+  EXPECT_TRUE(wall_list_stale(list, walls));
+  build_wall_list(list, p, walls, skin, [](int, int) { return 0.0; });
+  tilted.n = Wall::plane({-1.0, 0.5, -2.001}, tilted.point).n;  // turned about its point
+  EXPECT_TRUE(wall_list_stale(list, walls));
+  build_wall_list(list, p, walls, skin, [](int, int) { return 0.0; });
   walls.pop_back();
   EXPECT_TRUE(wall_list_stale(list, walls));
 }
@@ -89,7 +99,7 @@ Simulation make_squeezed_gas(const ContactLawSpec& law, const Material& m) {
     sim.particles.v[id] = {uniform(rng) - 0.5, uniform(rng) - 0.5, uniform(rng) - 0.5};
   }
   std::vector<Wall> walls = box_walls(L);
-  walls.pop_back();
+  walls.resize(2);                       // x and y are periodic: only walls parallel to both
   walls[1].velocity = {0.0, 0.0, -1.0};  // [m/s]
   sim.walls = walls;
   sim.settings.dt = sim.critical_time_step();
@@ -106,14 +116,13 @@ TEST(WallList, WallForcesMatchBruteForceWhileAWallMoves) {
   double checked = 0.0;
   for (int s = 0; s < 800; ++s) {
     const std::vector<Vec3> x = sim.particles.x;  // the step's forces use these positions
-    std::vector<double> pos;
-    for (const Wall& w : sim.walls) pos.push_back(w.position);
+    const std::vector<Wall> before = sim.walls;
     sim.step();
     for (std::size_t wi = 0; wi < sim.walls.size(); ++wi) {
       const Wall& w = sim.walls[wi];
       double sum = 0.0;  // [N]
       for (std::size_t a = 0; a < x.size(); ++a) {
-        const double delta = sim.particles.r[a] - (x[a][w.axis] - pos[wi]) * w.side;
+        const double delta = sim.particles.r[a] - plane_distance(x[a], before[wi]);
         if (delta > 0.0) sum += m.kn_over_r * sim.particles.r[a] * delta;
       }
       EXPECT_NEAR(w.sigma * w.area, sum, 1e-12 * (sum + 1.0)) << "step " << s << " wall " << wi;
@@ -146,7 +155,7 @@ TEST(WallList, CheckpointBetweenRebuildsRestartsBitwise) {
   EXPECT_EQ(std::memcmp(a.particles.w.data(), b.particles.w.data(), bytes), 0);
   for (std::size_t w = 0; w < a.walls.size(); ++w) {
     EXPECT_EQ(a.walls[w].force.z, b.walls[w].force.z);
-    EXPECT_EQ(a.walls[w].position, b.walls[w].position);
+    EXPECT_EQ(a.walls[w].point.z, b.walls[w].point.z);
   }
   EXPECT_GT(a.contacts(), 0);
 }
