@@ -45,6 +45,21 @@ void Simulation::contact_forces() {
   if (track) pair_diss_.assign(np, 0.0);
   if (n_contacts_.size() != static_cast<std::size_t>(n)) n_contacts_.assign(n, 0);
 
+  // Raw pointers, held in locals: the byte-wide touch flags may alias anything, so that through
+  // the containers every store to them would reload every array's address.
+  const Vec3* const x = P.x.data();
+  const Vec3* const v = P.v.data();
+  const Vec3* const w = P.w.data();
+  const double* const r = P.r.data();
+  const int* const mat = P.material.data();
+  const int* const pi = pairs_.i.data();
+  const int* const pj = pairs_.j.data();
+  const Vec3* const shift = pairs_.shift.data();
+  double* const history = pairs_.history.data();
+  unsigned char* const touch = pair_touch_.data();
+  double* const cap_f = cap ? pair_cap_.data() : nullptr;
+  const PairConstants* const mix_pp = mix_.data();
+
   // Narrow phase (one thread, no bridges): a branch-free split of the pairs into those within
   // reach and the others, whose history is reset. (With bridges most pairs are within the
   // largest capillary range: every pair goes to the law, which tests its own range.)
@@ -54,20 +69,24 @@ void Simulation::contact_forces() {
     active_.resize(np);
     dead_.resize(np);
     std::size_t n_dead = 0;
+    int* const act = active_.data();
+    int* const dead = dead_.data();
     for (std::size_t k = 0; k < np; ++k) {
-      const int a = pairs_.i[k];
-      const int b = pairs_.j[k];
-      const Vec3 d = P.x[b] + pairs_.shift[k] - P.x[a];
-      const double r_sum = P.r[a] + P.r[b];  // [m]
+      const int a = pi[k];
+      const int b = pj[k];
+      const Vec3 d = x[b] + shift[k] - x[a];
+      const double r_sum = r[a] + r[b];  // [m]
       const bool live = norm2(d) < r_sum * r_sum;
-      active_[n_active] = static_cast<int>(k);
-      dead_[n_dead] = static_cast<int>(k);
+      act[n_active] = static_cast<int>(k);
+      dead[n_dead] = static_cast<int>(k);
       n_active += live ? 1 : 0;
       n_dead += live ? 0 : 1;
-      pair_touch_[k] = 0;
     }
-    for (std::size_t m = 0; m < n_dead; ++m)
-      std::fill_n(pairs_.history.data() + static_cast<std::size_t>(dead_[m]) * st, st, 0.0);
+    for (std::size_t m = 0; m < n_dead; ++m) {
+      const std::size_t k = static_cast<std::size_t>(dead[m]);
+      touch[k] = 0;
+      std::fill_n(history + k * st, st, 0.0);
+    }
   }
 
   auto inv_mass = [&](int a) {
@@ -79,20 +98,22 @@ void Simulation::contact_forces() {
 
   // One pair: false when it exerts nothing (its history is then reset). After the narrow phase
   // the reach tests below are only met within rounding (on one thread).
-  auto pair = [&](std::size_t k, int a, int b, Vec3& fk, Vec3& ti, Vec3& tj) -> bool {
-    double* h = pairs_.history.data() + k * st;
-    const Vec3 d = P.x[b] + pairs_.shift[k] - P.x[a];
+  auto pair = [&](std::size_t k, int a, int b, Vec3& fk, Vec3& ti, Vec3& tj)
+                  __attribute__((always_inline))
+                      ->bool {
+    double* h = history + k * st;
+    const Vec3 d = x[b] + shift[k] - x[a];
     const double dist2 = norm2(d);
-    const double r_sum = P.r[a] + P.r[b];
-    pair_touch_[k] = 0;
+    const double r_sum = r[a] + r[b];
+    touch[k] = 0;
     if constexpr (cap) {
-      pair_cap_[k] = 0.0;
+      cap_f[k] = 0.0;
       // The exact (costly) range only for gaps inside the largest one.
       const double outer = r_sum + max_range_;
       bool out = dist2 >= outer * outer;
       if (!out && dist2 >= r_sum * r_sum) {
-        const double gamma_t = mix_[P.material[a] * nm + P.material[b]].gamma_t;
-        const double reach = r_sum + law.interaction_range(P.r[a], P.r[b], gamma_t);
+        const double gamma_t = mix_pp[mat[a] * nm + mat[b]].gamma_t;
+        const double reach = r_sum + law.interaction_range(r[a], r[b], gamma_t);
         out = dist2 >= reach * reach;
       }
       if (out) {
@@ -107,30 +128,30 @@ void Simulation::contact_forces() {
     ContactGeometry g;
     g.n = d * (1.0 / dist);
     g.delta = r_sum - dist;
-    g.r_a = P.r[a];
-    g.r_b = P.r[b];
+    g.r_a = r[a];
+    g.r_b = r[b];
     g.dt = dt;
-    const Vec3 arm_a = (P.r[a] - 0.5 * g.delta) * g.n;
-    const Vec3 arm_b = -(P.r[b] - 0.5 * g.delta) * g.n;
-    const Vec3 v_rel = (P.v[a] + cross(P.w[a], arm_a)) - (P.v[b] + cross(P.w[b], arm_b));
+    const Vec3 arm_a = (r[a] - 0.5 * g.delta) * g.n;
+    const Vec3 arm_b = -(r[b] - 0.5 * g.delta) * g.n;
+    const Vec3 v_rel = (v[a] + cross(w[a], arm_a)) - (v[b] + cross(w[b], arm_b));
     g.v_n = dot(v_rel, g.n);
     g.v_t = v_rel - g.v_n * g.n;
     if constexpr (Kernel::rolling) {
-      const Vec3 w_rel = P.w[a] - P.w[b];
+      const Vec3 w_rel = w[a] - w[b];
       g.w_roll = w_rel - dot(w_rel, g.n) * g.n;
     }
     if constexpr (Kernel::dashpot) {
       const double im = inv_mass(a) + inv_mass(b);
       g.m_eff = im > 0.0 ? 1.0 / im : P.m[a];
     }
-    const PairParams pp = pair_params(mix_[P.material[a] * nm + P.material[b]], g.r_a, g.r_b);
+    const PairParams pp = pair_params(mix_pp[mat[a] * nm + mat[b]], g.r_a, g.r_b);
     ContactResult res;
     if (!Kernel::evaluate(law, g, pp, h, res)) {
       std::fill_n(h, st, 0.0);
       return false;
     }
-    pair_touch_[k] = g.delta > 0.0 ? 1 : 0;
-    if constexpr (cap) pair_cap_[k] = res.f_cap;
+    touch[k] = g.delta > 0.0 ? 1 : 0;
+    if constexpr (cap) cap_f[k] = res.f_cap;
     fk = (res.f_cap - res.f_n) * g.n + res.f_t;
     ti = cross(arm_a, res.f_t) + res.m_roll;
     tj = cross(arm_b, -res.f_t) - res.m_roll;
@@ -139,25 +160,30 @@ void Simulation::contact_forces() {
   };
 
   if (scatter) {
+    Vec3* const f = P.f.data();
+    Vec3* const t = P.t.data();
+    int* const nc = n_contacts_.data();
+    Vec3* const fp = pair_f_.data();
+    const int* const act = active_.data();
     for (int a = 0; a < n; ++a) {
-      P.f[a] = P.motion[a] == Motion::free ? P.m[a] * settings.gravity : Vec3{};
-      P.t[a] = {};
-      n_contacts_[a] = 0;
+      f[a] = P.motion[a] == Motion::free ? P.m[a] * settings.gravity : Vec3{};
+      t[a] = {};
+      nc[a] = 0;
     }
     const std::size_t n_eval = narrow ? n_active : np;
     for (std::size_t m = 0; m < n_eval; ++m) {
-      const std::size_t k = narrow ? active_[m] : m;
-      const int a = pairs_.i[k];
-      const int b = pairs_.j[k];
+      const std::size_t k = narrow ? act[m] : m;
+      const int a = pi[k];
+      const int b = pj[k];
       Vec3 fk, ti, tj;
       if (!pair(k, a, b, fk, ti, tj)) continue;
-      pair_f_[k] = fk;
-      P.f[a] += fk;
-      P.t[a] += ti;
-      P.f[b] -= fk;
-      P.t[b] += tj;
-      n_contacts_[a] += pair_touch_[k];
-      n_contacts_[b] += pair_touch_[k];
+      fp[k] = fk;
+      f[a] += fk;
+      t[a] += ti;
+      f[b] -= fk;
+      t[b] += tj;
+      nc[a] += touch[k];
+      nc[b] += touch[k];
     }
   } else {
 #pragma omp parallel for schedule(static) num_threads(threads)
