@@ -62,6 +62,8 @@ DemSettings read_dem(const io::InputNode& d) {
   schema("dem.surface").expect_keys(f);
   b.sphere_diameter = f.quantity_in("sphere_diameter", dim::length, 0.0, 0.1, false, true);
   b.roughness = f.number_in("roughness", 0.0, 10.0, false, true);
+  if (f.has("across_spacing"))
+    b.across_spacing = f.quantity_in("across_spacing", dim::length, 0.0, 0.1, false, true);
   b.surface.name = "surface";
   b.surface.kn_over_r = 300e6;
   b.surface.friction_angle = 20.0 * M_PI / 180.0;

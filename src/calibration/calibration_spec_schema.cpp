@@ -101,6 +101,8 @@ io::InputSchema build() {
       {
           {"sphere_diameter", "length", "required", "diameter of the surface spheres"},
           {"roughness", "number", "required", "normalised roughness R_n = R_max/d50, in (0, 10]"},
+          {"across_spacing", "length", "square grid",
+           "sphere spacing across the shear direction (the thesis' pipe: 1.07 mm rows)"},
           {"material", "mapping", "required", "their material (`dem.surface.material.*`)"},
       }));
   s.push_back(material("dem.surface.material", "0.7"));

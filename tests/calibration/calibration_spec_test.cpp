@@ -77,6 +77,18 @@ TEST(CalibrationSpec, ReadsUnitsSeedsAndDefaults) {
   EXPECT_EQ(d.seed, 7u);
   EXPECT_DOUBLE_EQ(d.sigma_n, 50e3);
   EXPECT_DOUBLE_EQ(d.amplitude, 1e-3);
+  EXPECT_EQ(d.across_spacing, 0.0);  // square grid unless given
+}
+
+TEST(CalibrationSpec, SurfaceRowsAcrossTheShearDirectionReachTheDemTests) {
+  std::string text = spec_text(kTest, kParam);
+  const std::string key = "roughness: 0.3,";
+  text.replace(text.find(key), key.size(), key + " across_spacing: 1.07 mm,");
+  const auto s = read("across", text);
+  EXPECT_DOUBLE_EQ(s.dem.base.across_spacing, 1.07e-3);
+  EXPECT_DOUBLE_EQ(calibration::dem_spec_of(s, s.tests[0], 1).across_spacing, 1.07e-3);
+  text.replace(text.find("1.07 mm"), 7, "1.07");  // a bare number is not a length
+  EXPECT_THROW(read("across_bare", text), core::InputError);
 }
 
 TEST(CalibrationSpec, BareNumberForADimensionalKeyNamesFileLineAndColumn) {

@@ -49,12 +49,15 @@ const Calibrated& calibrated(const std::string& spec_name) {
 
 double rel(double model, double dem) { return (model - dem) / dem; }
 
-// The model fitted to the DEM (levels included) reproduces every stored monotonic DEM curve:
-// peak and critical (last-fifth mean) shear stress within 10 %, the largest dilation of the same
-// sign and within 25 % of the DEM's (the DEM mean of three seeds scatters by about 10 % in its
-// dilation; 25 % asks the model for the DEM's dilation, not just its sign).
-TEST(CalibrationRoughDem, ReproducesTheStoredDemCurves) {
-  const Calibrated& c = calibrated("fujian_sand_rough.yaml");
+// A model fitted to the DEM alone (levels included) reproduces every stored monotonic DEM curve
+// of its spec: peak and critical (last-fifth mean) shear stress within 10 %, the largest dilation
+// of the same sign and within 25 % of the DEM's (the DEM mean of three seeds scatters by about
+// 10 % in its dilation; 25 % asks the model for the DEM's dilation, not just its sign). Both the
+// science.md box and the lab-first one (whose full-size boxes reproduce the lab angles).
+class CalibrationDemOnly : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CalibrationDemOnly, ReproducesTheStoredDemCurves) {
+  const Calibrated& c = calibrated(GetParam());
   for (const auto& t : c.tests) {
     if (t.test.cycles > 0 || t.test.weight == 0.0) continue;
     const auto& d = t.dem_metrics;
@@ -73,6 +76,15 @@ TEST(CalibrationRoughDem, ReproducesTheStoredDemCurves) {
   }
 }
 
+INSTANTIATE_TEST_SUITE_P(RoughSets, CalibrationDemOnly,
+                         ::testing::Values("fujian_sand_rough.yaml",
+                                           "fujian_sand_rough_dem_labfirst.yaml"),
+                         [](const auto& info) {
+                           return std::string(info.param).find("labfirst") != std::string::npos
+                                      ? "LabFirstBox"
+                                      : "ScienceBox";
+                         });
+
 // The lab-friction, DEM-shape set reproduces the lab targets it was given (science.md section 4:
 // peak 37.9 and critical 33.5 deg at 34 kPa) within 0.5 deg in its CNL element test (weight 50
 // each: the lab fixes the level).
@@ -89,8 +101,9 @@ TEST(CalibrationRoughDemShape, ReproducesTheLabFrictionAngles) {
 
 // The model file's provenance names every DEM curve it was fitted to, so model and store agree.
 TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
-  for (const char* name : {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml",
-                           "fujian_sand_rough_programme.yaml"}) {
+  for (const char* name :
+       {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml", "fujian_sand_rough_programme.yaml",
+        "fujian_sand_rough_dem_labfirst.yaml"}) {
     const Calibrated& c = calibrated(name);
     const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");
     for (const auto& t : c.tests)

@@ -1,0 +1,53 @@
+# Lab-first DEM box (issue 4 strength study, session 7): the rough calibration matrix of
+# fujian_sand_rough.yaml in a box that reproduces the lab interface angles within 3 degrees:
+# 6 x 6 surface-sphere spacings (25.5 x 25.5 mm; a 17 x 12.8 mm box softens to 27 deg at 17 kPa
+# and scatters by 8 deg between seeds), 20 mm high (a 10 mm box is about 4 degrees too strong),
+# the thesis' ridged pipe clump
+# (rows 1.07 mm apart across the shear direction), radius-expansion target 0.396 (I_D 85 %),
+# rolling strength 0.4 for soil and pipe and pipe friction 17 deg instead of science.md's 0.8 and
+# 20 deg (see dem_reference/results/issue4_strength_study/README.md: with those the boxes are
+# 3-5 degrees too strong, and the smooth lab angle lies below a 20 deg micro friction).
+kind: calibration
+name: fujian_sand_rough_dem_labfirst
+title: Fujian sand on rough turned steel, fitted to the lab-first DEM box
+start_model: ../../models/interfaces/fujian_sand_rough.yaml
+model_out: ../../models/interfaces/fujian_sand_rough_dem_labfirst.yaml
+dem:
+  specimen: {length: 25.515 mm, width: 25.52 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
+  soil:                      # science.md section 6, soil column
+    density: 2650 kg/m^3
+    kn_over_r: 60 MPa
+    ks_over_kn: 0.3
+    friction: 22 deg
+    rolling_stiffness: 0.8
+    rolling_strength: 0.4
+  surface:
+    sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
+    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
+    material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.4}
+  loading: {velocity: 50 mm/s, displacement: 6 mm}
+  seeds: [1, 2, 3]
+  history_every: 500
+tests:
+  - {name: cnl_17, control: cnl, normal_stress: 17 kPa}
+  - {name: cnl_34, control: cnl, normal_stress: 34 kPa}
+  - {name: cnl_50, control: cnl, normal_stress: 50 kPa}
+  - {name: cns_34, control: cns, normal_stress: 34 kPa, cns_stiffness: 50 kPa/mm}
+fit:
+  parameters:
+    - {name: delta_cs, start: 33.5 deg, min: 20 deg, max: 50 deg}
+    - {name: n_b, start: 2.0, min: 0.05, max: 15}
+    - {name: k_t, start: 200 kPa/mm, min: 10 kPa/mm, max: 20000 kPa/mm}
+    - {name: h_hat, start: 6, min: 0.2, max: 200}
+    - {name: band_thickness, start: 6.75 mm, min: 1 mm, max: 40 mm}
+    - {name: A_d, start: 1.0, min: 0.02, max: 10}
+    - {name: n_d, start: 2.0, min: 0.05, max: 20}
+  curves:
+    shear_stress: {weight: 1.0}
+    dilation: {weight: 0.5}
+    normal_stress: {weight: 0.5}
+  points: 60
+  starts: 3
+  max_iterations: 60
+  model_step: 0.01 mm
