@@ -49,7 +49,7 @@ void Simulation::contact_forces() {
   // the containers every store to them would reload every array's address.
   const Vec3* const x = P.x.data();
   const Vec3* const v = P.v.data();
-  const Vec3* const w = P.w.data();
+  const Vec3* const omega = P.w.data();
   const double* const r = P.r.data();
   const int* const mat = P.material.data();
   const int* const pi = pairs_.i.data();
@@ -135,11 +135,11 @@ void Simulation::contact_forces() {
     g.dt = dt;
     const Vec3 arm_a = (r[a] - 0.5 * g.delta) * g.n;
     const Vec3 arm_b = -(r[b] - 0.5 * g.delta) * g.n;
-    const Vec3 v_rel = (v[a] + cross(w[a], arm_a)) - (v[b] + cross(w[b], arm_b));
+    const Vec3 v_rel = (v[a] + cross(omega[a], arm_a)) - (v[b] + cross(omega[b], arm_b));
     g.v_n = dot(v_rel, g.n);
     g.v_t = v_rel - g.v_n * g.n;
     if constexpr (Kernel::rolling) {
-      const Vec3 w_rel = w[a] - w[b];
+      const Vec3 w_rel = omega[a] - omega[b];
       g.w_roll = w_rel - dot(w_rel, g.n) * g.n;
     }
     if constexpr (Kernel::dashpot) {
