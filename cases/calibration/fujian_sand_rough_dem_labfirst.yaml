@@ -1,5 +1,6 @@
 # Lab-first DEM box (issue 4 strength study, session 7): the rough calibration matrix of
-# fujian_sand_rough.yaml in a box that reproduces the lab interface angles within 3 degrees:
+# fujian_sand_rough.yaml in a DEM set towards the lab interface angles (its full box: peak within
+# 0.3 deg, critical at 6-8 mm 4.4 deg low; rolling strength 0.5 is the next candidate):
 # 6 x 6 surface-sphere spacings (25.5 x 25.5 mm; a 17 x 12.8 mm box softens to 27 deg at 17 kPa
 # and scatters by 8 deg between seeds), 20 mm high (a 10 mm box is about 4 degrees too strong),
 # the thesis' ridged pipe clump
