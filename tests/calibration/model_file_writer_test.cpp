@@ -14,6 +14,11 @@ namespace {
 using namespace aspi;
 namespace fs = std::filesystem;
 
+/// The interface model a file defines.
+drivers::InterfaceDefinition read_model(const fs::path& file) {
+  return drivers::read_interface_model(io::InputNode::load_file(file));
+}
+
 /// A spec named `name` whose start model is the repository's rough Fujian-sand interface.
 calibration::CalibrationSpec rough_spec(const std::string& name) {
   calibration::CalibrationSpec spec;
@@ -21,8 +26,18 @@ calibration::CalibrationSpec rough_spec(const std::string& name) {
   spec.name = name;
   spec.title = "test";
   spec.start_model = fs::path(ASPI_SOURCE_DIR) / "models/interfaces/fujian_sand_rough.yaml";
-  spec.start = drivers::read_interface_model(io::InputNode::load_file(spec.start_model));
+  spec.start = read_model(spec.start_model);
   return spec;
+}
+
+/// Writes the model file of `r` as DIR/m.yaml in a fresh folder DIR under the temporary directory
+/// and returns its path (the caller removes the folder).
+fs::path write_model(const calibration::CalibrationSpec& spec,
+                     const calibration::CalibrationResult& r, const std::string& dir) {
+  const fs::path out = fs::temp_directory_path() / dir / "m.yaml";
+  fs::create_directories(out.parent_path());
+  std::ofstream(out) << calibration::model_file_text(spec, r, out);
+  return out;
 }
 
 TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
@@ -37,10 +52,8 @@ TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
   calibration::set_parameter(r.fitted, "k_t", 1234e6);
   calibration::set_parameter(r.fitted, "n_b", 1.75);
   r.parameters.push_back({{"n_b", 1.0, 0.0, 10.0}, 1.75, 0.1});
-  const fs::path out = fs::temp_directory_path() / "aspi_model_writer_test" / "m.yaml";
-  fs::create_directories(out.parent_path());
-  std::ofstream(out) << calibration::model_file_text(spec, r, out);
-  const auto d = drivers::read_interface_model(io::InputNode::load_file(out));
+  const fs::path out = write_model(spec, r, "aspi_model_writer_test");
+  const auto d = read_model(out);
   const auto& p = d.parameters;
   const auto& q = r.fitted.parameters;
   EXPECT_NEAR(p.M_c, q.M_c, 1e-5 * q.M_c);
@@ -79,10 +92,8 @@ TEST(ModelFileWriter, WritesTheSuctionConstantsWithAnInlineSoil) {
   r.parameters.push_back({{"c_s", 2e3, 0.0, 20e3}, 3.03e3, 0.9e3});
   r.parameters.push_back({{"h_b", 2.0, 0.0, 20.0}, 1.52, 0.12});
   r.parameters.push_back({{"t_b", 0.1, 0.0, 1.0}, 0.0815, 0.004});
-  const fs::path out = fs::temp_directory_path() / "aspi_model_writer_suction" / "m.yaml";
-  fs::create_directories(out.parent_path());
-  std::ofstream(out) << calibration::model_file_text(spec, r, out);
-  const auto d = drivers::read_interface_model(io::InputNode::load_file(out));
+  const fs::path out = write_model(spec, r, "aspi_model_writer_suction");
+  const auto d = read_model(out);
   const auto& p = d.parameters;
   EXPECT_NEAR(p.swrc.a, 1.25e-4, 1e-9);
   EXPECT_NEAR(p.swrc.n, 2.7, 1e-5);
@@ -105,15 +116,13 @@ TEST(ModelFileWriter, KeepsAnInlineSoilOfTheStartModel) {
   calibration::CalibrationSpec spec = rough_spec("test_inline_soil");
   spec.start_model =
       fs::path(ASPI_SOURCE_DIR) / "models/interfaces/fujian_sand_rough_dem_pendular.yaml";
-  spec.start = drivers::read_interface_model(io::InputNode::load_file(spec.start_model));
+  spec.start = read_model(spec.start_model);
   calibration::CalibrationResult r;
   r.fitted = spec.start;
   calibration::set_parameter(r.fitted, "c_alpha", 800.0);
   r.parameters.push_back({{"c_alpha", 500.0, 10.0, 1e5}, 800.0, 30.0});
-  const fs::path out = fs::temp_directory_path() / "aspi_model_writer_inline" / "m.yaml";
-  fs::create_directories(out.parent_path());
-  std::ofstream(out) << calibration::model_file_text(spec, r, out);
-  const auto d = drivers::read_interface_model(io::InputNode::load_file(out));
+  const fs::path out = write_model(spec, r, "aspi_model_writer_inline");
+  const auto d = read_model(out);
   EXPECT_NEAR(d.parameters.c_alpha, 800.0, 1e-6);
   EXPECT_EQ(d.soil.name, spec.start.soil.name);
   EXPECT_NEAR(d.soil.d50, spec.start.soil.d50, 1e-12);
