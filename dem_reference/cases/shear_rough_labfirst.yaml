@@ -1,8 +1,8 @@
 # Lab-first full-size rough interface direct shear (60 x 60 x 20 mm, f_s = 4): shear_rough_full.yaml
-# with rolling strength 0.4 (soil and pipe) and pipe friction 17 deg instead of science.md's 0.8
+# with rolling strength 0.5 (soil and pipe) and pipe friction 17 deg instead of science.md's 0.8
 # and 20 deg, the set that reproduces the lab angles (issue 4 strength study, session 7).
 kind: direct_shear
-title: lab-first full-size rough interface (R_n 1.01), CNL 50 kPa
+title: lab-first full-size rough interface (R_n 1.01), rolling strength 0.5, CNL 50 kPa, 8 mm
 seed: 1
 threads: 1
 specimen:
@@ -20,7 +20,7 @@ soil:
   ks_over_kn: 0.3
   friction: 22 deg
   rolling_stiffness: 0.8
-  rolling_strength: 0.4
+  rolling_strength: 0.5
 interface:
   sphere_diameter: 4.5 mm
   roughness: 1.01
@@ -32,12 +32,12 @@ interface:
     ks_over_kn: 0.3
     friction: 17 deg
     rolling_stiffness: 0.7
-    rolling_strength: 0.4
+    rolling_strength: 0.5
 loading:
   control: cnl
   normal_stress: 50 kPa
   velocity: 20 mm/s
-  displacement: 5 mm
+  displacement: 8 mm
 output:
   history_every: 1000
   checkpoint_every: 50000

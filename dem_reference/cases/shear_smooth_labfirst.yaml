@@ -1,8 +1,8 @@
 # Lab-first smooth interface direct shear (60 x 20 x 20 mm, f_s = 4): shear_smooth_calibrated.yaml
-# with rolling strength 0.4 (soil and pipe) and pipe friction 17 deg instead of science.md's 0.8
+# with rolling strength 0.5 (soil and pipe) and pipe friction 17 deg instead of science.md's 0.8
 # and 20 deg, the set that reproduces the lab angles (issue 4 strength study, session 7).
 kind: direct_shear
-title: lab-first 60 x 20 x 20 mm smooth interface (R_n 0.04), CNL 50 kPa
+title: lab-first 60 x 20 x 20 mm smooth interface (R_n 0.04), rolling strength 0.5, CNL 50 kPa
 seed: 1
 threads: 1
 specimen:
@@ -20,7 +20,7 @@ soil:
   ks_over_kn: 0.3
   friction: 22 deg
   rolling_stiffness: 0.8
-  rolling_strength: 0.4
+  rolling_strength: 0.5
 interface:
   sphere_diameter: 4.5 mm
   roughness: 0.04
@@ -32,7 +32,7 @@ interface:
     ks_over_kn: 0.3
     friction: 17 deg
     rolling_stiffness: 0.7
-    rolling_strength: 0.4
+    rolling_strength: 0.5
 loading:
   control: cnl
   normal_stress: 50 kPa
