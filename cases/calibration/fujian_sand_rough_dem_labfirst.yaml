@@ -1,13 +1,17 @@
 # Lab-first DEM box (issue 4 strength study, session 7): the rough calibration matrix of
-# fujian_sand_rough.yaml in a DEM set towards the lab interface angles (its full box: peak within
-# 0.3 deg, critical at 6-8 mm 4.4 deg low; rolling strength 0.5 is the next candidate):
+# fujian_sand_rough.yaml in a DEM set towards the lab interface angles (its full boxes at rolling
+# strength 0.5: rough 39.7 / 30.8 deg to 8 mm against 37.9 / 33.5, smooth 19.9 / 18.4 against
+# 18.4 / 17.3, both within 3 deg; at 0.4 the rough critical state was 4.4 deg low):
 # 6 x 6 surface-sphere spacings (25.5 x 25.5 mm; a 17 x 12.8 mm box softens to 27 deg at 17 kPa
 # and scatters by 8 deg between seeds), 20 mm high (a 10 mm box is about 4 degrees too strong),
-# the thesis' ridged pipe clump
-# (rows 1.07 mm apart across the shear direction), radius-expansion target 0.396 (I_D 85 %),
-# rolling strength 0.4 for soil and pipe and pipe friction 17 deg instead of science.md's 0.8 and
-# 20 deg (see dem_reference/results/issue4_strength_study/README.md: with those the boxes are
-# 3-5 degrees too strong, and the smooth lab angle lies below a 20 deg micro friction).
+# the thesis' ridged pipe clump (rows 1.07 mm apart across the shear direction), radius-expansion
+# target 0.396 (I_D 85 %), rolling strength 0.5 for soil and pipe and pipe friction 17 deg instead
+# of science.md's 0.8 and 20 deg (see dem_reference/results/issue4_strength_study/README.md: with
+# those the boxes are 3-5 degrees too strong, and the smooth lab angle lies below a 20 deg micro
+# friction). 10 mm of travel: at 6 mm the box is still softening (its last fifth 35 deg at 34 kPa
+# against 30 deg at 8-10 mm, where the full box also levels off). k_n is fitted: the CNS test's
+# dilation (1.0 mm against the CNL tests' 1.1) fixes the band's normal stiffness (with the stock
+# 400 kPa/mm the model's CNS dilation stopped at 0.66 mm).
 kind: calibration
 name: fujian_sand_rough_dem_labfirst
 title: Fujian sand on rough turned steel, fitted to the lab-first DEM box
@@ -21,13 +25,13 @@ dem:
     ks_over_kn: 0.3
     friction: 22 deg
     rolling_stiffness: 0.8
-    rolling_strength: 0.4
+    rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
     roughness: 1.01          # R_n of the rough pipe (science.md section 4)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
-    material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.4}
-  loading: {velocity: 50 mm/s, displacement: 6 mm}
+    material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
+  loading: {velocity: 50 mm/s, displacement: 10 mm}
   seeds: [1, 2, 3]
   history_every: 500
 tests:
@@ -40,6 +44,7 @@ fit:
     - {name: delta_cs, start: 33.5 deg, min: 20 deg, max: 50 deg}
     - {name: n_b, start: 2.0, min: 0.05, max: 15}
     - {name: k_t, start: 200 kPa/mm, min: 10 kPa/mm, max: 20000 kPa/mm}
+    - {name: k_n, start: 400 kPa/mm, min: 20 kPa/mm, max: 20000 kPa/mm}
     - {name: h_hat, start: 6, min: 0.2, max: 200}
     - {name: band_thickness, start: 6.75 mm, min: 1 mm, max: 40 mm}
     - {name: A_d, start: 1.0, min: 0.02, max: 10}

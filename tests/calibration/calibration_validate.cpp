@@ -49,15 +49,22 @@ const Calibrated& calibrated(const std::string& spec_name) {
 
 double rel(double model, double dem) { return (model - dem) / dem; }
 
-// A model fitted to the DEM alone (levels included) reproduces every stored monotonic DEM curve
-// of its spec: peak and critical (last-fifth mean) shear stress within 10 %, the largest dilation
-// of the same sign and within 25 % of the DEM's (the DEM mean of three seeds scatters by about
-// 10 % in its dilation; 25 % asks the model for the DEM's dilation, not just its sign). Both the
-// science.md box and the lab-first one (whose full-size boxes reproduce the lab angles).
-class CalibrationDemOnly : public ::testing::TestWithParam<const char*> {};
+/// A calibration spec whose model must reproduce its DEM curves, and the test's name for it.
+struct DemFittedSet {
+  const char* label;
+  const char* spec;
+};
+
+// A model fitted to the DEM curves at the DEM's own scale (levels included) reproduces every
+// stored monotonic DEM curve of its spec: peak and critical (last-fifth mean) shear stress within
+// 10 %, the largest dilation of the same sign and within 25 % of the DEM's (the DEM mean of three
+// seeds scatters by about 10 % in its dilation; 25 % asks the model for the DEM's dilation, not
+// just its sign). The science.md box, and the lab-first boxes (whose full-size boxes reproduce the
+// lab angles) for the rough and the smooth pipe.
+class CalibrationDemOnly : public ::testing::TestWithParam<DemFittedSet> {};
 
 TEST_P(CalibrationDemOnly, ReproducesTheStoredDemCurves) {
-  const Calibrated& c = calibrated(GetParam());
+  const Calibrated& c = calibrated(GetParam().spec);
   for (const auto& t : c.tests) {
     if (t.test.cycles > 0 || t.test.weight == 0.0) continue;
     const auto& d = t.dem_metrics;
@@ -76,14 +83,12 @@ TEST_P(CalibrationDemOnly, ReproducesTheStoredDemCurves) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(RoughSets, CalibrationDemOnly,
-                         ::testing::Values("fujian_sand_rough.yaml",
-                                           "fujian_sand_rough_dem_labfirst.yaml"),
-                         [](const auto& info) {
-                           return std::string(info.param).find("labfirst") != std::string::npos
-                                      ? "LabFirstBox"
-                                      : "ScienceBox";
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    DemFittedSets, CalibrationDemOnly,
+    ::testing::Values(DemFittedSet{"ScienceBox", "fujian_sand_rough.yaml"},
+                      DemFittedSet{"LabFirstBox", "fujian_sand_rough_dem_labfirst.yaml"},
+                      DemFittedSet{"LabFirstSmoothBox", "fujian_sand_smooth_dem_labfirst.yaml"}),
+    [](const ::testing::TestParamInfo<DemFittedSet>& i) { return std::string(i.param.label); });
 
 // The lab-friction, DEM-shape set reproduces the lab targets it was given (science.md section 4:
 // peak 37.9 and critical 33.5 deg at 34 kPa) within 0.5 deg in its CNL element test (weight 50
@@ -103,7 +108,8 @@ TEST(CalibrationRoughDemShape, ReproducesTheLabFrictionAngles) {
 TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
   for (const char* name :
        {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml", "fujian_sand_rough_programme.yaml",
-        "fujian_sand_rough_dem_labfirst.yaml"}) {
+        "fujian_sand_rough_dem_labfirst.yaml", "fujian_sand_rough_labfirst_cyclic.yaml",
+        "fujian_sand_smooth_dem_labfirst.yaml"}) {
     const Calibrated& c = calibrated(name);
     const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");
     for (const auto& t : c.tests)
