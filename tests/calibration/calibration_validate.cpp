@@ -108,7 +108,7 @@ TEST(CalibrationRoughDemShape, ReproducesTheLabFrictionAngles) {
 TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
   for (const char* name :
        {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml", "fujian_sand_rough_programme.yaml",
-        "fujian_sand_rough_dem_labfirst.yaml", "fujian_sand_rough_labfirst_cyclic.yaml",
+        "fujian_sand_rough_dem_labfirst.yaml", "fujian_sand_rough_labfirst_pullouts.yaml",
         "fujian_sand_smooth_dem_labfirst.yaml"}) {
     const Calibrated& c = calibrated(name);
     const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");

@@ -14,10 +14,10 @@
 # data for the next fit, not a validated set. Fitting the monotonic constants too, with the lab
 # peak angle as a target, moves the DEM curves out of their 10 % (CNS peak -11.7 %).
 kind: calibration
-name: fujian_sand_rough_labfirst_cyclic
+name: fujian_sand_rough_labfirst_pullouts
 title: Fujian sand on rough turned steel, lab-first DEM curves and two cyclic pull-out factors
 start_model: ../../models/interfaces/fujian_sand_rough_dem_labfirst.yaml
-model_out: ../../models/interfaces/fujian_sand_rough_labfirst_cyclic.yaml
+model_out: ../../models/interfaces/fujian_sand_rough_labfirst_pullouts.yaml
 dem:
   specimen: {length: 25.515 mm, width: 25.52 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
   soil:                      # science.md section 6, soil column
