@@ -2,7 +2,7 @@
 # with rolling strength 0.5 (soil and pipe) and pipe friction 17 deg instead of science.md's 0.8
 # and 20 deg, the set that reproduces the lab angles (issue 4 strength study, session 7).
 kind: direct_shear
-title: lab-first full-size rough interface (R_n 1.01), rolling strength 0.6, porosity target 0.41, CNL 50 kPa, 8 mm
+title: lab-first full-size rough interface (R_n 1.01), rolling strength 0.6, porosity target 0.41, CNL 50 kPa, 13 mm
 seed: 1
 threads: 1
 specimen:
@@ -37,7 +37,7 @@ loading:
   control: cnl
   normal_stress: 50 kPa
   velocity: 20 mm/s
-  displacement: 8 mm
+  displacement: 13 mm
 output:
   history_every: 1000
   checkpoint_every: 50000
