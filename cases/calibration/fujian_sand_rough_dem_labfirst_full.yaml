@@ -1,0 +1,52 @@
+# Full-size lab-first DEM box (issue 5, session 9): the matrix of fujian_sand_rough_dem_labfirst.yaml
+# in the 60 x 60 x 20 mm box of dem_reference/cases/shear_rough_labfirst.yaml (22,567 particles),
+# at its 20 mm/s and 8 mm. The 25.5 mm box of that spec peaks 2.7 deg above this one (42.4 against
+# 39.7 deg at 50 kPa) and its 50 mm/s adds 0.7 deg more, which is what puts that set's Rough-34
+# pull-out 15.5 % above the measurement. One seed: each test here costs 19-22 min on one core.
+# Result (models/README.md): the DEM curves within 10 % (CNS peak -8.9 %), and the Rough-17/34/50
+# pull-outs -5.7 / +10.3 / +8.5 % from the measurements (the 25.5 mm box: -1.1 / +15.5 / +13.5 %).
+kind: calibration
+name: fujian_sand_rough_dem_labfirst_full
+title: Fujian sand on rough turned steel, fitted to the full-size lab-first DEM box
+start_model: ../../models/interfaces/fujian_sand_rough.yaml
+model_out: ../../models/interfaces/fujian_sand_rough_dem_labfirst_full.yaml
+dem:
+  specimen: {length: 60 mm, width: 60 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
+  soil:                      # science.md section 6, soil column
+    density: 2650 kg/m^3
+    kn_over_r: 60 MPa
+    ks_over_kn: 0.3
+    friction: 22 deg
+    rolling_stiffness: 0.8
+    rolling_strength: 0.5
+  surface:
+    sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
+    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
+    material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
+  loading: {velocity: 20 mm/s, displacement: 8 mm}
+  seeds: [1]
+  history_every: 500
+tests:
+  - {name: cnl_17, control: cnl, normal_stress: 17 kPa}
+  - {name: cnl_34, control: cnl, normal_stress: 34 kPa}
+  - {name: cnl_50, control: cnl, normal_stress: 50 kPa}
+  - {name: cns_34, control: cns, normal_stress: 34 kPa, cns_stiffness: 50 kPa/mm}
+fit:
+  parameters:
+    - {name: delta_cs, start: 33.5 deg, min: 20 deg, max: 50 deg}
+    - {name: n_b, start: 2.0, min: 0.05, max: 15}
+    - {name: k_t, start: 200 kPa/mm, min: 10 kPa/mm, max: 20000 kPa/mm}
+    - {name: k_n, start: 400 kPa/mm, min: 20 kPa/mm, max: 20000 kPa/mm}
+    - {name: h_hat, start: 6, min: 0.2, max: 200}
+    - {name: band_thickness, start: 6.75 mm, min: 1 mm, max: 40 mm}
+    - {name: A_d, start: 1.0, min: 0.02, max: 10}
+    - {name: n_d, start: 2.0, min: 0.05, max: 20}
+  curves:
+    shear_stress: {weight: 1.0}
+    dilation: {weight: 0.5}
+    normal_stress: {weight: 0.5}
+  points: 60
+  starts: 3
+  max_iterations: 60
+  model_step: 0.01 mm
