@@ -100,6 +100,20 @@ INSTANTIATE_TEST_SUITE_P(
                                  "models/interfaces/fujian_sand_rough_programme.yaml"}),
     [](const ::testing::TestParamInfo<RoughModel>& i) { return std::string(i.param.label); });
 
+// Calibrated sets that fail some of these checks (models/README.md gives their numbers, which come
+// from here), kept out of the suite and run by hand:
+//   build/release/tests/test_app_validate --gtest_also_run_disabled_tests \
+//     --gtest_filter='DISABLED_Candidates/*'
+// Both take their monotonic constants from a lab-first DEM box alone (the 25.5 mm box and the full
+// 60 mm one) and two cyclic constants from R-34-A20 and R-34-A2.5.
+INSTANTIATE_TEST_SUITE_P(
+    DISABLED_Candidates, ThesisProgramme,
+    ::testing::Values(
+        RoughModel{"LabFirstBox", "models/interfaces/fujian_sand_rough_labfirst_pullouts.yaml"},
+        RoughModel{"LabFirstFullBox",
+                   "models/interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml"}),
+    [](const ::testing::TestParamInfo<RoughModel>& i) { return std::string(i.param.label); });
+
 std::vector<std::string> all_thesis_cases() {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(kThesis))
