@@ -125,8 +125,9 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
        << " | [" << f("%.3g", to_display_unit(n, q.spec.lo)) << ", "
        << f("%.3g", to_display_unit(n, q.spec.hi)) << "] | " << parameter_unit(n) << " |\n";
   }
-  md << "\nStandard deviations from s^2 (J^T J)^-1 with s^2 = sum r^2/(n - p) at the optimum "
-        "(cost 0.5 sum r^2 = "
+  md << "\nStandard deviations from s^2 (J^T J)^-1 with s^2 = sum r^2/(n - p) at the optimum, "
+        "over the parameters not pinned at a bound and with any parameter that has no effect "
+        "there held at its fitted value (cost 0.5 sum r^2 = "
      << f("%.5g", r.fit.cost) << ", n = " << r.fit.residuals.size() << ").\n\n";
   md << "Parameters the data do not constrain: ";
   if (r.fit.unconstrained.empty()) md << "none.";

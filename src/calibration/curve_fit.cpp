@@ -210,8 +210,9 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
   for (std::size_t j = 0; j < p; ++j) result.correlation[j][j] = 1.0;
   result.weakest_direction.assign(p, 0.0);
   std::vector<std::vector<double>> V_full(p, std::vector<double>(q > 0 ? q : 1, 0.0));
+  std::vector<bool> held(p, false);
   if (q > 0) {
-    GslMatrix J(n, q);
+    std::vector<std::vector<double>> column(q, std::vector<double>(n));  // J, column by column
     for (std::size_t c = 0; c < q; ++c) {
       const std::size_t j = free[c];
       slope[j] = tr[j].slope(z_best[j]);
@@ -226,39 +227,79 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
       for (std::size_t i = 0; i < n; ++i) {
         const double ri = std::isfinite(rp[i]) ? rp[i] : 1e3;  // as the solver saw it
         const double dj = (ri - result.residuals[i]) / options.fd_step / slope[j] * scale[j];
-        gsl_matrix_set(J.m, i, c, std::isfinite(dj) ? dj : 0.0);
+        column[c][i] = std::isfinite(dj) ? dj : 0.0;
       }
     }
-    GslMatrix V(q, q);
-    GslVector S(q), work(q);
-    gsl_linalg_SV_decomp(J.m, V.m, S.v, work.v);
-    for (std::size_t k = 0; k < q; ++k) result.singular_values.push_back(gsl_vector_get(S.v, k));
+    // Singular values and right singular vectors (v[c][k]) of the columns `cols` of J.
+    struct Svd {
+      std::vector<double> s;
+      std::vector<std::vector<double>> v;
+    };
+    auto svd = [&](const std::vector<std::size_t>& cols) {
+      const std::size_t m = cols.size();
+      GslMatrix J(n, m);
+      for (std::size_t c = 0; c < m; ++c)
+        for (std::size_t i = 0; i < n; ++i) gsl_matrix_set(J.m, i, c, column[cols[c]][i]);
+      GslMatrix V(m, m);
+      GslVector S(m), work(m);
+      gsl_linalg_SV_decomp(J.m, V.m, S.v, work.v);
+      Svd d{std::vector<double>(m), std::vector<std::vector<double>>(m, std::vector<double>(m))};
+      for (std::size_t k = 0; k < m; ++k) d.s[k] = gsl_vector_get(S.v, k);
+      for (std::size_t c = 0; c < m; ++c)
+        for (std::size_t k = 0; k < m; ++k) d.v[c][k] = gsl_matrix_get(V.m, c, k);
+      return d;
+    };
+    std::vector<std::size_t> kept(q);
+    for (std::size_t c = 0; c < q; ++c) kept[c] = c;
+    const Svd all = svd(kept);
+    result.singular_values = all.s;
     for (std::size_t c = 0; c < q; ++c) {
-      result.weakest_direction[free[c]] = gsl_matrix_get(V.m, c, q - 1);
-      for (std::size_t k = 0; k < q; ++k) V_full[free[c]][k] = gsl_matrix_get(V.m, c, k);
+      result.weakest_direction[free[c]] = all.v[c][q - 1];
+      for (std::size_t k = 0; k < q; ++k) V_full[free[c]][k] = all.v[c][k];
     }
-    const double s_max = result.singular_values.front();
-    const double dof = n > q ? static_cast<double>(n - q) : 1.0;
-    const double s2 = 2.0 * result.cost / dof;
-    // Cov_rel = s2 V S^-2 V^T over the free parameters
-    std::vector<std::vector<double>> cov(q, std::vector<double>(q, 0.0));
+    const double s_max = all.s.front();
+    // A direction of singular value 0 would void every standard deviation. Where it is one
+    // parameter alone (one without any effect at the optimum, e.g. a switch that has saturated),
+    // hold that parameter at its fitted value and repeat: the others' standard deviations are then
+    // those with it fixed. A null direction that mixes parameters (only a combination matters)
+    // leaves every standard deviation infinite, and the correlations show the combination.
+    Svd d = all;
     bool singular = false;
-    for (std::size_t k = 0; k < q; ++k) {
-      const double sk = gsl_vector_get(S.v, k);
-      if (!(sk > 1e-12 * s_max)) {
+    for (;;) {
+      std::size_t null = d.s.size();
+      for (std::size_t k = 0; k < d.s.size(); ++k)
+        if (!(d.s[k] > 1e-12 * s_max)) null = k;
+      if (null == d.s.size()) break;
+      std::size_t carrier = 0;
+      for (std::size_t c = 1; c < kept.size(); ++c)
+        if (std::abs(d.v[c][null]) > std::abs(d.v[carrier][null])) carrier = c;
+      if (std::abs(d.v[carrier][null]) < 0.99) {
         singular = true;
-        continue;
+        break;
       }
-      for (std::size_t a = 0; a < q; ++a)
-        for (std::size_t b = 0; b < q; ++b)
-          cov[a][b] += s2 * gsl_matrix_get(V.m, a, k) * gsl_matrix_get(V.m, b, k) / (sk * sk);
+      held[free[kept[carrier]]] = true;
+      kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(carrier));
+      if (kept.empty()) break;
+      d = svd(kept);
     }
-    for (std::size_t a = 0; a < q; ++a) {
-      if (!singular) result.std_dev[free[a]] = std::sqrt(cov[a][a]) * scale[free[a]];
-      for (std::size_t b = 0; b < q; ++b)
-        result.correlation[free[a]][free[b]] = cov[a][a] > 0 && cov[b][b] > 0
-                                                   ? cov[a][b] / std::sqrt(cov[a][a] * cov[b][b])
-                                                   : (a == b ? 1.0 : 0.0);
+    const std::size_t m = kept.size();
+    const double dof = n > m ? static_cast<double>(n - m) : 1.0;
+    const double s2 = 2.0 * result.cost / dof;
+    // Cov_rel = s2 V S^-2 V^T over the parameters kept (the pseudo-inverse where singular)
+    std::vector<std::vector<double>> cov(m, std::vector<double>(m, 0.0));
+    for (std::size_t k = 0; k < m; ++k) {
+      if (!(d.s[k] > 1e-12 * s_max)) continue;
+      for (std::size_t a = 0; a < m; ++a)
+        for (std::size_t b = 0; b < m; ++b)
+          cov[a][b] += s2 * d.v[a][k] * d.v[b][k] / (d.s[k] * d.s[k]);
+    }
+    for (std::size_t a = 0; a < m; ++a) {
+      const std::size_t ja = free[kept[a]];
+      if (!singular) result.std_dev[ja] = std::sqrt(cov[a][a]) * scale[ja];
+      for (std::size_t b = 0; b < m; ++b)
+        result.correlation[ja][free[kept[b]]] = cov[a][a] > 0 && cov[b][b] > 0
+                                                    ? cov[a][b] / std::sqrt(cov[a][a] * cov[b][b])
+                                                    : (a == b ? 1.0 : 0.0);
     }
   }
   result.evaluations = ctx.evaluations;
@@ -270,6 +311,10 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
     std::string why;
     if (f < 0.005 || f > 0.995) {
       why = f < 0.5 ? "pinned at its lower bound" : "pinned at its upper bound";
+    } else if (held[j]) {
+      why =
+          "no effect on the residuals at the optimum (a direction of singular value 0); held at "
+          "its fitted value for the others' standard deviations";
     } else if (!(result.std_dev[j] <= 0.5 * scale[j])) {
       std::snprintf(buf, sizeof buf, "relative standard deviation %.2g",
                     result.std_dev[j] / scale[j]);

@@ -41,7 +41,10 @@ struct FitResult {
   int evaluations = 0;            ///< residual evaluations over all starts
   std::vector<StartOutcome> starts;
   /// Standard deviation of each parameter (same units) from s^2 (J^T J)^-1, s^2 = sum r^2 /
-  /// (n - p); +inf where J^T J is singular.
+  /// (n - p), over the parameters not pinned at a bound; where J has a direction of singular
+  /// value 0 that is one parameter alone (no effect at the optimum), that parameter is held at its
+  /// fitted value and the others' come from the rest of J. +inf for pinned and held parameters,
+  /// and for all where a null direction mixes parameters.
   std::vector<double> std_dev;
   std::vector<std::vector<double>> correlation;  ///< p x p
   /// Singular values of the Jacobian with respect to the relative parameter changes d x/x (or
@@ -49,9 +52,9 @@ struct FitResult {
   /// right singular vector of the smallest (0 for pinned parameters).
   std::vector<double> singular_values;
   std::vector<double> weakest_direction;
-  /// Parameters the data do not constrain, each with the reason (relative standard deviation
-  /// above 0.5, pinned at a bound, or dominating a direction whose singular value is below 1e-3
-  /// of the largest).
+  /// Parameters the data do not constrain, each with the reason (pinned at a bound, held for a
+  /// direction of singular value 0, relative standard deviation above 0.5, or dominating a
+  /// direction whose singular value is below 1e-3 of the largest).
   std::vector<std::string> unconstrained;
 };
 

@@ -78,6 +78,36 @@ TEST(CurveFit, FlagsParametersOnlyTheirProductInforms) {
   EXPECT_NEAR(std::abs(f.correlation[0][1]), 1.0, 1e-3);
 }
 
+TEST(CurveFit, HoldsAParameterWithoutEffectAndKeepsTheOthersStandardDeviations) {
+  // y = a x, and b switches a term on only above 100, outside its bounds: b has no effect, J has
+  // a direction of singular value 0, and a's standard deviation is the closed form of the linear
+  // fit, sqrt(s^2 / sum x^2) with s^2 = sum r^2 / (n - 1).
+  const std::vector<double> x = grid();
+  auto fn = [&](const std::vector<double>& p) {
+    std::vector<double> r;
+    for (double xi : x)
+      r.push_back(p[0] * xi - 2.0 * xi + 0.01 * std::sin(7 * xi) + (p[1] > 100 ? xi : 0.0));
+    return r;
+  };
+  const auto f = calibration::fit_least_squares(fn, {{"a", 1.5, 0.1, 10}, {"b", 1.5, 0.1, 10}}, {});
+  double sxx = 0.0, sxy = 0.0;
+  for (double xi : x) {
+    sxx += xi * xi;
+    sxy += xi * (2.0 * xi - 0.01 * std::sin(7 * xi));
+  }
+  const double a = sxy / sxx;  // the linear least-squares slope
+  double ss = 0.0;
+  for (double xi : x) ss += std::pow(a * xi - 2.0 * xi + 0.01 * std::sin(7 * xi), 2);
+  const double sd = std::sqrt(ss / (x.size() - 1) / sxx);
+  EXPECT_NEAR(f.x[0], a, 1e-6);
+  EXPECT_NEAR(f.std_dev[0], sd, 0.02 * sd);
+  EXPECT_TRUE(std::isinf(f.std_dev[1]));
+  EXPECT_EQ(f.singular_values.back(), 0.0);
+  ASSERT_EQ(f.unconstrained.size(), 1u);
+  EXPECT_EQ(f.unconstrained[0].rfind("b: no effect", 0), 0u) << f.unconstrained[0];
+  EXPECT_EQ(f.correlation[0][1], 0.0);
+}
+
 /// Synthetic "DEM" curves: the interface model's own element tests with known constants.
 std::vector<calibration::DemCurve> synthetic(const drivers::InterfaceDefinition& d,
                                              const calibration::VirtualTest& t) {
