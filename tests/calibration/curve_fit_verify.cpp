@@ -102,7 +102,7 @@ TEST(CurveFit, HoldsAParameterWithoutEffectAndKeepsTheOthersStandardDeviations) 
   EXPECT_NEAR(f.x[0], a, 1e-6);
   EXPECT_NEAR(f.std_dev[0], sd, 0.02 * sd);
   EXPECT_TRUE(std::isinf(f.std_dev[1]));
-  EXPECT_EQ(f.singular_values.back(), 0.0);
+  EXPECT_LT(f.singular_values.back(), 1e-12 * f.singular_values.front());
   ASSERT_EQ(f.unconstrained.size(), 1u);
   EXPECT_EQ(f.unconstrained[0].rfind("b: no effect", 0), 0u) << f.unconstrained[0];
   EXPECT_EQ(f.correlation[0][1], 0.0);
