@@ -5,6 +5,8 @@
 # pull-out 15.5 % above the measurement. One seed: each test here costs 19-22 min on one core.
 # Result (models/README.md): the DEM curves within 10 % (CNS peak -8.9 %), and the Rough-17/34/50
 # pull-outs -5.7 / +10.3 / +8.5 % from the measurements (the 25.5 mm box: -1.1 / +15.5 / +13.5 %).
+# A second seed of the CNS test peaks 4.8 % higher: against the two-seed mean the CNS peak would be
+# -11 %, so the next step is seeds [1, 2] (three more CNL tests, about 40 min on two cores).
 kind: calibration
 name: fujian_sand_rough_dem_labfirst_full
 title: Fujian sand on rough turned steel, fitted to the full-size lab-first DEM box

@@ -116,8 +116,8 @@ TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
        {"fujian_sand_rough.yaml", "fujian_sand_rough_lab.yaml", "fujian_sand_rough_programme.yaml",
         "fujian_sand_rough_dem_labfirst.yaml", "fujian_sand_rough_labfirst_pullouts.yaml",
         "fujian_sand_smooth_dem_labfirst.yaml", "dem_rough_labfirst_cyclic.yaml",
-        "fujian_sand_rough_dem_labfirst_full.yaml",
-        "fujian_sand_rough_labfirst_full_pullouts.yaml"}) {
+        "fujian_sand_rough_dem_labfirst_full.yaml", "fujian_sand_rough_labfirst_full_pullouts.yaml",
+        "dem_smooth_labfirst_cyclic.yaml"}) {
     const Calibrated& c = calibrated(name);
     const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");
     for (const auto& t : c.tests)
