@@ -2,11 +2,10 @@
 # in the 60 x 60 x 20 mm box of dem_reference/cases/shear_rough_labfirst.yaml (22,567 particles),
 # at its 20 mm/s and 8 mm. The 25.5 mm box of that spec peaks 2.7 deg above this one (42.4 against
 # 39.7 deg at 50 kPa) and its 50 mm/s adds 0.7 deg more, which is what puts that set's Rough-34
-# pull-out 15.5 % above the measurement. One seed: each test here costs 19-22 min on one core.
-# Result (models/README.md): the DEM curves within 10 % (CNS peak -8.9 %), and the Rough-17/34/50
-# pull-outs -5.7 / +10.3 / +8.5 % from the measurements (the 25.5 mm box: -1.1 / +15.5 / +13.5 %).
-# A second seed of the CNS test peaks 4.8 % higher: against the two-seed mean the CNS peak would be
-# -11 %, so the next step is seeds [1, 2] (three more CNL tests, about 40 min on two cores).
+# pull-out 15.5 % above the measurement. Two seeds (the CNS test's peak differs by 4.8 % between
+# them); each test costs 16-22 min on one core. Result (models/README.md): the DEM curves within
+# 10 % (CNS peak -9.0 %), and the Rough-17/34/50 pull-outs -3.6 / +12.7 / +10.8 % from the
+# measurements (the 25.5 mm box: -1.1 / +15.5 / +13.5 %).
 kind: calibration
 name: fujian_sand_rough_dem_labfirst_full
 title: Fujian sand on rough turned steel, fitted to the full-size lab-first DEM box
@@ -27,7 +26,7 @@ dem:
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 20 mm/s, displacement: 8 mm}
-  seeds: [1]
+  seeds: [1, 2]
   history_every: 500
 tests:
   - {name: cnl_17, control: cnl, normal_stress: 17 kPa}

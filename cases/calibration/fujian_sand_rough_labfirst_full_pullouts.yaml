@@ -7,10 +7,10 @@
 # monotonic pull-outs stay its predictions; the fit targets R-34-A20's T_u/T_1 and R-34-A2.5's
 # T_p/T_1 (science.md section 5), and every other check of the thesis programme validates it.
 # Four starts: from the first (de_zeta 0.18, psi_formed 0.05) the fit ends at psi_formed's upper
-# bound with T_p/T_1 0.65; the fourth finds de_zeta 0.137, psi_formed 0.0086 (60 s in all).
+# bound; a later one finds de_zeta 0.133, psi_formed 0.016 (about 60 s in all).
 # Result (models/README.md): every check of the thesis programme passes but the rough/smooth peak
-# ratio at 17 and 34 kPa (3.15 and 3.12 against at most 3.1, with the stock smooth model), so it
-# is stored as data, not used by the thesis cases.
+# ratio (3.16-3.22 against at most 3.1, with the stock smooth model), so it is stored as data, not
+# used by the thesis cases.
 kind: calibration
 name: fujian_sand_rough_labfirst_full_pullouts
 title: Fujian sand on rough turned steel, full-size lab-first DEM curves and two cyclic pull-out factors
@@ -31,7 +31,7 @@ dem:
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 20 mm/s, displacement: 8 mm}
-  seeds: [1]
+  seeds: [1, 2]
   history_every: 500
 tests:
   - {name: cnl_17, control: cnl, normal_stress: 17 kPa}

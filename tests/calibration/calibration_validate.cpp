@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(
                       DemFittedSet{"LabFirstSmoothBox", "fujian_sand_smooth_dem_labfirst.yaml"},
                       DemFittedSet{"LabFirstFullBox", "fujian_sand_rough_dem_labfirst_full.yaml"},
                       // The same set with its cyclic memory fitted to two cyclic pull-outs (it
-                      // passes the thesis programme but for two rough/smooth ratios, see
+                      // passes the thesis programme but for the rough/smooth ratios, see
                       // models/README.md): those constants leave the monotonic curves alone.
                       DemFittedSet{"LabFirstFullBoxPullouts",
                                    "fujian_sand_rough_labfirst_full_pullouts.yaml"}),
