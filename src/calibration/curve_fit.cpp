@@ -258,6 +258,7 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
       for (std::size_t k = 0; k < q; ++k) V_full[free[c]][k] = all.v[c][k];
     }
     const double s_max = all.s.front();
+    auto is_null = [s_max](double s) { return !(s > 1e-12 * s_max); };
     // A direction of singular value 0 would void every standard deviation. Where it is one
     // parameter alone (one without any effect at the optimum, e.g. a switch that has saturated),
     // hold that parameter at its fitted value and repeat: the others' standard deviations are then
@@ -268,7 +269,7 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
     for (;;) {
       std::size_t null = d.s.size();
       for (std::size_t k = 0; k < d.s.size(); ++k)
-        if (!(d.s[k] > 1e-12 * s_max)) null = k;
+        if (is_null(d.s[k])) null = k;
       if (null == d.s.size()) break;
       std::size_t carrier = 0;
       for (std::size_t c = 1; c < kept.size(); ++c)
@@ -288,7 +289,7 @@ FitResult fit_least_squares(const ResidualFunction& residuals,
     // Cov_rel = s2 V S^-2 V^T over the parameters kept (the pseudo-inverse where singular)
     std::vector<std::vector<double>> cov(m, std::vector<double>(m, 0.0));
     for (std::size_t k = 0; k < m; ++k) {
-      if (!(d.s[k] > 1e-12 * s_max)) continue;
+      if (is_null(d.s[k])) continue;
       for (std::size_t a = 0; a < m; ++a)
         for (std::size_t b = 0; b < m; ++b)
           cov[a][b] += s2 * d.v[a][k] * d.v[b][k] / (d.s[k] * d.s[k]);
