@@ -89,6 +89,10 @@ class ThesisProgramme : public ::testing::TestWithParam<RoughModel> {
   }
 };
 
+std::string label_of(const ::testing::TestParamInfo<RoughModel>& i) {
+  return std::string(i.param.label);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     , ThesisProgramme,
     ::testing::Values(RoughModel{"CaseFiles", ""},
@@ -98,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
                       // T_u/T_1, R-34-A2.5's T_p/T_1); the other checks below validate it.
                       RoughModel{"CalibratedProgramme",
                                  "models/interfaces/fujian_sand_rough_programme.yaml"}),
-    [](const ::testing::TestParamInfo<RoughModel>& i) { return std::string(i.param.label); });
+    label_of);
 
 // Calibrated sets that fail some of these checks (models/README.md gives their numbers, which come
 // from here), kept out of the suite and run by hand:
@@ -112,7 +116,7 @@ INSTANTIATE_TEST_SUITE_P(
         RoughModel{"LabFirstBox", "models/interfaces/fujian_sand_rough_labfirst_pullouts.yaml"},
         RoughModel{"LabFirstFullBox",
                    "models/interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml"}),
-    [](const ::testing::TestParamInfo<RoughModel>& i) { return std::string(i.param.label); });
+    label_of);
 
 std::vector<std::string> all_thesis_cases() {
   std::vector<std::string> names;
