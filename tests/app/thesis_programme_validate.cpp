@@ -108,14 +108,17 @@ INSTANTIATE_TEST_SUITE_P(
 // from here), kept out of the suite and run by hand:
 //   build/release/tests/test_app_validate --gtest_also_run_disabled_tests \
 //     --gtest_filter='DISABLED_Candidates/*'
-// Both take their monotonic constants from a lab-first DEM box alone (the 25.5 mm box and the full
-// 60 mm one) and two cyclic constants from R-34-A20 and R-34-A2.5.
+// Each takes its monotonic constants from a DEM box alone (the lab-first 25.5 mm box, the full
+// 60 mm one, and the full one with a quarter of science.md's rolling stiffness) and two cyclic
+// constants from R-34-A20 and R-34-A2.5.
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_Candidates, ThesisProgramme,
     ::testing::Values(
         RoughModel{"LabFirstBox", "models/interfaces/fujian_sand_rough_labfirst_pullouts.yaml"},
         RoughModel{"LabFirstFullBox",
-                   "models/interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml"}),
+                   "models/interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml"},
+        RoughModel{"SoftRollFullBox",
+                   "models/interfaces/fujian_sand_rough_softroll_full_pullouts.yaml"}),
     label_of);
 
 std::vector<std::string> all_thesis_cases() {

@@ -60,7 +60,8 @@ struct DemFittedSet {
 // 10 %, the largest dilation of the same sign and within 25 % of the DEM's (the DEM mean of three
 // seeds scatters by about 10 % in its dilation; 25 % asks the model for the DEM's dilation, not
 // just its sign). The science.md box, the lab-first boxes (whose full-size boxes reproduce the
-// lab angles) for the rough and the smooth pipe, and the full-size lab-first rough box itself.
+// lab angles) for the rough and the smooth pipe, and the full-size lab-first rough box itself
+// (with science.md's rolling stiffness, and with a quarter of it).
 class CalibrationDemOnly : public ::testing::TestWithParam<DemFittedSet> {};
 
 TEST_P(CalibrationDemOnly, ReproducesTheStoredDemCurves) {
@@ -85,15 +86,19 @@ TEST_P(CalibrationDemOnly, ReproducesTheStoredDemCurves) {
 
 INSTANTIATE_TEST_SUITE_P(
     DemFittedSets, CalibrationDemOnly,
-    ::testing::Values(DemFittedSet{"ScienceBox", "fujian_sand_rough.yaml"},
-                      DemFittedSet{"LabFirstBox", "fujian_sand_rough_dem_labfirst.yaml"},
-                      DemFittedSet{"LabFirstSmoothBox", "fujian_sand_smooth_dem_labfirst.yaml"},
-                      DemFittedSet{"LabFirstFullBox", "fujian_sand_rough_dem_labfirst_full.yaml"},
-                      // The same set with its cyclic memory fitted to two cyclic pull-outs (it
-                      // passes the thesis programme but for the rough/smooth ratios, see
-                      // models/README.md): those constants leave the monotonic curves alone.
-                      DemFittedSet{"LabFirstFullBoxPullouts",
-                                   "fujian_sand_rough_labfirst_full_pullouts.yaml"}),
+    ::testing::Values(
+        DemFittedSet{"ScienceBox", "fujian_sand_rough.yaml"},
+        DemFittedSet{"LabFirstBox", "fujian_sand_rough_dem_labfirst.yaml"},
+        DemFittedSet{"LabFirstSmoothBox", "fujian_sand_smooth_dem_labfirst.yaml"},
+        DemFittedSet{"LabFirstFullBox", "fujian_sand_rough_dem_labfirst_full.yaml"},
+        // The same set with its cyclic memory fitted to two cyclic pull-outs (it
+        // passes the thesis programme but for the rough/smooth ratios, see
+        // models/README.md): those constants leave the monotonic curves alone.
+        DemFittedSet{"LabFirstFullBoxPullouts", "fujian_sand_rough_labfirst_full_pullouts.yaml"},
+        // The full box with a quarter of science.md's rolling stiffness, and the
+        // same with its cyclic memory fitted to the two cyclic pull-outs.
+        DemFittedSet{"SoftRollFullBox", "fujian_sand_rough_dem_softroll_full.yaml"},
+        DemFittedSet{"SoftRollFullBoxPullouts", "fujian_sand_rough_softroll_full_pullouts.yaml"}),
     [](const ::testing::TestParamInfo<DemFittedSet>& i) { return std::string(i.param.label); });
 
 // The lab-friction, DEM-shape set reproduces the lab targets it was given (science.md section 4:
@@ -117,7 +122,8 @@ TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
         "fujian_sand_rough_dem_labfirst.yaml", "fujian_sand_rough_labfirst_pullouts.yaml",
         "fujian_sand_smooth_dem_labfirst.yaml", "dem_rough_labfirst_cyclic.yaml",
         "fujian_sand_rough_dem_labfirst_full.yaml", "fujian_sand_rough_labfirst_full_pullouts.yaml",
-        "dem_smooth_labfirst_cyclic.yaml"}) {
+        "dem_smooth_labfirst_cyclic.yaml", "fujian_sand_rough_dem_softroll_full.yaml",
+        "fujian_sand_rough_softroll_full_pullouts.yaml"}) {
     const Calibrated& c = calibrated(name);
     const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");
     for (const auto& t : c.tests)
