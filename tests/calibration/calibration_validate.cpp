@@ -2,6 +2,7 @@
 // pull-out programme (issue 5 section 3). Uses stored DEM curves only; never runs the DEM.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -98,8 +99,77 @@ INSTANTIATE_TEST_SUITE_P(
         // The full box with a quarter of science.md's rolling stiffness, and the
         // same with its cyclic memory fitted to the two cyclic pull-outs.
         DemFittedSet{"SoftRollFullBox", "fujian_sand_rough_dem_softroll_full.yaml"},
-        DemFittedSet{"SoftRollFullBoxPullouts", "fujian_sand_rough_softroll_full_pullouts.yaml"}),
+        DemFittedSet{"SoftRollFullBoxPullouts", "fujian_sand_rough_softroll_full_pullouts.yaml"},
+        // The full rough box and the smooth box with CNS tests at the pull-out's confinement.
+        DemFittedSet{"LabFirstFullBoxPipeCns", "fujian_sand_rough_dem_labfirst_full_pipecns.yaml"},
+        DemFittedSet{"LabFirstSmoothBoxPipeCns", "fujian_sand_smooth_dem_labfirst_pipecns.yaml"}),
     [](const ::testing::TestParamInfo<DemFittedSet>& i) { return std::string(i.param.label); });
+
+// The interface abstraction at the pull-out's own confinement. Each spec adds to its box's matrix
+// three CNS tests at the initial mean contact pressure (1 + K0)/2 sigma_c and the cavity stiffness
+// 4G/D that aspi's pull-out section gives the thesis cases at 17, 34 and 50 kPa, so pi D times the
+// DEM's peak shear stress there is the DEM's own estimate of a uniform section's pull-out peak
+// (the fitted model meets those DEM curves within 10 %, CalibrationDemOnly above). Here the thesis
+// case's whole pipe section (five points of the geostatic pressure distribution, the pipe's
+// vertical equilibrium) must give, over the DEM test's travel, the peak of the same model's element
+// test at the mean within 5 % (the section is linear in pressure but for the pressure dependence of
+// dilation and strength). The DEM's and the measured peaks are printed beside it: how far the DEM
+// itself is from the pull-out tests is a fact about the DEM, not a check of aspi.
+struct PipeConfinementSet {
+  const char* label;
+  const char* spec;
+  const char* surface;  ///< thesis case stem: pullout_<surface>_<kPa>
+};
+
+class PulloutAtTheDemConfinement : public ::testing::TestWithParam<PipeConfinementSet> {};
+
+TEST_P(PulloutAtTheDemConfinement, SectionMatchesAUniformSectionOfTheDemTest) {
+  const Calibrated& c = calibrated(GetParam().spec);
+  const std::string surface = GetParam().surface;
+  const std::map<int, double> measured_rough = {{17, 5.63e3}, {34, 9.49e3}, {50, 14.02e3}};
+  for (const int kPa : {17, 34, 50}) {
+    const std::string name = "pipe_" + std::to_string(kPa);
+    const calibration::TestOutcome* t = nullptr;
+    for (const auto& o : c.tests)
+      if (o.test.name == name) t = &o;
+    ASSERT_NE(t, nullptr) << GetParam().spec << " has no test " << name;
+    drivers::CaseDefinition pullout = drivers::read_case_file(
+        kRoot / "cases" / "thesis" / ("pullout_" + surface + "_" + std::to_string(kPa) + ".yaml"));
+    pullout.interface = c.model;
+    const drivers::PulloutSetup setup = drivers::make_pullout_setup(pullout);
+    // The spec's test is at this case's confinement (to the 3 digits it is written with).
+    const double sigma_i = 0.5 * (1.0 + setup.section.K0) * setup.section.sigma_c;
+    EXPECT_NEAR(t->test.sigma_n / sigma_i, 1.0, 0.005) << name << ": initial contact pressure";
+    EXPECT_NEAR(t->test.k_cns / setup.section.k_cns, 1.0, 0.005) << name << ": 4G/D";
+    const interface::CnsInterfaceModel model(c.model.parameters);
+    const auto history = drivers::run_pullout(model, setup);
+    double T_travel = 0.0;  // the section's peak within the DEM test's travel (N/m)
+    for (const auto& r : history)
+      if (r.u <= t->test.displacement * (1.0 + 1e-9)) T_travel = std::max(T_travel, r.T);
+    const double T_pull = drivers::pullout_metrics(history, setup.protocol).peak_resistance;
+    const double D = setup.section.D;
+    const double T_point = M_PI * D * t->fitted_metrics.peak_tau;
+    const double T_dem = M_PI * D * t->dem_metrics.peak_tau;
+    const double T_lab =
+        surface == "rough" ? measured_rough.at(kPa) : measured_rough.at(kPa) / 2.775;
+    std::printf(
+        "%s-%d: section %.3f kN/m within %.0f mm (%.3f over the pull-out), uniform %.3f "
+        "(%+.1f %%); DEM %.3f; measured %.2f%s (DEM %+.1f %%)\n",
+        surface.c_str(), kPa, T_travel * 1e-3, t->test.displacement * 1e3, T_pull * 1e-3,
+        T_point * 1e-3, 100 * rel(T_travel, T_point), T_dem * 1e-3, T_lab * 1e-3,
+        surface == "rough" ? "" : " (rough / 2.775)", 100 * rel(T_dem, T_lab));
+    EXPECT_LT(std::abs(rel(T_travel, T_point)), 0.05) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    LabFirstBoxes, PulloutAtTheDemConfinement,
+    ::testing::Values(
+        PipeConfinementSet{"Rough", "fujian_sand_rough_dem_labfirst_full_pipecns.yaml", "rough"},
+        PipeConfinementSet{"Smooth", "fujian_sand_smooth_dem_labfirst_pipecns.yaml", "smooth"}),
+    [](const ::testing::TestParamInfo<PipeConfinementSet>& i) {
+      return std::string(i.param.label);
+    });
 
 // The lab-friction, DEM-shape set reproduces the lab targets it was given (science.md section 4:
 // peak 37.9 and critical 33.5 deg at 34 kPa) within 0.5 deg in its CNL element test (weight 50
@@ -123,7 +193,9 @@ TEST(CalibrationRoughDem, ModelFileNamesItsDemCurves) {
         "fujian_sand_smooth_dem_labfirst.yaml", "dem_rough_labfirst_cyclic.yaml",
         "fujian_sand_rough_dem_labfirst_full.yaml", "fujian_sand_rough_labfirst_full_pullouts.yaml",
         "dem_smooth_labfirst_cyclic.yaml", "fujian_sand_rough_dem_softroll_full.yaml",
-        "fujian_sand_rough_softroll_full_pullouts.yaml"}) {
+        "fujian_sand_rough_softroll_full_pullouts.yaml",
+        "fujian_sand_rough_dem_labfirst_full_pipecns.yaml",
+        "fujian_sand_smooth_dem_labfirst_pipecns.yaml"}) {
     const Calibrated& c = calibrated(name);
     const std::string provenance = io::InputNode::load_file(c.spec.model_out).text("provenance");
     for (const auto& t : c.tests)
