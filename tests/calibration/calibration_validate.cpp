@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -126,15 +127,22 @@ class PulloutAtTheDemConfinement : public ::testing::TestWithParam<PipeConfineme
 TEST_P(PulloutAtTheDemConfinement, SectionMatchesAUniformSectionOfTheDemTest) {
   const Calibrated& c = calibrated(GetParam().spec);
   const std::string surface = GetParam().surface;
-  const std::map<int, double> measured_rough = {{17, 5.63e3}, {34, 9.49e3}, {50, 14.02e3}};
+  auto thesis_case = [](const std::string& surface, int kPa) {
+    return drivers::read_case_file(kRoot / "cases" / "thesis" /
+                                   ("pullout_" + surface + "_" + std::to_string(kPa) + ".yaml"));
+  };
   for (const int kPa : {17, 34, 50}) {
     const std::string name = "pipe_" + std::to_string(kPa);
     const calibration::TestOutcome* t = nullptr;
     for (const auto& o : c.tests)
       if (o.test.name == name) t = &o;
     ASSERT_NE(t, nullptr) << GetParam().spec << " has no test " << name;
-    drivers::CaseDefinition pullout = drivers::read_case_file(
-        kRoot / "cases" / "thesis" / ("pullout_" + surface + "_" + std::to_string(kPa) + ".yaml"));
+    drivers::CaseDefinition pullout = thesis_case(surface, kPa);
+    // The measured rough peak of the case file (the smooth cases leave theirs out: the thesis gives
+    // the smooth peak only as a fraction of the rough one).
+    const std::optional<double> T_rough =
+        (surface == "rough" ? pullout : thesis_case("rough", kPa)).measured.peak_resistance;
+    ASSERT_TRUE(T_rough.has_value()) << "pullout_rough_" << kPa << " has no measured peak";
     pullout.interface = c.model;
     const drivers::PulloutSetup setup = drivers::make_pullout_setup(pullout);
     // The spec's test is at this case's confinement (to the 3 digits it is written with).
@@ -150,8 +158,7 @@ TEST_P(PulloutAtTheDemConfinement, SectionMatchesAUniformSectionOfTheDemTest) {
     const double D = setup.section.D;
     const double T_point = M_PI * D * t->fitted_metrics.peak_tau;
     const double T_dem = M_PI * D * t->dem_metrics.peak_tau;
-    const double T_lab =
-        surface == "rough" ? measured_rough.at(kPa) : measured_rough.at(kPa) / 2.775;
+    const double T_lab = surface == "rough" ? *T_rough : *T_rough / 2.775;
     std::printf(
         "%s-%d: section %.3f kN/m within %.0f mm (%.3f over the pull-out), uniform %.3f "
         "(%+.1f %%); DEM %.3f; measured %.2f%s (DEM %+.1f %%)\n",
