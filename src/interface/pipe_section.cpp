@@ -52,6 +52,8 @@ PipeSection::PipeSection(const InterfaceModel& model, const PipeSectionSetup& se
   for (int i = 0; i < kPoints; ++i)
     points_.emplace_back(model, initial_pressure(i), setup.external);
   w_ = w_committed_ = setup.vertical.displacement_for(setup.weight);
+  scratch_ = points_[0].committed();
+  n_internal_ = scratch_.internal.size();
   substep_committed_ = substep_trial_ = setup.min_substep;
 }
 
@@ -99,26 +101,74 @@ bool PipeSection::trial(double u, std::string& why) {
   return false;
 }
 
-double PipeSection::grid_opening(int k, int i) const {
-  return k == 0 ? points_[i].committed().gradients[1]
-                : chain_[static_cast<std::size_t>(k - 1)].points[i].gradients[1];
+PipeSection::GridPoint PipeSection::committed_grid_point() const {
+  GridPoint g;
+  g.slip = 0.0;
+  g.next = first_substep_;
+  for (int i = 0; i < kPoints; ++i) {
+    g.opening[i] = points_[i].committed().gradients[1];
+    g.forces[i] = points_[i].committed().forces;
+  }
+  return g;
 }
 
-double PipeSection::substep_error(int k, double h) const {
-  const double r = h / grid_step(k);
-  const std::array<PointState, kPoints>* before =
-      k >= 2 ? &chain_[static_cast<std::size_t>(k - 2)].points : nullptr;
-  const std::array<PointState, kPoints>& at = chain_[static_cast<std::size_t>(k - 1)].points;
-  double err = 0.0;
+PipeSection::GridPoint PipeSection::base_grid_point(double slip, double next) const {
+  GridPoint g;
+  g.slip = slip;
+  g.next = next;
   for (int i = 0; i < kPoints; ++i) {
-    const PointState& a = before ? (*before)[i] : points_[i].committed();
+    g.opening[i] = points_[i].base().gradients[1];
+    g.forces[i] = points_[i].base().forces;
+  }
+  return g;
+}
+
+double PipeSection::substep_error(const GridPoint& before, const GridPoint& at, double h) const {
+  const double r = h / (at.slip - before.slip);
+  double err = 0.0;
+  for (int i = 0; i < kPoints; ++i)
     for (int c = 0; c < 2; ++c) {
-      const double last = at[i].forces[c] - a.forces[c];
-      const double now = points_[i].trial_state().forces[c] - at[i].forces[c];
+      const double last = at.forces[i][c] - before.forces[i][c];
+      const double now = points_[i].trial_state().forces[c] - at.forces[i][c];
       err = std::max(err, 0.5 * std::abs(now - r * last));
     }
-  }
   return err / std::max(setup_.sigma_c, 1e3);
+}
+
+void PipeSection::keep_state(int slot, int k, const GridPoint& before, const GridPoint& at) {
+  if (records_.empty()) {
+    records_.resize(kKeptStates + 2);
+    internal_.resize(records_.size() * kPoints * n_internal_);
+  }
+  GridRecord& r = records_[static_cast<std::size_t>(slot)];
+  r.index = k;
+  r.at = at;
+  r.before = before;
+  r.v_max = v_max_trial_;
+  double* q = internal_.data() + static_cast<std::size_t>(slot) * kPoints * n_internal_;
+  for (int i = 0; i < kPoints; ++i) {
+    const PointState& b = points_[i].base();
+    r.u[i] = b.gradients;
+    std::copy(b.internal.begin(), b.internal.end(), q + i * n_internal_);
+  }
+}
+
+void PipeSection::load_state(int slot) {
+  const GridRecord& r = records_[static_cast<std::size_t>(slot)];
+  const double* q = internal_.data() + static_cast<std::size_t>(slot) * kPoints * n_internal_;
+  for (int i = 0; i < kPoints; ++i) {
+    scratch_.gradients = r.u[i];
+    scratch_.forces = r.at.forces[i];
+    std::copy(q + i * n_internal_, q + (i + 1) * n_internal_, scratch_.internal.begin());
+    points_[i].set_base(scratch_);
+  }
+  v_max_trial_ = r.v_max;
+}
+
+void PipeSection::forget_grid() {
+  kept_used_ = 0;
+  tip_index_ = 0;
+  stride_ = 1;
 }
 
 bool PipeSection::grid_substeps(double u, std::string& why) {
@@ -129,61 +179,89 @@ bool PipeSection::grid_substeps(double u, std::string& why) {
   const bool adaptive = setup_.max_substep > setup_.min_substep;
   const double tol = setup_.substep_tolerance;
   if (sign != chain_sign_) {
-    chain_used_ = 0;
+    forget_grid();
     chain_sign_ = sign;
   }
   first_substep_ = sign == direction_committed_ ? substep_committed_ : setup_.min_substep;
-  // Start from the last kept grid state short of u.
-  int k = static_cast<int>(chain_used_);
-  while (k > 0 && grid_slip(k) >= length - eps) --k;
-  auto start_at = [&](int g) {
-    if (g == 0) {
-      for (auto& p : points_) p.restart();
-      v_max_trial_ = v_max_;
-    } else {
-      const GridState& s = chain_[static_cast<std::size_t>(g - 1)];
-      for (int i = 0; i < kPoints; ++i) points_[i].set_base(s.points[i]);
-      v_max_trial_ = s.v_max;
-    }
-  };
+  // Start from the furthest kept grid state short of u: the tip, else a strided one, else the
+  // committed state.
+  const int tip_slot = kKeptStates + 1;
+  int slot = -1;
+  if (tip_index_ > 0 && records_[tip_slot].at.slip < length - eps) {
+    slot = tip_slot;
+  } else {
+    for (int r = kept_used_ - 1; r >= 0 && slot < 0; --r)
+      if (records_[static_cast<std::size_t>(r)].at.slip < length - eps) slot = r;
+  }
+  int k = 0;
+  GridPoint before, at;
+  if (slot < 0) {
+    for (auto& p : points_) p.restart();
+    v_max_trial_ = v_max_;
+    at = committed_grid_point();
+  } else {
+    load_state(slot);
+    const GridRecord& r = records_[static_cast<std::size_t>(slot)];
+    k = r.index;
+    at = r.at;
+    before = r.before;
+  }
   Eigen::Matrix<double, kPoints, 1> guess;
-  // From grid state g, the substep of length h, the openings predicted by the last substep or,
-  // from the committed state, by its dv/du.
-  auto equilibrate_from = [&](int g, double h, std::string& message) {
+  // From grid point `at` (index k), the substep of length h, the openings predicted by the last
+  // substep or, from the committed state, by its dv/du.
+  auto equilibrate_from = [&](double h, std::string& message) {
     for (int i = 0; i < kPoints; ++i)
-      guess(i) = g == 0 ? grid_opening(0, i) + dv_du_committed_[i] * sign * h
-                        : grid_opening(g, i) +
-                              h / grid_step(g) * (grid_opening(g, i) - grid_opening(g - 1, i));
-    return equilibrate(u0 + sign * (grid_slip(g) + h), &guess, message);
+      guess(i) = k == 0 ? at.opening[i] + dv_du_committed_[i] * sign * h
+                        : at.opening[i] +
+                              h / (at.slip - before.slip) * (at.opening[i] - before.opening[i]);
+    return equilibrate(u0 + sign * (at.slip + h), &guess, message);
   };
   // Extend the grid up to u. Each substep takes the length its predecessor set, so where the
   // grid steps end depends on the path alone, never on how far a trial reached.
-  start_at(k);
-  while (grid_slip(k) + grid_next(k) < length - eps) {
+  while (at.slip + at.next < length - eps) {
     if (k >= kMaxGrid) return false;
-    const double h = grid_next(k);
-    if (!equilibrate_from(k, h, why)) return false;
+    const double h = at.next;
+    if (!equilibrate_from(h, why)) return false;
     double next = h;
     if (adaptive && k >= 1) {  // the first substep has no earlier one to compare with
-      const double err = substep_error(k, h);
+      const double err = substep_error(before, at, h);
       const double factor = err > 0.0 ? std::clamp(0.9 * std::sqrt(tol / err), 0.5, 2.0) : 2.0;
       next = std::clamp(h * factor, setup_.min_substep, setup_.max_substep);
     }
     for (int i = 0; i < kPoints; ++i) v_max_trial_[i] = std::max(v_max_trial_[i], opening(i));
     for (auto& p : points_) p.advance();
-    // Grid state k + 1 goes to chain_[k], assigned in place so that the storage of earlier
-    // steps is reused without allocating.
-    if (chain_used_ == chain_.size()) chain_.emplace_back();
-    GridState& g = chain_[chain_used_++];
-    for (int i = 0; i < kPoints; ++i) g.points[i] = points_[i].base();
-    g.v_max = v_max_trial_;
-    g.slip = grid_slip(k) + h;
-    g.next = next;
+    before = at;
+    at = base_grid_point(at.slip + h, next);
     ++k;
+    // Keep every stride-th grid state not kept yet; thin them out when they would be too many.
+    const int last = kept_used_ > 0 ? records_[static_cast<std::size_t>(kept_used_ - 1)].index : 0;
+    if (k % stride_ == 0 && k > last) {
+      keep_state(kept_used_++, k, before, at);
+      if (kept_used_ > kKeptStates) {
+        int kept = 0;
+        for (int r = 0; r < kept_used_; ++r)
+          if (records_[static_cast<std::size_t>(r)].index % (2 * stride_) == 0) {
+            if (r != kept) {
+              std::swap(records_[static_cast<std::size_t>(kept)],
+                        records_[static_cast<std::size_t>(r)]);
+              std::swap_ranges(internal_.begin() + r * kPoints * n_internal_,
+                               internal_.begin() + (r + 1) * kPoints * n_internal_,
+                               internal_.begin() + kept * kPoints * n_internal_);
+            }
+            ++kept;
+          }
+        kept_used_ = kept;
+        stride_ *= 2;
+      }
+    }
   }
-  if (!equilibrate_from(k, length - grid_slip(k), why)) return false;
+  if (k > tip_index_) {
+    keep_state(tip_slot, k, before, at);
+    tip_index_ = k;
+  }
+  if (!equilibrate_from(length - at.slip, why)) return false;
   for (int i = 0; i < kPoints; ++i) v_max_trial_[i] = std::max(v_max_trial_[i], opening(i));
-  substep_trial_ = grid_next(k);
+  substep_trial_ = at.next;
   return true;
 }
 
@@ -276,7 +354,7 @@ bool PipeSection::equilibrate(double u, const Eigen::Matrix<double, kPoints, 1>*
 
 void PipeSection::update() {
   if (linear_) return;  // the points keep the state the linearisation is taken about
-  chain_used_ = 0;
+  forget_grid();
   T_committed_ = resistance();
   dT_du_committed_ = dT_du_;
   linearisable_ = true;
@@ -316,7 +394,7 @@ void PipeSection::restore(const double*& in) {
   v_max_trial_ = v_max_;
   w_committed_ = *in++;
   w_ = w_committed_;
-  chain_used_ = 0;
+  forget_grid();
   linearisable_ = *in++ != 0.0;
   T_committed_ = *in++;
   dT_du_committed_ = *in++;

@@ -58,7 +58,8 @@ class PipeSection {
  public:
   static constexpr int kPoints = 5;
   static constexpr int kMaxSubsteps = 1024;
-  static constexpr int kMaxGrid = 1 << 16;  ///< longest chain of grid substeps kept per trial
+  static constexpr int kMaxGrid = 1 << 16;  ///< most grid substeps of one trial
+  static constexpr int kKeptStates = 16;    ///< most strided grid states kept (see grid_substeps)
   static const std::array<const char*, kPoints>& point_names();
 
   PipeSection(const InterfaceModel& model, const PipeSectionSetup& setup);
@@ -87,6 +88,8 @@ class PipeSection {
   /// Substeps integrated (section equilibria solved) since construction: a cost measure for
   /// benchmarks and tests, not part of the state.
   long integrated_substeps() const { return integrated_substeps_; }
+  /// Grid states kept for the next trials since the last commit (at most kKeptStates + 1).
+  int kept_grid_states() const { return kept_used_ + (tip_index_ > 0 ? 1 : 0); }
   /// Initial contact pressure of point i before shearing (Pa).
   double initial_pressure(int i) const { return sigma0_[i] + phi_[i] * setup_.weight; }
 
@@ -96,21 +99,32 @@ class PipeSection {
   /// given the largest opening reached so far v_max (m).
   double surroundings(double v, double v_max, double& slope) const;
   /// Integrates from the committed state to slip u in substeps on the grid from the committed
-  /// slip (see min_substep), then one last substep to u. The grid depends only on the path, and
-  /// its states are kept until the next commit: a structural solver's next Newton iterate in the
-  /// same direction starts from the last one below it, with the same result as integrating the
-  /// whole way again.
+  /// slip (see min_substep), then one last substep to u. The grid depends only on the path. A
+  /// structural solver's next Newton iterate in the same direction starts from the furthest kept
+  /// grid state short of it, with the same result as integrating the whole way again: the kept
+  /// states are the furthest one reached (the tip) and every stride-th one, at most kKeptStates;
+  /// when they would be more, every other one is dropped and the stride doubles. So a section
+  /// holds a bounded number of states (kilobytes) whatever the length of its trials.
   bool grid_substeps(double u, std::string& why);
-  // Grid state k (0: the committed state): opening of point i (m), slip from the committed
-  // slip (m), length of the substep that ended there and of the one that follows (m).
-  double grid_opening(int k, int i) const;
-  double grid_slip(int k) const { return k == 0 ? 0.0 : chain_[k - 1].slip; }
-  double grid_step(int k) const { return grid_slip(k) - grid_slip(k - 1); }
-  double grid_next(int k) const { return k == 0 ? first_substep_ : chain_[k - 1].next; }
-  /// Local error estimate of the substep of length h from grid state k >= 1 just integrated
-  /// (the points' trial states), relative to sigma_c: 0.5 |dx_h - (h / h_k) dx_k| for the
-  /// points' shear stress and contact pressure, dx the increments over the two substeps.
-  double substep_error(int k, double h) const;
+  /// What the substep from a grid state needs of it and of the grid state before it.
+  struct GridPoint {
+    double slip = 0.0;                                    // distance from the committed slip (m)
+    double next = 0.0;                                    // length of the substep that follows (m)
+    std::array<double, kPoints> opening{};                // points' normal openings (m)
+    std::array<std::array<double, 2>, kPoints> forces{};  // points' [tau, sigma_n] (Pa)
+  };
+  GridPoint committed_grid_point() const;
+  /// The grid point of the points' base states at `slip`, with the next substep `next` (m).
+  GridPoint base_grid_point(double slip, double next) const;
+  /// Local error estimate of the substep of length h from grid point `at` just integrated (the
+  /// points' trial states), relative to sigma_c: 0.5 |dx_h - (h / h_at) dx_at| for the points'
+  /// shear stress and contact pressure, dx_at the increment from `before` to `at`.
+  double substep_error(const GridPoint& before, const GridPoint& at, double h) const;
+  /// Record slot r (0..kKeptStates for the strided states, kKeptStates + 1 for the tip) takes
+  /// the points' base states at grid index k; load_state makes slot r the points' base again.
+  void keep_state(int slot, int k, const GridPoint& before, const GridPoint& at);
+  void load_state(int slot);
+  void forget_grid();  ///< drops the kept grid states (a commit, a reversal, a restore)
   /// Integrates from the committed state to slip u in n equal substeps (the fallback when a grid
   /// substep fails).
   bool substeps(double u, int n, std::string& why);
@@ -138,15 +152,23 @@ class PipeSection {
   double substep_trial_ = 0.0;  // the same for the last trial (its direction: chain_sign_)
   double first_substep_ = 0.0;  // the first grid substep of the current trials (m)
   long integrated_substeps_ = 0;
-  struct GridState {
-    std::array<PointState, kPoints> points;  // the points' states at the grid slip
-    std::array<double, kPoints> v_max;       // largest openings up to there (m)
-    double slip = 0.0;                       // distance from the committed slip (m)
-    double next = 0.0;                       // length of the substep that follows (m)
+  // Kept grid states (see grid_substeps), all of the direction chain_sign_ (+1 or -1) from the
+  // committed slip: records 0..kept_used_ - 1 at grid indices stride_, 2 stride_, ... and the
+  // tip (record kKeptStates + 1) when tip_index_ > 0. Storage is allocated once and reused.
+  struct GridRecord {
+    int index = 0;                                   // grid index k (-)
+    GridPoint at, before;                            // grid points k and k - 1
+    std::array<double, kPoints> v_max{};             // largest openings up to k (m)
+    std::array<std::array<double, 2>, kPoints> u{};  // points' gradients at k (m)
   };
-  std::vector<GridState> chain_;  // grid states 1..chain_used_ from the committed slip, in the
-  std::size_t chain_used_ = 0;    // direction chain_sign_ (+1 or -1); storage beyond
-  double chain_sign_ = 0.0;       // chain_used_ is kept for reuse
+  std::vector<GridRecord> records_;  // kKeptStates + 2 records
+  std::vector<double> internal_;     // their points' internal variables, record after record
+  std::size_t n_internal_ = 0;       // internal variables per point
+  PointState scratch_;               // a point state rebuilt from a record
+  int kept_used_ = 0;
+  int stride_ = 1;
+  int tip_index_ = 0;
+  double chain_sign_ = 0.0;
   // The linearisation about the committed state (linear_slip): whether there is one, whether
   // the last trial used it, its force and tangent.
   bool linearisable_ = false;

@@ -41,11 +41,30 @@ PetscErrorCode ordered_norm(Vec v, PetscInt block, PetscReal* norm) {
 
 namespace {
 
+/// Largest |y| over the first `translations` dofs of every node (same on every rank: a maximum
+/// does not depend on the order of its reduction).
+PetscErrorCode largest_translation(Vec y, PetscInt block, PetscInt translations, PetscReal* m) {
+  PetscFunctionBeginUser;
+  PetscInt n;
+  PetscCall(VecGetLocalSize(y, &n));
+  const PetscScalar* a;
+  PetscCall(VecGetArrayRead(y, &a));
+  PetscReal local = 0.0;
+  for (PetscInt i = 0; i < n; i += block)
+    for (PetscInt c = 0; c < translations; ++c) local = std::max(local, std::abs(a[i + c]));
+  PetscCall(VecRestoreArrayRead(y, &a));
+  MPI_Comm comm;
+  PetscCall(PetscObjectGetComm(reinterpret_cast<PetscObject>(y), &comm));
+  PetscCallMPI(MPI_Allreduce(&local, m, 1, MPIU_REAL, MPI_MAX, comm));
+  PetscFunctionReturn(0);
+}
+
 /// Backtracking on |F(x - lambda y)| from lambda = 1 (Dennis and Schnabel's quadratic, then
 /// cubic, interpolation, as PETSc's bt), SNESLINESEARCHSHELL's user function.
 PetscErrorCode ordered_backtracking(SNESLineSearch ls, void* ctx) {
   PetscFunctionBeginUser;
-  const PetscInt block = static_cast<OrderedNewton*>(ctx)->block;
+  const OrderedNewton& newton = *static_cast<OrderedNewton*>(ctx);
+  const PetscInt block = newton.block;
   constexpr PetscReal kAlpha = 1e-4;  // Armijo: sufficient decrease of |F|^2 / 2
   constexpr int kMaxCuts = 40;        // lambda down to about 1e-12 at least
   constexpr PetscReal kMinLambda = 1e-12;
@@ -58,6 +77,14 @@ PetscErrorCode ordered_backtracking(SNESLineSearch ls, void* ctx) {
   // phi(lambda) = |F(x - lambda y)|^2 / 2, phi(0) = f0^2 / 2, phi'(0) = -f0^2 (Newton step).
   const PetscReal phi0 = 0.5 * f0 * f0, slope = -f0 * f0;
   PetscReal lambda = 1.0, g = std::numeric_limits<PetscReal>::infinity();
+  // A Newton step that would move a node further than max_translation starts shortened (where
+  // the soil's tangent softens to zero the linearised pipe is nearly free, and its step
+  // unbounded): the direction is kept, so the step is a damped Newton step.
+  if (newton.translations > 0 && std::isfinite(newton.max_translation)) {
+    PetscReal longest = 0.0;
+    PetscCall(largest_translation(Y, block, newton.translations, &longest));
+    if (longest > newton.max_translation) lambda = newton.max_translation / longest;
+  }
   PetscReal lambda_prev = 0.0, phi_prev = 0.0;  // the last finite trial, for the cubic
   bool accepted = false;
   for (int cut = 0; cut <= kMaxCuts && lambda >= kMinLambda; ++cut) {

@@ -158,6 +158,7 @@ void PipelineAnalysis::setup_system() {
   // Line search and convergence test on norms summed in node order: one rank and several take
   // the same steps (PETSc's bt line search rounds its reductions by partition).
   ordered_newton_.block = kDofsPerNode;
+  ordered_newton_.translations = 3;
   petsc_check(use_ordered_newton(snes_, &ordered_newton_), "use_ordered_newton");
   // Residuals are nodal forces (N) and moments (N m): atol 1e-6 is far below engineering
   // interest and well above round-off for kilometre pipes.
@@ -193,10 +194,16 @@ void PipelineAnalysis::setup_system() {
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_easy_iterations", &easy_iterations_, &set),
               "options");
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_max_cuts", &max_cuts_, &set), "options");
+  ordered_newton_.max_translation = setup_.pipe.D;
+  petsc_check(PetscOptionsGetReal(nullptr, prefix, "-aspi_max_translation",
+                                  &ordered_newton_.max_translation, &set),
+              "options");
   for (const std::string& option : case_options)
     petsc_check(PetscOptionsClearValue(nullptr, option.c_str()), "PetscOptionsClearValue");
   if (!(dlambda_min_ > 0.0) || !(growth_ >= 1.0))
     throw std::invalid_argument("-aspi_dlambda_min must be > 0 and -aspi_growth >= 1");
+  if (!(ordered_newton_.max_translation > 0.0))
+    throw std::invalid_argument("-aspi_max_translation must be > 0 (m)");
 }
 
 void PipelineAnalysis::set_loads(int stage, double lambda) {

@@ -91,7 +91,10 @@ using StepObserver = std::function<void(const StepRecord&, const Profile&)>;
 /// records results. Soil states are committed only after convergence; a failed increment is cut.
 /// Solver knobs are PETSc options under the setup's prefix: the usual -snes_*, -ksp_*, -pc_*,
 /// and -aspi_dlambda_min (smallest load-factor increment, 1e-6), -aspi_growth (increase after
-/// an easy increment, 1.5), -aspi_easy_iterations (4), -aspi_max_cuts (20).
+/// an easy increment, 1.5), -aspi_easy_iterations (4), -aspi_max_cuts (20) and
+/// -aspi_max_translation (longest node displacement of one Newton update, m; the pipe diameter
+/// D: a longer Newton step, as where the soil's tangent softens to zero and leaves the
+/// linearised pipe nearly free, is shortened to it).
 class PipelineAnalysis {
  public:
   /// Thrown by run() after a requested stop (signal), once the checkpoint is written.

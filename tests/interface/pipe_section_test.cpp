@@ -303,6 +303,35 @@ TEST(PipeSection, ReusedGridStatesGiveTheFreshAnswer) {
   EXPECT_EQ(iterated.resistance(), fresh.resistance());
 }
 
+// A trial thousands of grid substeps long keeps a bounded number of grid states (the strided
+// ones thinned as they pass kKeptStates, and the furthest), and the iterates that follow it, in
+// either direction and after the strided states were thinned, still give the fresh answer.
+TEST(PipeSection, KeepsBoundedGridStatesAndStillGivesTheFreshAnswer) {
+  const CnsInterfaceModel model(rough_sand());
+  PipeSectionSetup setup = hot_pipe_section();
+  setup.min_substep = setup.max_substep = 1e-5;  // uniform: 2000 grid substeps to 20 mm
+  auto loaded = [&] {
+    PipeSection s(model, setup);
+    std::string why;
+    EXPECT_TRUE(s.trial(1e-3, why)) << why;
+    s.update();
+    return s;
+  };
+  PipeSection iterated = loaded();
+  std::string why;
+  for (const double u : {21e-3, 7.77e-3, 20.5e-3, 13.3e-3, 30e-3, 2e-3, 29.9e-3, -3e-3, 1.2e-3}) {
+    ASSERT_TRUE(iterated.trial(u, why)) << why;
+    EXPECT_LE(iterated.kept_grid_states(), PipeSection::kKeptStates + 1) << "u " << u;
+    PipeSection fresh = loaded();
+    ASSERT_TRUE(fresh.trial(u, why)) << why;
+    EXPECT_EQ(iterated.resistance(), fresh.resistance()) << "u " << u;
+    EXPECT_EQ(iterated.resistance_tangent(), fresh.resistance_tangent()) << "u " << u;
+    EXPECT_EQ(iterated.settlement(), fresh.settlement()) << "u " << u;
+  }
+  // The furthest trial (29 mm from the commit) needed 2900 grid states; far fewer were kept.
+  EXPECT_GE(iterated.kept_grid_states(), PipeSection::kKeptStates / 2);
+}
+
 // Increments below linear_slip (a pipeline's anchored stretches) take the committed tangent;
 // the points stay where they were, so the next real increment integrates all the way from there.
 TEST(PipeSection, TinyIncrementsTakeTheCommittedTangent) {

@@ -71,6 +71,34 @@ TEST(PipelineAnalysis, CutsTheStepWhenASpringFailsAndReachesTheSameAnswer) {
   EXPECT_NEAR(cut.profile().u.front().ux, reference.profile().u.front().ux, 1e-10);
 }
 
+// -aspi_max_translation shortens a Newton update that would move a node further: the linear
+// problem that Newton solves in one update (the free end moves 11.5 mm) then takes at least
+// 11.5 damped updates of 1 mm, and reaches the same answer.
+TEST(PipelineAnalysis, ShortensNewtonUpdatesToTheLongestTranslation) {
+  PipelineAnalysis reference(thermal(linear(5e6), 1));
+  reference.run();
+  PipelineSetup s = thermal(linear(5e6), 1);
+  s.options_prefix = "maxtranslation_";
+  s.petsc_options = {{"aspi_max_translation", "1e-3"}};
+  PipelineAnalysis limited(s);
+  limited.run();
+  ASSERT_EQ(reference.history().size(), 1u);
+  ASSERT_EQ(limited.history().size(), 1u);
+  EXPECT_LE(reference.history().back().newton_iterations, 2);
+  EXPECT_GE(limited.history().back().newton_iterations, 12);
+  if (limited.rank() != 0) return;
+  EXPECT_GT(std::abs(reference.profile().u.front().ux), 11e-3);
+  EXPECT_NEAR(limited.profile().u.front().ux, reference.profile().u.front().ux, 1e-10);
+}
+
+TEST(PipelineAnalysis, RefusesANonPositiveLongestTranslation) {
+  PipelineSetup s = thermal(linear(5e6), 1);
+  s.options_prefix = "badtranslation_";
+  s.petsc_options = {{"aspi_max_translation", "0"}};
+  PipelineAnalysis a(s);
+  EXPECT_THROW(a.run(), std::invalid_argument);
+}
+
 TEST(PipelineAnalysis, FailsWithAComputationErrorBelowTheSmallestStep) {
   PipelineAnalysis a(
       thermal([](double) { return std::make_unique<StepLimitedSpring>(5e6, 1e-9); }, 1));
