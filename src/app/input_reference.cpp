@@ -1,4 +1,4 @@
-// The input reference: every input schema as Markdown, and the generated block of README.md.
+// The input reference: every input schema as Markdown, and the block of docs/input_reference.md.
 #include "app/input_reference.hpp"
 
 #include <stdexcept>

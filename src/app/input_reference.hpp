@@ -1,4 +1,4 @@
-// The input reference: every input schema of aspi as one Markdown text, and README's copy of it.
+// The input reference: every input schema of aspi as one Markdown text, and its copy in docs/.
 #pragma once
 
 #include <optional>
@@ -17,7 +17,7 @@ std::vector<const io::InputSchema*> input_schemas();
 /// prints. std::invalid_argument names an unknown id and the known ones.
 std::string input_reference_markdown(const std::vector<std::string>& ids = {});
 
-/// The marker lines around the generated reference in README.md.
+/// The marker lines around the generated reference in docs/input_reference.md.
 inline const char* const kReferenceBegin = "<!-- BEGIN generated: aspi keys -->";
 inline const char* const kReferenceEnd = "<!-- END generated: aspi keys -->";
 

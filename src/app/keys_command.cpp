@@ -1,5 +1,5 @@
 // `aspi keys`: prints the input reference generated from the readers' own schemas, or puts it
-// into README.md between its marker lines.
+// into docs/input_reference.md between its marker lines.
 #include "app/keys_command.hpp"
 
 #include <cstdio>
@@ -22,15 +22,16 @@ CLI::App* add_keys_command(CLI::App& app, KeysOptions& options) {
   keys->add_option("kind", options.kinds,
                    "Only these kinds: case, soil, interface, pipeline, calibration (default all)");
   auto* readme = keys->add_option(
-      "--readme", options.readme,
-      "Write the full reference into this file between its lines '<!-- BEGIN generated: aspi "
-      "keys -->' and '<!-- END generated: aspi keys -->' instead of printing it");
-  keys->add_flag("--quiet,-q", options.quiet, "Print errors only (with --readme)");
+      "--doc,--readme", options.readme,
+      "Write the full reference into this file (docs/input_reference.md) between its lines "
+      "'<!-- BEGIN generated: aspi keys -->' and '<!-- END generated: aspi keys -->' instead of "
+      "printing it (--readme is an old name)");
+  keys->add_flag("--quiet,-q", options.quiet, "Print errors only (with --doc)");
   readme->excludes(keys->get_option("kind"));
   keys->footer(
-      "Examples:\n  aspi keys pipeline\n  aspi keys --readme README.md\n\n"
+      "Examples:\n  aspi keys pipeline\n  aspi keys --doc docs/input_reference.md\n\n"
       "The reference is generated from the same tables the readers check keys against, so a key\n"
-      "is accepted only where it is documented. README.md's input reference is this output;\n"
+      "is accepted only where it is documented. docs/input_reference.md is this output;\n"
       "a test fails when they differ. Exit codes: 0 ok, 2 unknown kind or no markers in the file.");
   return keys;
 }
@@ -51,7 +52,7 @@ int keys_command(const KeysOptions& options) {
   namespace fs = std::filesystem;
   std::ifstream in(options.readme, std::ios::binary);
   if (!in) {
-    core::log_error("key '--readme': cannot read '" + options.readme + "'");
+    core::log_error("key '--doc': cannot read '" + options.readme + "'");
     return core::kExitInput;
   }
   std::ostringstream text;
@@ -60,7 +61,7 @@ int keys_command(const KeysOptions& options) {
   try {
     updated = with_generated_reference(text.str(), reference);
   } catch (const std::invalid_argument& e) {
-    core::log_error("key '--readme': " + options.readme + ": " + e.what());
+    core::log_error("key '--doc': " + options.readme + ": " + e.what());
     return core::kExitInput;
   }
   try {

@@ -17,7 +17,7 @@ struct KeysOptions {
 /// Registers the `keys` subcommand on `app`, filling `options`; returns it.
 CLI::App* add_keys_command(CLI::App& app, KeysOptions& options);
 
-/// Prints the reference of the chosen kinds on stdout, or (with --readme) rewrites the text
+/// Prints the reference of the chosen kinds on stdout, or (with --doc) rewrites the text
 /// between the generated-reference markers of that file. Returns 0, or 2 for an unknown kind or
 /// a file without the markers.
 int keys_command(const KeysOptions& options);

@@ -1,4 +1,4 @@
-// Unit tests of app/input_reference.hpp: README's input reference is the generated one, and every
+// Unit tests of app/input_reference.hpp: docs/input_reference.md is the generated one, and every
 // key the schemas document is one a reader accepts (read all of cases/, models/ and variants).
 #include "app/input_reference.hpp"
 
@@ -37,14 +37,15 @@ std::vector<fs::path> yaml_files(const fs::path& dir) {
   return out;
 }
 
-TEST(InputReference, ReadmeHoldsTheGeneratedReference) {
-  const std::string readme = read_text(kSource / "README.md");
-  const auto block = generated_reference(readme);
-  ASSERT_TRUE(block.has_value()) << "README.md has no lines '" << kReferenceBegin << "' and '"
-                                 << kReferenceEnd << "'";
+TEST(InputReference, DocsHoldTheGeneratedReference) {
+  const fs::path file = kSource / "docs" / "input_reference.md";
+  const std::string doc = read_text(file);
+  const auto block = generated_reference(doc);
+  ASSERT_TRUE(block.has_value()) << file.string() << " has no lines '" << kReferenceBegin
+                                 << "' and '" << kReferenceEnd << "'";
   EXPECT_TRUE(*block == input_reference_markdown())
-      << "README.md's input reference differs from `aspi keys`; regenerate it with\n  "
-      << ASPI_BINARY_DIR << "/aspi keys --readme " << (kSource / "README.md").string();
+      << "docs/input_reference.md differs from `aspi keys`; regenerate it with\n  "
+      << ASPI_BINARY_DIR << "/aspi keys --doc " << file.string();
 }
 
 TEST(InputReference, BlockRoundTripsAndNeedsMarkers) {
