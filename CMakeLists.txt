@@ -43,6 +43,17 @@ add_subdirectory(dem_reference)
 add_subdirectory(src/calibration)
 add_subdirectory(src/app)
 
+# --- install: the two commands under bin/, their data under share/aspi ------------------------
+# An installed aspi finds cases/, models/, docs/ and the stored DEM curves there, from its own
+# location (src/app/data_root.hpp); ASPI_DATA overrides. tests/app/install_test.cpp checks it.
+include(GNUInstallDirs)
+install(TARGETS aspi aspi-dem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(ASPI_INSTALL_DATA ${CMAKE_INSTALL_DATADIR}/aspi)
+install(DIRECTORY cases models docs DESTINATION ${ASPI_INSTALL_DATA})
+install(DIRECTORY dem_reference/results/calibration
+  DESTINATION ${ASPI_INSTALL_DATA}/dem_reference/results)
+install(FILES README.md DESTINATION ${ASPI_INSTALL_DATA})
+
 if(ASPI_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -11,8 +11,13 @@ if(TARGET CLI11::CLI11)
 endif()
 target_compile_options(aspi_app PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(aspi_app PUBLIC ASPI_VERSION="${PROJECT_VERSION}")
-# `aspi validate` finds cases/thesis of the source tree it was built from.
-target_compile_definitions(aspi_app PRIVATE ASPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Data (cases/, models/, docs/, the DEM store): an installed aspi finds it in share/aspi beside
+# its bin/ (app/data_root.hpp), a built one in the source tree; ASPI_DATA overrides both.
+include(GNUInstallDirs)
+file(RELATIVE_PATH _data_from_bin "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+  "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/aspi")
+target_compile_definitions(aspi_app PRIVATE ASPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ASPI_DATA_FROM_BIN="${_data_from_bin}")
 add_executable(aspi main.cpp)
 target_link_libraries(aspi PRIVATE aspi_app)
 set_target_properties(aspi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

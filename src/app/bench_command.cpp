@@ -10,6 +10,7 @@
 #include <exception>
 #include <sstream>
 
+#include "app/data_root.hpp"
 #include "app/error_report.hpp"
 #include "app/petsc_session.hpp"
 #include "app/pipeline_case.hpp"
@@ -99,8 +100,8 @@ int bench_pipeline_command(const BenchOptions& options) {
     PetscSession petsc;
     const auto t0 = std::chrono::steady_clock::now();
     // The pseudo file sits in cases/pipeline so that the model path resolves as in a case.
-    const PipelineCase c = read_pipeline_case(
-        io::InputNode::from_string(yaml, ASPI_SOURCE_DIR "/cases/pipeline/bench.yaml"));
+    const PipelineCase c = read_pipeline_case(io::InputNode::from_string(
+        yaml, (data_root() / "cases" / "pipeline" / "bench.yaml").string()));
     const auto t1 = std::chrono::steady_clock::now();
     pipeline::PipelineAnalysis analysis(c.setup);
     int ranks = 1;

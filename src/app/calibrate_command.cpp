@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "app/data_root.hpp"
 #include "app/error_report.hpp"
 #include "app/report_calibration.hpp"
 #include "app/report_command.hpp"
@@ -24,7 +25,7 @@ namespace aspi::app {
 namespace fs = std::filesystem;
 
 std::string default_calibration_store() {
-  return (fs::path(ASPI_SOURCE_DIR) / "dem_reference" / "results" / "calibration").string();
+  return (data_root() / "dem_reference" / "results" / "calibration").string();
 }
 
 CLI::App* add_calibrate_command(CLI::App& app, CalibrateOptions& options) {
