@@ -6,21 +6,17 @@
 #include <filesystem>
 
 #include "app/case_runner.hpp"
+#include "app/data_root.hpp"
 #include "app/error_report.hpp"
+#include "app/validation_document.hpp"
 #include "app/validation_table.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
 
-#ifndef ASPI_SOURCE_DIR
-#error "ASPI_SOURCE_DIR must name the source tree (src/app/CMakeLists.txt defines it)"
-#endif
-
 namespace aspi::app {
 
-std::string default_validation_cases() {
-  return (std::filesystem::path(ASPI_SOURCE_DIR) / "cases" / "thesis").string();
-}
+std::string default_validation_cases() { return (data_root() / "cases" / "thesis").string(); }
 
 CLI::App* add_validate_command(CLI::App& app, ValidateOptions& options) {
   CLI::App* validate = app.add_subcommand(
@@ -28,18 +24,53 @@ CLI::App* add_validate_command(CLI::App& app, ValidateOptions& options) {
       "Compare aspi with the thesis pull-out tests, ALA 2001 and the thesis closed form");
   options.cases = default_validation_cases();
   validate->add_option("--cases", options.cases, "Folder of case files")->capture_default_str();
-  validate->add_option("--json", options.json, "Also write the table as JSON to this file");
+  auto* json =
+      validate->add_option("--json", options.json, "Also write the table as JSON to this file");
+  validate
+      ->add_option("--doc", options.doc,
+                   "Write the validation document (Markdown, docs/validation.md) to this file "
+                   "instead: every case of --cases and every calibration against its stored "
+                   "DEM curves")
+      ->excludes(json);
   validate->add_option("--threads,-j", options.threads, "Cases run in parallel")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   validate->add_flag("--quiet,-q", options.quiet, "Print errors only (no table)");
   validate->footer(
-      "Example:\n  aspi validate --json runs/validation.json\n\n"
+      "Examples:\n  aspi validate --json runs/validation.json\n"
+      "  aspi validate --doc docs/validation.md\n\n"
       "Runs every case of the folder whose `measured:` gives a peak_resistance and prints, for\n"
       "the dry and the unsaturated sets: test, measured T, aspi T, ALA 2001 T and the thesis\n"
-      "closed-form T (kN/m), and the RMSE of T/(pi D) (kPa) per column.");
+      "closed-form T (kN/m), and the RMSE of T/(pi D) (kPa) per column. --doc writes the whole\n"
+      "comparison with the measurements and the DEM as docs/validation.md (a test checks it).");
   return validate;
 }
+
+namespace {
+
+int write_validation_document(const ValidateOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path data = data_root();
+  std::string text;
+  try {
+    text = validation_document(options.cases, data / "cases" / "calibration",
+                               data / "dem_reference" / "results" / "calibration", options.threads);
+  } catch (...) {
+    core::log_error(one_line_message(std::current_exception()));
+    return exit_code_for(std::current_exception(), Phase::input);
+  }
+  try {
+    const fs::path file = fs::absolute(options.doc);
+    io::RunDirectory(file.parent_path()).write(file.filename().string(), text);
+  } catch (...) {
+    core::log_error(one_line_message(std::current_exception()));
+    return exit_code_for(std::current_exception(), Phase::output);
+  }
+  core::log_info("validation document written to " + options.doc);
+  return core::kExitOk;
+}
+
+}  // namespace
 
 int validate_command(const ValidateOptions& options) {
   core::set_log_level(options.quiet ? core::LogLevel::quiet : core::LogLevel::normal);
@@ -53,6 +84,7 @@ int validate_command(const ValidateOptions& options) {
     }
     files = validation_case_files(options.cases);
   }
+  if (!options.doc.empty()) return write_validation_document(options);
   if (files.empty()) {
     core::log_error("key '--cases': no case with a measured peak_resistance in '" + options.cases +
                     "'");

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "app/case_runner.hpp"
+#include "app/validation_document.hpp"
 #include "app/validation_table.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
@@ -290,6 +293,33 @@ TEST_P(ThesisProgramme, AspiBeatsBothBaselinesOnEachSet) {
   }
   EXPECT_EQ(table.dry.tests.size(), 3u);
   EXPECT_EQ(table.unsaturated.tests.size(), 2u);
+}
+
+// docs/validation.md is what `aspi validate --doc` writes from the code: the results of every
+// thesis case (the ones this binary has run anyway) and the calibrated models against the stored
+// DEM curves, formatted by the same function.
+TEST_P(ThesisProgramme, ValidationDocumentIsCurrent) {
+  if (programme().replaces()) GTEST_SKIP() << "the document shows the case files' models";
+  const std::vector<std::string> names = all_thesis_cases();
+  programme().need(names);
+  std::vector<BatchOutcome> outcomes;
+  for (const auto& name : names) outcomes.push_back(programme().outcome(name));
+  const fs::path root(ASPI_SOURCE_DIR);
+  const std::string generated = validation_markdown(
+      outcomes, dem_comparisons(root / "cases" / "calibration",
+                                root / "dem_reference" / "results" / "calibration"));
+  const fs::path file = root / "docs" / "validation.md";
+  std::ifstream in(file, std::ios::binary);
+  const std::string committed((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+  EXPECT_TRUE(generated == committed)
+      << file.string() << " differs from what the code computes; regenerate it with\n  "
+      << ASPI_BINARY_DIR << "/aspi validate --doc " << file.string();
+  if (generated != committed) {
+    const fs::path fresh = fs::path(ASPI_BINARY_DIR) / "validation.generated.md";
+    std::ofstream(fresh, std::ios::binary) << generated;
+    std::printf("generated document written to %s\n", fresh.string().c_str());
+  }
 }
 
 }  // namespace
