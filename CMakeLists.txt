@@ -30,7 +30,7 @@ find_package(SUNDIALS 6 REQUIRED)
 
 include(cmake/aspi_module.cmake)
 
-# --- modules: one library target each; the dependency rule of design.md is enforced by linking --
+# --- modules: one library target each; the dependency rule of docs/design.md is enforced by linking --
 add_subdirectory(src/core)
 add_subdirectory(src/io)
 add_subdirectory(src/soil)

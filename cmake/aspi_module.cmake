@@ -3,7 +3,7 @@
 # aspi_module(NAME <name> [DEPS <targets...>] [PUBLIC_DEPS <targets...>])
 # Builds aspi_<name> (alias aspi::<name>) from every .cpp in the current folder. Headers are
 # included as "<module>/<file>.hpp" from src/. Only the listed dependencies are visible, so an
-# include that design.md forbids fails to compile.
+# include that docs/design.md forbids fails to compile.
 function(aspi_module)
   cmake_parse_arguments(M "" "NAME" "DEPS;PUBLIC_DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -1,4 +1,4 @@
-# Cyclic virtual tests (issue 5 section 1: "monotonic and cyclic", and CNS at suction): the rough
+# Cyclic virtual tests (monotonic and cyclic, and CNS at suction): the rough
 # reduced DEM box of dem_rough_pendular.yaml (R_n 1.01, about 725 particles of 1-2 mm) sheared
 # two-way under CNS (34 kPa, 50 kPa/mm, the stiffness of the monotonic cns_34 test) with an
 # amplitude of 1 mm for 5 cycles, dry and at 100 kPa suction (pendular Laplace-Young bridges,

@@ -1,4 +1,4 @@
-# Two-way CNS cycles in the lab-first DEM box (issue 5 section 1: monotonic and cyclic in the
+# Two-way CNS cycles in the lab-first DEM box (monotonic and cyclic tests in one
 # matrix): the box, DEM and monotonic tests of fujian_sand_rough_dem_labfirst.yaml (seeds 1 and 2;
 # its fitted model is the start here) and two cyclic tests at CNS 34 kPa, 50 kPa/mm: 4 two-way
 # cycles of 2.5 mm (40 mm of travel, R-34-A2.5's amplitude) and 3 of 10 mm (120 mm, R-34-A10's).
@@ -13,7 +13,7 @@ start_model: ../../models/interfaces/fujian_sand_rough_dem_labfirst.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem_labfirst_cyclic.yaml
 dem:
   specimen: {length: 25.515 mm, width: 25.52 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -22,7 +22,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 50 mm/s, displacement: 10 mm}

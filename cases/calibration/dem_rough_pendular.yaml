@@ -1,9 +1,9 @@
-# Suction in the virtual laboratory (issue 5 sections 1 and 3): the rough reduced DEM box of
+# Suction in the virtual laboratory (suction-controlled capillary bridges): the rough reduced DEM box of
 # fujian_sand_rough.yaml (R_n 1.01, 17.01 x 12.76 x 10 mm, about 725 particles of 1-2 mm) sheared
 # under CNL 34 kPa dry and at suctions of 50 to 1000 kPa, with suction-controlled Laplace-Young
-# bridges (pendular regime, science.md section 6).
+# bridges (pendular regime, docs/theory.md section 8).
 #
-# Capillary scale: by the scaling law (science.md section 6) the DEM's surface tension is the
+# Capillary scale: by the scaling law (docs/theory.md section 8) the DEM's surface tension is the
 # prototype liquid's times the particle-size scale f_s. The 1-2 mm particles are zone A of the
 # thesis's clayey-sand DEM (0.01-0.02 mm at f_s = 100, gamma_t = 0.073 f_s N/m), so f_s = 100 here:
 # the capillary stress and the degree of saturation are those of a 0.01-0.02 mm soil. At the sand's
@@ -31,7 +31,7 @@ start_model: ../../models/interfaces/fujian_sand_rough_dem.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem_pendular.yaml
 dem:
   specimen: {length: 17.01 mm, width: 12.76 mm, height: 10 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.40}
-  soil:                      # science.md section 6, soil column (the clayey-sand DEM has the same)
+  soil:                      # docs/theory.md section 8, soil column (the clayey-sand DEM has the same)
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3

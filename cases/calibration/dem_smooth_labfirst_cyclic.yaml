@@ -1,5 +1,5 @@
-# Two-way CNS cycles in the lab-first smooth DEM box (issue 5 section 1: monotonic and cyclic in
-# the matrix), as dem_rough_labfirst_cyclic.yaml does for the rough surface: the box, DEM and
+# Two-way CNS cycles in the lab-first smooth DEM box (monotonic and cyclic tests in
+# one matrix), as dem_rough_labfirst_cyclic.yaml does for the rough surface: the box, DEM and
 # monotonic tests of fujian_sand_smooth_dem_labfirst.yaml (its fitted model is the start here) and
 # two cyclic tests at CNS 34 kPa, 50 kPa/mm: 4 two-way cycles of 2.5 mm and 3 of 10 mm, seeds 1
 # and 2. Only the cyclic constants are fitted. Why: the thesis' smooth pipe degrades to
@@ -13,7 +13,7 @@ start_model: ../../models/interfaces/fujian_sand_smooth_dem_labfirst.yaml
 model_out: ../../models/interfaces/fujian_sand_smooth_dem_labfirst_cyclic.yaml
 dem:
   specimen: {length: 20.69 mm, width: 20.0 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column, with the lab-first rolling strength
+  soil:                      # docs/theory.md section 8, soil column, with the lab-first rolling strength
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -22,7 +22,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm
-    roughness: 0.04          # R_n of the smooth pipe (science.md section 4)
+    roughness: 0.04          # R_n of the smooth pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 50 mm/s, displacement: 6 mm}

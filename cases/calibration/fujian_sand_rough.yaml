@@ -1,7 +1,7 @@
 # Calibration of the rough Fujian-sand interface (turned steel, R_n 1.01) on reduced DEM direct
 # shear: CNL at 17, 34, 50 kPa and one CNS test at 34 kPa, three seeds each, in a periodic box of
 # 4 x 3 surface-sphere spacings (17 x 12.8 x 10 mm, about 725 particles of 1-2 mm: f_s = 4 of
-# science.md section 6). All model constants the DEM curves inform are fitted, the friction too
+# docs/theory.md section 8). All model constants the DEM curves inform are fitted, the friction too
 # (delta_cs, n_b): this is the model of the virtual laboratory, not the lab-anchored one.
 kind: calibration
 name: fujian_sand_rough_dem
@@ -10,7 +10,7 @@ start_model: ../../models/interfaces/fujian_sand_rough.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem.yaml
 dem:
   specimen: {length: 17.01 mm, width: 12.76 mm, height: 10 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.40}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -19,7 +19,7 @@ dem:
     rolling_strength: 0.8
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     material: {kn_over_r: 300 MPa, friction: 20 deg, rolling_stiffness: 0.7, rolling_strength: 0.8}
   loading: {velocity: 50 mm/s, displacement: 6 mm}
   seeds: [1, 2, 3]

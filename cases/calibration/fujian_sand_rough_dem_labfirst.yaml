@@ -1,4 +1,4 @@
-# Lab-first DEM box (issue 4 strength study, session 7): the rough calibration matrix of
+# Lab-first DEM box (micro-parameters set on the lab angles first): the rough calibration matrix of
 # fujian_sand_rough.yaml in a DEM set towards the lab interface angles (its full boxes at rolling
 # strength 0.5: rough 39.7 / 30.8 deg to 8 mm against 37.9 / 33.5, smooth 19.9 / 18.4 against
 # 18.4 / 17.3, both within 3 deg; at 0.4 the rough critical state was 4.4 deg low):
@@ -6,7 +6,7 @@
 # and scatters by 8 deg between seeds), 20 mm high (a 10 mm box is about 4 degrees too strong),
 # the thesis' ridged pipe clump (rows 1.07 mm apart across the shear direction), radius-expansion
 # target 0.396 (I_D 85 %), rolling strength 0.5 for soil and pipe and pipe friction 17 deg instead
-# of science.md's 0.8 and 20 deg (see dem_reference/results/issue4_strength_study/README.md: with
+# of the thesis's 0.8 and 20 deg (see dem_reference/results/issue4_strength_study/README.md: with
 # those the boxes are 3-5 degrees too strong, and the smooth lab angle lies below a 20 deg micro
 # friction). 10 mm of travel: at 6 mm the box is still softening (its last fifth 35 deg at 34 kPa
 # against 30 deg at 8-10 mm, where the full box also levels off). k_n is fitted: the CNS test's
@@ -19,7 +19,7 @@ start_model: ../../models/interfaces/fujian_sand_rough.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem_labfirst.yaml
 dem:
   specimen: {length: 25.515 mm, width: 25.52 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -28,7 +28,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 50 mm/s, displacement: 10 mm}

@@ -1,4 +1,4 @@
-# Full-size lab-first DEM box (issue 5, session 9): the matrix of fujian_sand_rough_dem_labfirst.yaml
+# Full-size lab-first DEM box (the thesis's full box size): the matrix of fujian_sand_rough_dem_labfirst.yaml
 # in the 60 x 60 x 20 mm box of dem_reference/cases/shear_rough_labfirst.yaml (22,567 particles),
 # at its 20 mm/s and 8 mm. The 25.5 mm box of that spec peaks 2.7 deg above this one (42.4 against
 # 39.7 deg at 50 kPa) and its 50 mm/s adds 0.7 deg more, which is what puts that set's Rough-34
@@ -13,7 +13,7 @@ start_model: ../../models/interfaces/fujian_sand_rough.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem_labfirst_full.yaml
 dem:
   specimen: {length: 60 mm, width: 60 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -22,7 +22,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 20 mm/s, displacement: 8 mm}

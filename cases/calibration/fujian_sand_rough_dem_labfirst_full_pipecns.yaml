@@ -1,4 +1,4 @@
-# The full-size lab-first DEM box at the pull-out's own confinement (issue 5, session 11): the
+# The full-size lab-first DEM box at the pull-out's own confinement (CNS at 4G/D of each thesis case): the
 # DEM block and matrix of fujian_sand_rough_dem_labfirst_full.yaml (whose stored tests this spec
 # reuses) plus three CNS tests at the initial mean contact pressure and cavity stiffness 4G/D
 # that aspi's pull-out section gives Rough-17/34/50 with that model (summary.json of the thesis
@@ -14,7 +14,7 @@ start_model: ../../models/interfaces/fujian_sand_rough.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem_labfirst_full_pipecns.yaml
 dem:
   specimen: {length: 60 mm, width: 60 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -23,7 +23,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 20 mm/s, displacement: 8 mm}

@@ -1,7 +1,7 @@
-# Full-size soft-rolling DEM box (issue 5, session 10): the matrix of
+# Full-size soft-rolling DEM box (a quarter of the rolling stiffness): the matrix of
 # fujian_sand_rough_dem_labfirst_full.yaml (60 x 60 x 20 mm, 20 mm/s, 8 mm, seeds 1 and 2) with
-# science.md's rolling strength 0.8 and a rolling stiffness of 0.2 for soil and pipe, about a
-# quarter of science.md's 0.8 / 0.7 (between equal spheres, the stiffness on PFC's effective
+# the thesis's rolling strength 0.8 and a rolling stiffness of 0.2 for soil and pipe, about a
+# quarter of the thesis's 0.8 / 0.7 (between equal spheres, the stiffness on PFC's effective
 # radius; the strength stays YADE's: a calibration to the lab, not a reading of the thesis). In
 # the 30 x 30 x 20 mm strength-study box (dem_reference/results/issue4_strength_study) the
 # lab-first micro-parameters (rolling strength 0.5, stiffness 0.8 / 0.7) peak at 39.2 deg and end
@@ -19,16 +19,16 @@ start_model: ../../models/interfaces/fujian_sand_rough.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem_softroll_full.yaml
 dem:
   specimen: {length: 60 mm, width: 60 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
     friction: 22 deg
-    rolling_stiffness: 0.2   # science.md 0.8 (see the header)
+    rolling_stiffness: 0.2   # docs/theory.md.8 (see the header)
     rolling_strength: 0.8
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.2, rolling_strength: 0.8}
   loading: {velocity: 20 mm/s, displacement: 8 mm}

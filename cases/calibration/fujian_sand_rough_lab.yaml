@@ -1,6 +1,6 @@
 # Lab-anchored calibration of the rough Fujian-sand interface: the same DEM tests as
 # fujian_sand_rough.yaml (the same stored curves), but the friction level comes from the lab
-# (science.md section 4: delta_cs 33.5 deg kept from the start model, delta_peak 37.9 deg as a lab
+# (docs/theory.md section 10: delta_cs 33.5 deg kept from the start model, delta_peak 37.9 deg as a lab
 # target that fixes n_b) and the DEM curves inform only their shape: mobilisation (k_t, h_hat),
 # softening (band thickness) and dilation (A_d, n_d). The reduced DEM box with the uncalibrated
 # f_s = 4 micro-parameters is 4-5 deg stronger than the lab, so its levels cannot be used as such.
@@ -14,7 +14,7 @@ start_model: ../../models/interfaces/fujian_sand_rough.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_dem_shape.yaml
 dem:
   specimen: {length: 17.01 mm, width: 12.76 mm, height: 10 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.40}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -23,7 +23,7 @@ dem:
     rolling_strength: 0.8
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     material: {kn_over_r: 300 MPa, friction: 20 deg, rolling_stiffness: 0.7, rolling_strength: 0.8}
   loading: {velocity: 50 mm/s, displacement: 6 mm}
   seeds: [1, 2, 3]
@@ -47,8 +47,8 @@ fit:
     dilation: {weight: 0.5}
     normal_stress: {weight: 0.5}
   lab_targets:
-    - {quantity: peak_friction_angle, normal_stress: 34 kPa, value: 37.9 deg, weight: 50, source: science.md section 4}
-    - {quantity: critical_friction_angle, normal_stress: 34 kPa, value: 33.5 deg, weight: 50, source: science.md section 4}
+    - {quantity: peak_friction_angle, normal_stress: 34 kPa, value: 37.9 deg, weight: 50, source: the thesis's laboratory data (docs/theory.md section 10)}
+    - {quantity: critical_friction_angle, normal_stress: 34 kPa, value: 33.5 deg, weight: 50, source: the thesis's laboratory data (docs/theory.md section 10)}
   points: 60
   starts: 3
   max_iterations: 60

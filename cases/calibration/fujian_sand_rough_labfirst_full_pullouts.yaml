@@ -1,11 +1,11 @@
 # Fujian sand on the rough turned-steel pipe: the full-size lab-first DEM-only set
 # (fujian_sand_rough_dem_labfirst_full.yaml, this spec's start model, fitted to the same DEM
 # curves) with its cyclic memory fitted to two measured cyclic pull-outs, as
-# fujian_sand_rough_labfirst_pullouts.yaml does for the 25.5 mm box (issue 5 section 3: "the same
-# parameter sets still pass every validation of the interface model issue"). de_zeta and
+# fujian_sand_rough_labfirst_pullouts.yaml does for the 25.5 mm box (one parameter set
+# must reproduce the DEM and pass every validation of the interface model). de_zeta and
 # psi_formed act only after a reversal, so the DEM curves stay those of the DEM-only set and the
 # monotonic pull-outs stay its predictions; the fit targets R-34-A20's T_u/T_1 and R-34-A2.5's
-# T_p/T_1 (science.md section 5), and every other check of the thesis programme validates it.
+# T_p/T_1 (docs/theory.md section 10), and every other check of the thesis programme validates it.
 # Four starts: from the first (de_zeta 0.18, psi_formed 0.05) the fit ends at psi_formed's upper
 # bound; a later one finds de_zeta 0.133, psi_formed 0.016 (about 60 s in all).
 # Result (models/README.md): every check of the thesis programme passes but the rough/smooth peak
@@ -18,7 +18,7 @@ start_model: ../../models/interfaces/fujian_sand_rough_dem_labfirst_full.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml
 dem:
   specimen: {length: 60 mm, width: 60 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -27,7 +27,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 20 mm/s, displacement: 8 mm}

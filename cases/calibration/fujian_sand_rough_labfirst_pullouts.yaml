@@ -1,13 +1,13 @@
 # Fujian sand on the rough turned-steel pipe: the lab-first DEM-only set
 # (fujian_sand_rough_dem_labfirst.yaml, this spec's start model, fitted to the same DEM curves) with
-# its cyclic memory fitted to two measured cyclic pull-outs (issue 5 section 3: "the same parameter
-# sets still pass every validation of the interface model issue").
+# its cyclic memory fitted to two measured cyclic pull-outs (one parameter
+# set must reproduce the DEM and pass every validation of the interface model).
 #
 # Why: the DEM-only set reproduces the DEM curves and predicts the monotonic pull-outs, but its
 # cyclic constants are the hand-calibrated set's and its cyclic factors miss (T_u/T_1 0.15,
 # T_p/T_1 0.23). The lab-first box has no cyclic DEM test that reaches the pull-out's 20 mm
 # amplitude, so here only the cyclic memory's de_zeta and psi_formed are fitted, to R-34-A20's
-# T_u/T_1 and R-34-A2.5's T_p/T_1 (science.md section 5). They do not act on a monotonic curve, so
+# T_u/T_1 and R-34-A2.5's T_p/T_1 (docs/theory.md section 10). They do not act on a monotonic curve, so
 # the DEM curves stay those of the DEM-only set and the monotonic pull-outs stay its predictions.
 # Result (models/README.md): every cyclic check of the thesis programme passes, the Rough-34 peak
 # (+15.5 %) and the rough/smooth ratios (3.24-3.30 with the stock smooth model) do not, so it is
@@ -20,7 +20,7 @@ start_model: ../../models/interfaces/fujian_sand_rough_dem_labfirst.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_labfirst_pullouts.yaml
 dem:
   specimen: {length: 25.515 mm, width: 25.52 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -29,7 +29,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 50 mm/s, displacement: 10 mm}

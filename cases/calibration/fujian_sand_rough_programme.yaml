@@ -1,13 +1,13 @@
 # Fujian sand on the rough turned-steel pipe, calibrated on the DEM curve shapes, the lab's
-# friction angles and measured pull-outs (issue 5: "the same parameter sets still pass every
-# validation of the interface model issue").
+# friction angles and measured pull-outs (one parameter set must pass every
+# validation of the interface model).
 #
 # Why: the sets fitted to the DEM alone (fujian_sand_rough.yaml, fujian_sand_rough_lab.yaml) miss
-# the pull-out tests by 27-63 % (models/README.md), because the reduced DEM box with science.md's
-# micro-parameters is stronger and more dilatant than the sand (issue 4's 3-degree validation is
-# not met). Here the DEM curves enter by their shape (compare: shape, lengths divided by f_s = 4),
-# the lab angles fix the level (science.md section 4), and measured results of the thesis
-# programme (science.md section 5) are targets in their own pipe-section pull-outs: Rough-17,
+# the pull-out tests by 27-63 % (models/README.md), because the reduced DEM box with the thesis's
+# micro-parameters is stronger and more dilatant than the sand (its angles miss the lab's by more
+# than 3 degrees). Here the DEM curves enter by their shape (compare: shape, lengths divided by f_s = 4),
+# the lab angles fix the level (docs/theory.md section 10), and measured results of the thesis
+# programme (docs/theory.md section 10) are targets in their own pipe-section pull-outs: Rough-17,
 # -34 and -50 peaks, Rough-34's peak displacement ("near 5 mm") and Audibert-Nyman u_c, R-34-A20's
 # T_u/T_1 and R-34-A2.5's T_p/T_1. Everything else the thesis programme checks is validation:
 # the rough/smooth ratios, T_u/T_1 at 17 and 50 kPa and its pressure independence, most of the
@@ -58,8 +58,8 @@ fit:
     dilation: {weight: 0.5}
     normal_stress: {weight: 0.5}
   lab_targets:
-    - {quantity: peak_friction_angle, normal_stress: 34 kPa, value: 37.9 deg, weight: 50, source: science.md section 4}
-    - {quantity: critical_friction_angle, normal_stress: 34 kPa, value: 33.5 deg, weight: 50, source: science.md section 4}
+    - {quantity: peak_friction_angle, normal_stress: 34 kPa, value: 37.9 deg, weight: 50, source: the thesis's laboratory data (docs/theory.md section 10)}
+    - {quantity: critical_friction_angle, normal_stress: 34 kPa, value: 33.5 deg, weight: 50, source: the thesis's laboratory data (docs/theory.md section 10)}
   pullout_targets:
     - {case: ../thesis/pullout_rough_17.yaml, quantity: peak_resistance, weight: 50}
     - {case: ../thesis/pullout_rough_34.yaml, quantity: peak_resistance, weight: 50}

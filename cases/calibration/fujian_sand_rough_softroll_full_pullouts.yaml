@@ -1,10 +1,10 @@
 # Fujian sand on the rough turned-steel pipe: the full-size soft-rolling DEM-only set
 # (fujian_sand_rough_dem_softroll_full.yaml, this spec's start model, fitted to the same DEM
 # curves) with its cyclic memory fitted to two measured cyclic pull-outs, as
-# fujian_sand_rough_labfirst_full_pullouts.yaml does for the lab-first box (issue 5 section 3).
+# fujian_sand_rough_labfirst_full_pullouts.yaml does for the lab-first box (one set for the DEM and the pull-outs).
 # de_zeta and psi_formed act only after a reversal, so the DEM curves stay those of the DEM-only
 # set and the monotonic pull-outs stay its predictions; the fit targets R-34-A20's T_u/T_1 and
-# R-34-A2.5's T_p/T_1 (science.md section 5), and every other check of the thesis programme
+# R-34-A2.5's T_p/T_1 (docs/theory.md section 10), and every other check of the thesis programme
 # validates it.
 # Result (4 starts, 44 s): de_zeta 0.125, psi_formed 0.016 (no effect). The cyclic checks pass;
 # the Rough-34/50 peaks (+19.6 / +17.6 %) and the rough/smooth ratios (3.36-3.42) fail, so it is
@@ -16,16 +16,16 @@ start_model: ../../models/interfaces/fujian_sand_rough_dem_softroll_full.yaml
 model_out: ../../models/interfaces/fujian_sand_rough_softroll_full_pullouts.yaml
 dem:
   specimen: {length: 60 mm, width: 60 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
     friction: 22 deg
-    rolling_stiffness: 0.2   # science.md 0.8 (fujian_sand_rough_dem_softroll_full.yaml)
+    rolling_stiffness: 0.2   # docs/theory.md.8 (fujian_sand_rough_dem_softroll_full.yaml)
     rolling_strength: 0.8
   surface:
     sphere_diameter: 4.5 mm  # 3 d50 of the f_s = 4 particles
-    roughness: 1.01          # R_n of the rough pipe (science.md section 4)
+    roughness: 1.01          # R_n of the rough pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.2, rolling_strength: 0.8}
   loading: {velocity: 20 mm/s, displacement: 8 mm}

@@ -1,9 +1,9 @@
-# Calibration of the smooth Fujian-sand interface (R_n 0.04, science.md section 4) on reduced DEM
-# direct shear, as fujian_sand_rough.yaml does for the rough one (issue 5 section 1: roughness from
-# R_n 0.01 to 1.4 in the matrix): the same box, particles and micro-parameters, the surface clump
+# Calibration of the smooth Fujian-sand interface (R_n 0.04, docs/theory.md section 10) on reduced DEM
+# direct shear, as fujian_sand_rough.yaml does for the rough one (the matrix spans roughness from
+# R_n 0.01 to 1.4): the same box, particles and micro-parameters, the surface clump
 # at R_n 0.04; CNL at 17, 34, 50 kPa and CNS at 34 kPa (50 kPa/mm), two seeds each. All model
 # constants the DEM curves inform are fitted, the friction too: the model of the virtual
-# laboratory, whose smooth box is stronger than the lab (issue 4: 23.2 / 21.6 deg against
+# laboratory, whose smooth box is stronger than the lab (23.2 / 21.6 deg against
 # 18.4 / 17.3 in the calibrated 60 x 20 x 20 mm box).
 kind: calibration
 name: fujian_sand_smooth_dem
@@ -12,7 +12,7 @@ start_model: ../../models/interfaces/fujian_sand_smooth.yaml
 model_out: ../../models/interfaces/fujian_sand_smooth_dem.yaml
 dem:
   specimen: {length: 17.01 mm, width: 12.76 mm, height: 10 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.40}
-  soil:                      # science.md section 6, soil column
+  soil:                      # docs/theory.md section 8, soil column
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -21,7 +21,7 @@ dem:
     rolling_strength: 0.8
   surface:
     sphere_diameter: 4.5 mm
-    roughness: 0.04          # R_n of the smooth pipe (science.md section 4)
+    roughness: 0.04          # R_n of the smooth pipe (docs/theory.md section 10)
     material: {kn_over_r: 300 MPa, friction: 20 deg, rolling_stiffness: 0.7, rolling_strength: 0.8}
   loading: {velocity: 50 mm/s, displacement: 6 mm}
   seeds: [1, 2]

@@ -1,4 +1,4 @@
-# Calibration of the smooth Fujian-sand interface (R_n 0.04, science.md section 4) on the lab-first
+# Calibration of the smooth Fujian-sand interface (R_n 0.04, docs/theory.md section 10) on the lab-first
 # DEM (rolling strength 0.5 for soil and pipe, pipe friction 17 deg, the thesis' ridged pipe clump,
 # porosity target 0.396: the micro-parameters whose full-size boxes reproduce the lab angles within
 # 3 deg, smooth 19.9 / 18.4 against 18.4 / 17.3; dem_reference/results/shear_smooth_labfirst), as
@@ -14,7 +14,7 @@ start_model: ../../models/interfaces/fujian_sand_smooth.yaml
 model_out: ../../models/interfaces/fujian_sand_smooth_dem_labfirst.yaml
 dem:
   specimen: {length: 20.69 mm, width: 20.0 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column, with the lab-first rolling strength
+  soil:                      # docs/theory.md section 8, soil column, with the lab-first rolling strength
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -23,7 +23,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm
-    roughness: 0.04          # R_n of the smooth pipe (science.md section 4)
+    roughness: 0.04          # R_n of the smooth pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 50 mm/s, displacement: 6 mm}

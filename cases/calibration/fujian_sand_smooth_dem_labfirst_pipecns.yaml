@@ -1,4 +1,4 @@
-# The smooth lab-first DEM box at the pull-out's own confinement (issue 5, session 11): the DEM
+# The smooth lab-first DEM box at the pull-out's own confinement (CNS at 4G/D of each thesis case): the DEM
 # block and matrix of fujian_sand_smooth_dem_labfirst.yaml (whose stored tests this spec reuses)
 # plus three CNS tests at the initial mean contact pressure and cavity stiffness 4G/D of aspi's
 # pull-out section for Smooth-17/34/50 (11.58 / 23.16 / 34.06 kPa, 14.88 / 29.77 / 43.77 kPa/mm:
@@ -14,7 +14,7 @@ start_model: ../../models/interfaces/fujian_sand_smooth.yaml
 model_out: ../../models/interfaces/fujian_sand_smooth_dem_labfirst_pipecns.yaml
 dem:
   specimen: {length: 20.69 mm, width: 20.0 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
-  soil:                      # science.md section 6, soil column, with the lab-first rolling strength
+  soil:                      # docs/theory.md section 8, soil column, with the lab-first rolling strength
     density: 2650 kg/m^3
     kn_over_r: 60 MPa
     ks_over_kn: 0.3
@@ -23,7 +23,7 @@ dem:
     rolling_strength: 0.5
   surface:
     sphere_diameter: 4.5 mm
-    roughness: 0.04          # R_n of the smooth pipe (science.md section 4)
+    roughness: 0.04          # R_n of the smooth pipe (docs/theory.md section 10)
     across_spacing: 1.07 mm  # the thesis' 1.2 degree circumferential rows
     material: {kn_over_r: 300 MPa, friction: 17 deg, rolling_stiffness: 0.7, rolling_strength: 0.5}
   loading: {velocity: 50 mm/s, displacement: 6 mm}

@@ -6,7 +6,7 @@
 # (loose sand, 5 mm); lateral and vertical: ALA 2001 hyperbolic springs. 0.5 m elements over the
 # whole line resolve the bending near the fault (1/beta of the lateral Winkler beam ~ 3 m).
 # Newmark and Hall (1975) estimate eps = Delta cos(b)/(2 L_a) + 0.5 (Delta sin(b)/(2 L_a))^2
-# (science.md section 9) with L_a the anchor length of the axial friction.
+# (docs/theory.md section 7) with L_a the anchor length of the axial friction.
 # Geometry and steel: corotational beams, `geometry: corotational`, so the lateral offset
 # builds membrane tension (the second Newmark-Hall term) whatever the rotations; the chords
 # here turn by 0.095 rad at most, so the moderate-rotation element (`geometry: nonlinear`)

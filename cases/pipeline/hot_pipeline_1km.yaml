@@ -1,7 +1,7 @@
 # A 1 km hot pipeline: NPS 12 steel line in dense sand, pressurised to 10 MPa and then heated
 # 60 K above its tie-in temperature. The free ends expand into the soil; beyond the virtual
 # anchor length (about N/T_u, here ~140 m from either end) the pipe is fully restrained and
-# carries the axial force -EA (alpha dT - nu sigma_h / E) of science.md section 9. The axial
+# carries the axial force -EA (alpha dT - nu sigma_h / E) of docs/theory.md section 7. The axial
 # soil law is the ALA (2001) bilinear spring: T_u from the cover's sigma_c = gamma H with K0 =
 # 1 - sin(phi) and the fusion-bonded-epoxy coating factor f = 0.6, mobilised over 3 mm (dense
 # sand). Lateral and vertical springs are ALA 2001 Appendix B bilinear springs for the same

@@ -4,7 +4,7 @@
 # the virtual anchor length L_a = F_r/T_u (about 140 m here) and the middle 1.7 km is fully
 # restrained at N = -A (E alpha dT - nu sigma_h). On the first cool-down the friction reverses
 # over half of L_a and leaves a residual tension near the ends (peak F_r/2 at L_a/2 for
-# rigid-plastic friction, science.md section 9); with symmetric ends, no slope and no end
+# rigid-plastic friction, docs/theory.md section 7); with symmetric ends, no slope and no end
 # tension, every later cycle repeats the first: the line shakes down (no walking), which the
 # per-cycle envelopes of the summary show. The axial law is the TzSimple1 type 2 (Mosher 1984)
 # t-z spring with t_ult the ALA 2001 T_u of the cover (fusion-bonded epoxy, f = 0.6) and z50 =

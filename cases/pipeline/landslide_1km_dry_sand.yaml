@@ -1,7 +1,7 @@
 # A longitudinal landslide across a 1 km pipeline, dry sand cover (compare
 # landslide_1km_unsaturated_clayey_sand.yaml: same line, same slide, unsaturated clayey sand).
 # A 200 m block of ground between chainage 400 m and 600 m slides 0.3 m along the pipe axis
-# (block pattern of permanent ground deformation, science.md section 9). The pipe is stretched
+# (block pattern of permanent ground deformation, docs/theory.md section 7). The pipe is stretched
 # behind the block's trailing edge (head scarp, x = 400 m) and compressed ahead of its leading
 # edge (toe, x = 600 m). The axial soil law along the whole line is the interface model of dense
 # dry Fujian sand on the rough (turned steel) surface, through its hybrid pipe section (five

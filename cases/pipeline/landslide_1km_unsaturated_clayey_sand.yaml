@@ -1,7 +1,7 @@
 # A longitudinal landslide across a 1 km pipeline, unsaturated clayey sand cover (compare
 # landslide_1km_dry_sand.yaml: same line, same slide, dry dense sand).
 # A 200 m block of ground between chainage 400 m and 600 m slides 0.3 m along the pipe axis
-# (block pattern, science.md section 9). The cover is compacted completely decomposed granite
+# (block pattern, docs/theory.md section 7). The cover is compacted completely decomposed granite
 # (clayey sand) above the water table, held at 50 kPa matric suction. The axial soil law is the
 # interface model of that clayey sand on turned steel (models/interfaces/cdg_steel.yaml) through
 # its hybrid pipe section: suction adds S_r^kappa_int s to the net normal stress on the

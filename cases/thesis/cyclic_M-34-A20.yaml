@@ -1,7 +1,7 @@
 # Thesis test M-34-A20 (cyclic Series I, dry Fujian sand at I_D 85 %): two-way displacement-
 # controlled cycling of the 102 mm pipe with an intermediate turned steel surface (R_n 0.21) under
-# 34 kPa: 10 cycles of amplitude 20 mm, each 0 -> +A -> -A -> 0 starting with a pull (science.md
-# section 5). aspi travels 800 mm in 0.02 mm steps. The thesis gives no degradation factor for the
+# 34 kPa: 10 cycles of amplitude 20 mm, each 0 -> +A -> -A -> 0 starting with a pull (the thesis's
+# programme). aspi travels 800 mm in 0.02 mm steps. The thesis gives no degradation factor for the
 # intermediate pipe.
 kind: pullout
 title: M-34-A20, intermediate turned steel pipe at 34 kPa, 10 cycles of 20 mm

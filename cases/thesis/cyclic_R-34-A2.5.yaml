@@ -1,7 +1,7 @@
 # Thesis test R-34-A2.5 (cyclic Series II, dry Fujian sand at I_D 85 %): two-way displacement-
 # controlled cycling of the 102 mm pipe with a rough turned steel surface (R_n 1.01) under 34 kPa:
 # 20 cycles of amplitude 2.5 mm, each 0 -> +A -> -A -> 0 starting with a pull, then a 20 mm post-
-# cyclic pull-out (science.md section 5). aspi travels 220 mm in 0.02 mm steps.
+# cyclic pull-out (docs/theory.md section 10). aspi travels 220 mm in 0.02 mm steps.
 kind: pullout
 title: R-34-A2.5, rough turned steel pipe at 34 kPa, 20 cycles of 2.5 mm then a 20 mm pull-out
 interface: ../../models/interfaces/fujian_sand_rough.yaml
@@ -12,4 +12,4 @@ protocol: {type: cyclic, amplitude: 2.5 mm, cycles: 20, post_cyclic_displacement
 step: 0.02 mm
 measured:
   post_cyclic_factor: 1.2                 # T_p/T_1 'about 1.2' (densification)
-  source: science.md section 5
+  source: the thesis's pull-out programme (docs/theory.md section 10)

@@ -1,7 +1,7 @@
 # Thesis test R-34-A5 (cyclic Series II, dry Fujian sand at I_D 85 %): two-way displacement-
 # controlled cycling of the 102 mm pipe with a rough turned steel surface (R_n 1.01) under 34 kPa:
 # 20 cycles of amplitude 5 mm, each 0 -> +A -> -A -> 0 starting with a pull, then a 20 mm post-
-# cyclic pull-out (science.md section 5). aspi travels 420 mm in 0.02 mm steps. The thesis reports
+# cyclic pull-out (docs/theory.md section 10). aspi travels 420 mm in 0.02 mm steps. The thesis reports
 # T_p/T_1 below 1 after cycles of 5 mm and more, without a number.
 kind: pullout
 title: R-34-A5, rough turned steel pipe at 34 kPa, 20 cycles of 5 mm then a 20 mm pull-out

@@ -1,7 +1,7 @@
 # Thesis test R-50-A20 (cyclic Series I, dry Fujian sand at I_D 85 %): two-way displacement-
 # controlled cycling of the 102 mm pipe with a rough turned steel surface (R_n 1.01) under 50 kPa:
-# 10 cycles of amplitude 20 mm, each 0 -> +A -> -A -> 0 starting with a pull (science.md section
-# 5). aspi travels 800 mm in 0.02 mm steps.
+# 10 cycles of amplitude 20 mm, each 0 -> +A -> -A -> 0 starting with a pull (the thesis's
+# programme). aspi travels 800 mm in 0.02 mm steps.
 kind: pullout
 title: R-50-A20, rough turned steel pipe at 50 kPa, 10 cycles of 20 mm
 interface: ../../models/interfaces/fujian_sand_rough.yaml
@@ -12,4 +12,4 @@ protocol: {type: cyclic, amplitude: 20 mm, cycles: 10}
 step: 0.02 mm
 measured:
   degradation_factor: 0.32                # T_u/T_1 of Series I, rough (R_n 1.01)
-  source: science.md section 5
+  source: the thesis's pull-out programme (docs/theory.md section 10)

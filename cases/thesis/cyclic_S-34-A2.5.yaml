@@ -1,7 +1,7 @@
 # Thesis test S-34-A2.5 (cyclic Series II, dry Fujian sand at I_D 85 %): two-way displacement-
 # controlled cycling of the 102 mm pipe with a smooth raw seamless steel surface (R_n 0.04) under
 # 34 kPa: 20 cycles of amplitude 2.5 mm, each 0 -> +A -> -A -> 0 starting with a pull, then a
-# 20 mm post-cyclic pull-out (science.md section 5). aspi travels 220 mm in 0.02 mm steps. The
+# 20 mm post-cyclic pull-out (docs/theory.md section 10). aspi travels 220 mm in 0.02 mm steps. The
 # thesis gives no post-cyclic factor for the smooth pipe after 2.5 mm cycles.
 kind: pullout
 title: S-34-A2.5, smooth steel pipe at 34 kPa, 20 cycles of 2.5 mm then a 20 mm pull-out

@@ -1,6 +1,6 @@
 # Thesis test EA-34 (Series I/II, dry Fujian sand at I_D 85 %): monotonic pull-out of the 102 mm
 # steel pipe with an epoxy asphalt (EA) coating (R_n 0.01, 32.6 HRA) under a nominal pressure of
-# 34 kPa at the pipe centre (science.md section 5). aspi pulls the pipe section 20 mm in 0.01 mm
+# 34 kPa at the pipe centre (docs/theory.md section 10). aspi pulls the pipe section 20 mm in 0.01 mm
 # steps; the measured values are the thesis's. ALA 2001 has no epoxy-asphalt class: the soft
 # coating (below the critical 35 HRA) behaves as rough steel, so the baseline uses rough steel,
 # f = 0.8. The thesis gives no individual peak for this pipe, only its critical displacement.
@@ -14,4 +14,4 @@ protocol: {type: monotonic, displacement: 20 mm}
 step: 0.01 mm
 measured:
   critical_displacement: 3.76 mm          # Audibert-Nyman
-  source: science.md section 5
+  source: the thesis's pull-out programme (docs/theory.md section 10)

@@ -1,6 +1,6 @@
 # Thesis test Intermediate-34 (Series I/II, dry Fujian sand at I_D 85 %): monotonic pull-out of
 # the 102 mm steel pipe with an intermediate turned steel surface (R_n 0.21) under a nominal
-# pressure of 34 kPa at the pipe centre (science.md section 5). aspi pulls the pipe section 20 mm
+# pressure of 34 kPa at the pipe centre (docs/theory.md section 10). aspi pulls the pipe section 20 mm
 # in 0.01 mm steps; the measured values are the thesis's. ALA 2001 baseline: rough steel, f = 0.8.
 # The thesis gives no individual peak for this pipe, only its critical displacement.
 kind: pullout
@@ -13,4 +13,4 @@ protocol: {type: monotonic, displacement: 20 mm}
 step: 0.01 mm
 measured:
   critical_displacement: 1.7 mm          # Audibert-Nyman
-  source: science.md section 5
+  source: the thesis's pull-out programme (docs/theory.md section 10)

@@ -1,6 +1,6 @@
 # Thesis test Rough-34 (Series I/II, dry Fujian sand at I_D 85 %): monotonic pull-out of the
 # 102 mm steel pipe with a rough turned steel surface (R_n 1.01) under a nominal pressure of
-# 34 kPa at the pipe centre (science.md section 5). aspi pulls the pipe section 20 mm in 0.01 mm
+# 34 kPa at the pipe centre (docs/theory.md section 10). aspi pulls the pipe section 20 mm in 0.01 mm
 # steps; the measured values are the thesis's. ALA 2001 baseline: rough steel, f = 0.8.
 kind: pullout
 title: Rough-34, rough turned steel pipe at 34 kPa, monotonic
@@ -14,4 +14,4 @@ measured:
   peak_resistance: 9.49 kN/m
   critical_displacement: 2.85 mm          # Audibert-Nyman
   peak_displacement: 5 mm                 # 'reaches its peak near 5 mm'
-  source: science.md section 5
+  source: the thesis's pull-out programme (docs/theory.md section 10)

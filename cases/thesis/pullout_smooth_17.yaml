@@ -1,6 +1,6 @@
 # Thesis test Smooth-17 (Series I/II, dry Fujian sand at I_D 85 %): monotonic pull-out of the
 # 102 mm steel pipe with a smooth raw seamless steel surface (R_n 0.04) under a nominal pressure
-# of 17 kPa at the pipe centre (science.md section 5). aspi pulls the pipe section 20 mm in
+# of 17 kPa at the pipe centre (docs/theory.md section 10). aspi pulls the pipe section 20 mm in
 # 0.01 mm steps; the measured values are the thesis's. ALA 2001 baseline: smooth steel, f = 0.7.
 # The thesis tabulates no individual smooth peaks (only the ratio rough/smooth = 2.70-2.85), so
 # peak_resistance is left out.
@@ -14,4 +14,4 @@ protocol: {type: monotonic, displacement: 20 mm}
 step: 0.01 mm
 measured:
   critical_displacement: 0.77 mm          # Audibert-Nyman
-  source: science.md section 5
+  source: the thesis's pull-out programme (docs/theory.md section 10)

@@ -1,6 +1,6 @@
 # Thesis test P17W17 (compacted clayey sand CDG, target water content 17.0 %): monotonic pull-out
 # of the 102 mm turned steel pipe (R_n 1.02 in this soil) under a nominal net pressure of 17 kPa,
-# unsaturated at a mean suction of 17.8 kPa (science.md section 5). aspi pulls 20 mm in 0.01 mm
+# unsaturated at a mean suction of 17.8 kPa (docs/theory.md section 10). aspi pulls 20 mm in 0.01 mm
 # steps at constant suction. u_c, dgamma and psi_max are the thesis's inputs to its closed form
 # (Eq. 6-4); degree_of_saturation is S_r measured after the test. ALA 2001 baseline: c_u = 0
 # (drained, as in the thesis), rough steel f = 0.8. The thesis gives no individual peak for this
@@ -18,4 +18,4 @@ measured:
   dgamma: 0.62 kN/m^3
   psi_max: 5.71 deg
   degree_of_saturation: 0.833
-  source: science.md section 5
+  source: the thesis's pull-out programme (docs/theory.md section 10)

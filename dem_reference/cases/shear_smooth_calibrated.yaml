@@ -1,4 +1,4 @@
-# Calibrated smooth-interface direct shear (science.md section 6, f_s = 4): 60 mm long, 20 mm high,
+# Calibrated smooth-interface direct shear (docs/theory.md section 8, f_s = 4): 60 mm long, 20 mm high,
 # periodic width 20 mm (13 d50; a smooth interface needs 5.7 d50 for its critical state).
 kind: direct_shear
 title: calibrated 60 x 20 x 20 mm smooth interface (R_n 0.04), CNL 50 kPa
@@ -10,8 +10,8 @@ specimen:
   height: 20 mm
   d_min: 1 mm
   d_max: 2 mm
-  # I_D 85 % (science.md) on the thesis' simulated porosity range 0.373-0.499 (by void ratio:
-  # e = 0.996 - 0.85 (0.996 - 0.595) = 0.655); the radius-expansion target (0.38 before issue 4).
+  # I_D 85 % (the thesis) on the thesis' simulated porosity range 0.373-0.499 (by void ratio:
+  # e = 0.996 - 0.85 (0.996 - 0.595) = 0.655); the radius-expansion target (0.38 before the strength study).
   porosity: 0.396
 soil:
   density: 2650 kg/m^3
@@ -24,7 +24,7 @@ interface:
   sphere_diameter: 4.5 mm
   roughness: 0.04
   # The thesis' pipe clump: 1.2 degree circumferential spacing (51 mm x 0.0209 = 1.07 mm) across
-  # the shear direction (before issue 4 the axial 1.03 mm was used both ways).
+  # the shear direction (before the strength study the axial 1.03 mm was used both ways).
   across_spacing: 1.07 mm
   material:
     kn_over_r: 300 MPa

@@ -1,4 +1,4 @@
-# Capillary scaling-law check at f_s = 10 (science.md section 6): f_s = 10 (0.1-0.2 mm) in a 2 mm box, s = 500 kPa, gamma_t unscaled 0.073 N/m.
+# Capillary scaling-law check at f_s = 10 (docs/theory.md section 8): f_s = 10 (0.1-0.2 mm) in a 2 mm box, s = 500 kPa, gamma_t unscaled 0.073 N/m.
 kind: triaxial
 title: f_s = 10 (0.1-0.2 mm) in a 2 mm box, s = 500 kPa, gamma_t unscaled 0.073 N/m
 seed: 1

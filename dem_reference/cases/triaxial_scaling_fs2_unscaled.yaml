@@ -1,4 +1,4 @@
-# Capillary scaling-law check, reduced (science.md section 6): f_s = 2, s = 500 kPa, gamma_t unscaled 0.073 N/m.
+# Capillary scaling-law check, reduced (docs/theory.md section 8): f_s = 2, s = 500 kPa, gamma_t unscaled 0.073 N/m.
 kind: triaxial
 title: f_s = 2, s = 500 kPa, gamma_t unscaled 0.073 N/m
 seed: 1

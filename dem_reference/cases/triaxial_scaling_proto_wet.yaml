@@ -1,4 +1,4 @@
-# Capillary scaling-law check, reduced (science.md section 6): prototype f_s = 1 (0.01-0.02 mm), s = 500 kPa, gamma_t 0.073 N/m.
+# Capillary scaling-law check, reduced (docs/theory.md section 8): prototype f_s = 1 (0.01-0.02 mm), s = 500 kPa, gamma_t 0.073 N/m.
 kind: triaxial
 title: prototype f_s = 1 (0.01-0.02 mm), s = 500 kPa, gamma_t 0.073 N/m
 seed: 1

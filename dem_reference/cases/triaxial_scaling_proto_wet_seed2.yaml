@@ -1,4 +1,4 @@
-# Capillary scaling-law check (science.md section 6), second seed of the prototype f_s = 1 (0.01-0.02 mm), s = 500 kPa, gamma_t 0.073 N/m, seed 2.
+# Capillary scaling-law check (docs/theory.md section 8), second seed of the prototype f_s = 1 (0.01-0.02 mm), s = 500 kPa, gamma_t 0.073 N/m, seed 2.
 kind: triaxial
 title: prototype f_s = 1 (0.01-0.02 mm), s = 500 kPa, gamma_t 0.073 N/m, seed 2
 seed: 2

@@ -1,5 +1,5 @@
 // Capillary slot variants: none, constant-volume closed forms (Willett, Rabinovich), and
-// suction-controlled Laplace-Young bridges (science.md section 6).
+// suction-controlled Laplace-Young bridges (docs/theory.md section 8).
 #pragma once
 
 #include <memory>
@@ -42,7 +42,7 @@ class CapillaryClosedForm final : public CapillaryModel {
   double s_c_;     ///< [m] rupture gap between spheres
 };                 // class CapillaryClosedForm
 
-/// Suction-controlled bridge (science.md section 6): the suction s is imposed, the bridge's
+/// Suction-controlled bridge (docs/theory.md section 8): the suction s is imposed, the bridge's
 /// shape, volume and force follow from the Laplace-Young tables of radius ratio 1 (computed once
 /// per contact angle), F = gamma_t R F*(s R / gamma_t, gap / R). Unequal spheres use the
 /// Derjaguin radius R = 2 r_a r_b / (r_a + r_b) (exact for ratio 1); against a wall the mirror

@@ -1,4 +1,4 @@
-// The four slot base classes of the DEM contact law (design.md "DEM reference").
+// The four slot base classes of the DEM contact law (docs/design.md "DEM reference").
 #pragma once
 
 #include <memory>
@@ -68,7 +68,7 @@ class CapillaryModel {
     return 0.0;
   }
   /// [N] attraction >= 0; history holds the bridge state (created at contact, ruptured beyond
-  /// rupture_distance). For delta > 0 the force is that at zero gap (science.md section 6).
+  /// rupture_distance). For delta > 0 the force is that at zero gap (docs/theory.md section 8).
   virtual double force(const ContactGeometry& g, const PairParams& p, double* history) const = 0;
 };  // class CapillaryModel
 

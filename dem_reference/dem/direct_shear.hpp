@@ -1,4 +1,5 @@
-// Interface direct-shear virtual test: a specimen sheared over a clump-row surface (science.md 6).
+// Interface direct-shear virtual test: a specimen sheared over a clump-row surface (docs/theory.md
+// section 8).
 #pragma once
 
 #include <cstdint>

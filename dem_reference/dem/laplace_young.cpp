@@ -1,4 +1,4 @@
-// Laplace-Young pendular bridges (science.md section 6): GSL profile integration and tables.
+// Laplace-Young pendular bridges (docs/theory.md section 8): GSL profile integration and tables.
 #include "dem/laplace_young.hpp"
 
 #include <gsl/gsl_errno.h>

@@ -1,4 +1,4 @@
-// Suction-controlled pendular bridges from the Laplace-Young equation (science.md section 6):
+// Suction-controlled pendular bridges from the Laplace-Young equation (docs/theory.md section 8):
 // profile integration (GSL) and the dimensionless tables the capillary slot interpolates.
 #pragma once
 

@@ -1,4 +1,5 @@
-// Micro-parameters of one DEM material (science.md section 6 table) and their pair mixing rules.
+// Micro-parameters of one DEM material (the thesis, Chapter 7, Table 7.2) and their pair mixing
+// rules.
 #pragma once
 
 #include <string>

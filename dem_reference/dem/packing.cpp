@@ -1,4 +1,4 @@
-// Sample generation by radius expansion (thesis method, science.md section 6).
+// Sample generation by radius expansion (thesis method, docs/theory.md section 8).
 #include "dem/packing.hpp"
 
 #include <algorithm>

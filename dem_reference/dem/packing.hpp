@@ -25,8 +25,8 @@ struct SizeDistribution {
   double d_max() const { return diameters.back(); }  ///< [m]
 };                                                   // struct SizeDistribution
 
-/// A particle-refinement zone (science.md section 6): the specimen's slice of heights [z_lo, z_hi)
-/// [m] above its bottom, particles scaled by f_s relative to the base distribution; with
+/// A particle-refinement zone (docs/theory.md section 8): the specimen's slice of heights [z_lo,
+/// z_hi) [m] above its bottom, particles scaled by f_s relative to the base distribution; with
 /// scale_surface_tension the zone's liquid has gamma_t times f_s (the capillary scaling law).
 struct RefinementZone {
   double z_lo = 0.0;  ///< [m]

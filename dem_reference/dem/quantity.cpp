@@ -1,4 +1,4 @@
-// Unit table and parser of the DEM case files' quantities (design.md "Formats").
+// Unit table and parser of the DEM case files' quantities (docs/design.md "Formats").
 #include "dem/quantity.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Walled triaxial / oedometric compression (science.md section 6, capillary scaling-law check).
+// Walled triaxial / oedometric compression (docs/theory.md section 8, capillary scaling-law check).
 #include "dem/triaxial.hpp"
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Walled triaxial (or oedometric) compression of a cubic DEM sample: the capillary scaling-law
-// check of science.md section 6 (peak deviatoric stress, dry or at suction).
+// check of docs/theory.md section 8 (peak deviatoric stress, dry or at suction).
 #pragma once
 
 #include <cstdint>

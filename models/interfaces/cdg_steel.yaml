@@ -4,7 +4,7 @@ name: CDG clayey sand on turned steel (R_n 1.02)
 provenance: >
   Interface strength c_int' = 7.7 kPa, delta' = 28.9 deg, kappa_int = 2.5: aspi's own joint
   least-squares fit of tau_f = c' + (sigma_net + S_r^kappa_int s) tan(delta') to the CNL interface
-  direct-shear table of science.md section 4 (16 cells, R^2 0.974, worst cell 6.9 kPa). The
+  direct-shear table of the thesis's laboratory data (docs/theory.md section 10) (16 cells, R^2 0.974, worst cell 6.9 kPa). The
   thesis's quoted fit (10.8 kPa, 24.8 deg) does not reproduce that table (R^2 0.93, worst cell
   9.8 kPa; tests/soil/bishop_verify.cpp), so it is not used.
   Surface: the intermediate turned pipe (R_max 0.08 mm). The CNS model constants are the Fujian
@@ -15,14 +15,14 @@ surface:
   name: turned steel (intermediate)
   R_max: 0.08 mm
   hardness_HRA: 59.0
-  source: science.md section 4 (R_n 1.02 in the clayey sand)
+  source: the thesis's laboratory data (docs/theory.md section 10) (R_n 1.02 in the clayey sand)
 friction:
   delta_peak: 28.9 deg
   delta_cs: 27.0 deg            # judgement: marked softening appears only under suction
-  source: joint fit to science.md section 4's interface table (see provenance)
+  source: joint fit to the thesis's interface table (see provenance)
 unsaturated:
   kappa_int: 2.5
-  source: science.md section 4
+  source: the thesis's laboratory data (docs/theory.md section 10)
 cns_model:
   k_t: 200 kPa/mm
   k_n: 400 kPa/mm

@@ -2,7 +2,7 @@
 kind: interface
 name: Fujian sand on epoxy asphalt (EA)
 provenance: >
-  Surface roughness and hardness, and the interface friction angles: science.md section 4
+  Surface roughness and hardness, and the interface friction angles: the thesis's laboratory data (docs/theory.md section 10)
   (interface direct shear, 17-100 kPa). The CNS model constants under cns_model are shared by
   every Fujian-sand surface (see ../interfaces/README.md for how each was chosen); only the
   surface, its friction angles and what follows from its roughness differ.
@@ -11,11 +11,11 @@ surface:
   name: epoxy asphalt (EA)
   R_max: 0.003 mm
   hardness_HRA: 32.6
-  source: science.md section 4, table of pipe surfaces
+  source: the thesis's table of pipe surfaces (docs/theory.md section 10)
 friction:
   delta_peak: 36.8 deg
   delta_cs: 33.8 deg
-  source: science.md section 4, interface direct shear (peak / critical)
+  source: the thesis's interface direct shear (peak / critical)
 cns_model:
   k_t: 200 kPa/mm               # elastic shear stiffness at p_a (judgement, see README)
   k_n: 400 kPa/mm               # elastic normal stiffness of the band at p_a

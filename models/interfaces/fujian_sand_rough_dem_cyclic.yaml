@@ -5,7 +5,7 @@ provenance: "Calibrated by aspi calibrate dem_rough_cyclic.yaml on 2026-12-18T08
 soil: 
   kind: soil
   name: Fujian medium sand, dense (I_D 85 %)
-  provenance: "Index properties, friction angles and unit weight: science.md section 4 (thesis laboratory data). Shear-modulus law: science.md section 3 (Oztoprak & Bolton 2013, clean sand at 10 % interface strain). Critical-state line: judgement, see the comments below.\n"
+  provenance: "Index properties, friction angles and unit weight: the thesis's laboratory data (docs/theory.md section 10). Shear-modulus law: docs/theory.md section 1 (Oztoprak & Bolton 2013, clean sand at 10 % interface strain). Critical-state line: judgement, see the comments below.\n"
   d50: 0.375 mm
   specific_gravity: 2.68
   e_max: 0.797
@@ -19,7 +19,7 @@ soil:
     m: 1
     p_ref: 100 kPa
     G_ref: 100 kPa
-    source: science.md section 3
+    source: docs/theory.md section 1
   critical_state:
     e_Gamma: 0.78
     lambda: 0.02

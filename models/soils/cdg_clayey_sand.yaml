@@ -2,8 +2,8 @@
 kind: soil
 name: Completely decomposed granite (clayey sand), 95 % compaction
 provenance: >
-  Index properties, phi', void ratio, Oztoprak-Bolton coefficients and kappa: science.md
-  sections 4 and 5 (thesis data). Retention curve: fitted to the thesis's measured (s, S_r)
+  Index properties, phi', void ratio, Oztoprak-Bolton coefficients and kappa: the thesis's
+  laboratory data (docs/theory.md section 10). Retention curve: fitted to the thesis's measured (s, S_r)
   pairs by aspi's own van Genuchten fit (soil/van_genuchten_fit, Mualem m = 1 - 1/n), because
   the thesis's quoted a, n, m do not reproduce them. e_max, e_min, phi_cs and the critical-state
   line are judgement (see comments).
@@ -19,7 +19,7 @@ e_min: 0.40
 unit_weight: 19.4 kN/m^3        # bulk: 1691 kg/m^3 dry at the ~17 % compaction water content
 phi_peak: 38 deg
 phi_cs: 34 deg                  # judgement: 4 deg below peak, as for the Fujian sand (39.6/32.8 scaled)
-# Suction lowers K0 (springline pressure) by at most 15.5 % on average (science.md section 5, at
+# Suction lowers K0 (springline pressure) by at most 15.5 % on average (docs/theory.md section 10, at
 # S_r 0.69): 0.155 / (1 - 0.69) = 0.5 per unit desaturation.
 K0_unsaturated_drop: 0.5
 shear_modulus:
@@ -32,15 +32,15 @@ shear_modulus:
   m: 0.448
   p_ref: 1 kPa
   G_ref: 1 MPa
-  kappa: 2                      # chi = S_r^2 for clayey and silty soils (science.md section 3)
-  source: science.md sections 3 and 5
+  kappa: 2                      # chi = S_r^2 for clayey and silty soils (docs/theory.md section 1)
+  source: docs/theory.md sections 1 and 10
 retention:
   a: 0.1554 1/kPa               # Mualem fit to (0, 1), (17.8, 0.833), (17.3, 0.837),
   n: 1.1415                     # (50.0, 0.745), (48.0, 0.760), (70.2, 0.692); worst residual
   m: 0.1240                     # 0.016 in S_r
   source: fit by aspi (tests/soil/van_genuchten_fit_verify.cpp)
 critical_state:
-  # Judgement from the saturated interface behaviour (science.md section 4): it dilates slightly
+  # Judgement from the saturated interface behaviour (docs/theory.md section 10): it dilates slightly
   # at 17-34 kPa and contracts at 100 kPa, so e_c crosses e_0 = 0.538 near 60 kPa:
   # e_Gamma - lambda (0.6)^xi = 0.538 with lambda 0.08, xi 0.7. Suction makes it dilate at all
   # stresses (50 kPa suction, S_r 0.745): the CSL rises by 0.5 (1 - S_r), i.e. 0.13 there.

@@ -2,8 +2,8 @@
 kind: soil
 name: Fujian medium sand, dense (I_D 85 %)
 provenance: >
-  Index properties, friction angles and unit weight: science.md section 4 (thesis laboratory
-  data). Shear-modulus law: science.md section 3 (Oztoprak & Bolton 2013, clean sand at 10 %
+  Index properties, friction angles and unit weight: the thesis's laboratory data (docs/theory.md section 10) (thesis laboratory
+  data). Shear-modulus law: docs/theory.md section 1 (Oztoprak & Bolton 2013, clean sand at 10 %
   interface strain). Critical-state line: judgement, see the comments below.
 d50: 0.375 mm
 specific_gravity: 2.68
@@ -20,7 +20,7 @@ shear_modulus:
   m: 1
   p_ref: 100 kPa
   G_ref: 100 kPa
-  source: science.md section 3
+  source: docs/theory.md section 1
 critical_state:
   # Judgement: a clean rounded sand's critical void ratio at low stress sits just below e_max
   # (e_Gamma = 0.78 gives e_c = 0.77 at 25 kPa, i.e. psi_0 = -0.20 for I_D 85 %); lambda and xi

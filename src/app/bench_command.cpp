@@ -1,4 +1,4 @@
-// `aspi bench pipeline`: a generated hot-pipeline case through N thermal cycles, timed (issue 3).
+// `aspi bench pipeline`: a generated hot-pipeline case through N thermal cycles, timed.
 #include "app/bench_command.hpp"
 
 #include <sys/resource.h>

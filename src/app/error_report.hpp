@@ -1,4 +1,4 @@
-// Maps exceptions to the exit codes of design.md and one-line messages for stderr.
+// Maps exceptions to the exit codes of docs/design.md and one-line messages for stderr.
 #pragma once
 
 #include <exception>

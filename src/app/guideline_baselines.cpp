@@ -1,4 +1,4 @@
-// ALA 2001 and thesis closed-form baselines for pull-out cases (science.md sections 2 and 3).
+// ALA 2001 and thesis closed-form baselines for pull-out cases (docs/theory.md section 5).
 #include "app/guideline_baselines.hpp"
 
 #include <cmath>
@@ -36,7 +36,7 @@ double closed_form_saturation(const drivers::CaseDefinition& c) {
   return c.interface.soil.retention.degree_of_saturation(c.suction);
 }
 
-// The thesis's own interface parameters for its unsaturated closed form (science.md section 5,
+// The thesis's own interface parameters for its unsaturated closed form (docs/theory.md section 10,
 // "Parameters used for the closed form"): the baseline is the thesis's method as published, not
 // the closed form fed aspi's recalibrated strength envelope.
 constexpr double kThesisCohesion = 10.8e3;                // c_int' (Pa)

@@ -5,7 +5,7 @@
 
 namespace aspi::app {
 
-/// ALA 2001 axial resistance T_u (N/m) of a pull-out case (science.md section 2):
+/// ALA 2001 axial resistance T_u (N/m) of a pull-out case (docs/theory.md section 5):
 /// sigma_c' = the nominal pressure, K0 and phi' = the soil's (K0 = Jaky 1 - sin(phi_peak) unless
 /// the soil file gives it), f from pipe.ala_coating (the thesis cases use rough steel 0.8 for the
 /// rough, intermediate and EA pipes and for the clayey sand's turned pipe, smooth steel 0.7,
@@ -14,7 +14,7 @@ namespace aspi::app {
 /// ALA does. Throws std::invalid_argument when the case has no pipe.ala_coating.
 double ala2001_baseline_T(const drivers::CaseDefinition& c);
 
-/// The thesis's closed-form peak T (N/m), science.md section 3.
+/// The thesis's closed-form peak T (N/m), docs/theory.md section 5.
 /// Dry set (Eq. 4-10): G = Oztoprak-Bolton at sigma_i' = (1 + K0)/2 sigma_c'; u_c = the case's
 /// measured critical displacement; psi_max = the case's measured psi_max if given, else Bolton's
 /// with I_D from the soil's e_max, e_min, e_0 and sigma_f' = sigma_i'; f_R from the surface's

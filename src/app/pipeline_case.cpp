@@ -1,5 +1,6 @@
 // Pipeline case files: keys, units and ranges checked at the input boundary, springs per zone
-// from ALA 2001 (science.md section 8) or the interface model's hybrid section (section 5).
+// from ALA 2001 (Appendix B; docs/theory.md section 5) or the interface model's hybrid section
+// (docs/theory.md section 3).
 #include "app/pipeline_case.hpp"
 #include "app/pipeline_case_parts.hpp"
 #include "app/pipeline_case_schema.hpp"

@@ -1,4 +1,5 @@
-// Reads a `kind: pipeline` case file into a checked pipeline::PipelineSetup (science.md 8-9).
+// Reads a `kind: pipeline` case file into a checked pipeline::PipelineSetup (docs/theory.md
+// sections 5-7).
 #pragma once
 
 #include <filesystem>

@@ -1,5 +1,6 @@
 // The schema of pipeline case files: the keys read_pipeline_case and its parts accept, with units
-// and meanings (science.md section 8 for the ALA springs, section 5 for the interface law).
+// and meanings (ALA 2001 Appendix B, docs/theory.md section 5, for the ALA springs; section 3 for
+// the interface law).
 #include "app/pipeline_case_schema.hpp"
 
 #include "app/pipeline_case_outputs.hpp"

@@ -1,5 +1,5 @@
 // Pipeline envelopes: extremes with where and when, strain utilisation against the limits
-// (CSA Z662 Annex C compressive capacity, science.md section 9), per-node envelopes.
+// (CSA Z662 Annex C compressive capacity, docs/theory.md section 7), per-node envelopes.
 #include "app/pipeline_envelopes.hpp"
 
 #include <algorithm>

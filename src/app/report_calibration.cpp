@@ -186,8 +186,8 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
          << f("%.5f", c.degree_of_saturation(q.suction)) << " |\n";
   }
   if (!r.lab.empty()) {
-    md << "\n## Lab targets (science.md section 4)\n\n| quantity | sigma_n kPa | measured deg | "
-          "weight | start model deg | fitted deg |\n|---|---|---|---|---|---|\n";
+    md << "\n## Lab targets (the thesis's interface direct shear)\n\n| quantity | sigma_n kPa | "
+          "measured deg | weight | start model deg | fitted deg |\n|---|---|---|---|---|---|\n";
     for (const auto& l : r.lab)
       md << "| " << l.target.quantity << " | " << f("%.0f", l.target.sigma_n * 1e-3) << " | "
          << f("%.2f", l.target.value * 180 / M_PI) << " | " << l.target.weight << " | "
@@ -195,8 +195,8 @@ void write_calibration_report(const io::RunDirectory& dir, const calibration::Ca
          << " |\n";
   }
   if (!r.pullout.empty()) {
-    md << "\n## Pull-out targets (science.md section 5)\n\n| case | quantity | measured | "
-          "weight | start model | fitted |\n|---|---|---|---|---|---|\n";
+    md << "\n## Pull-out targets (the thesis's pull-out programme)\n\n| case | quantity | "
+          "measured | weight | start model | fitted |\n|---|---|---|---|---|---|\n";
     for (const auto& t : r.pullout) {
       const std::string& q = t.target.quantity;
       const std::string u = calibration::pullout_display_unit(q);

@@ -1,5 +1,5 @@
 // Pipeline report sections: what a pipeline engineer draws from summary.json, history.csv,
-// profiles.csv and envelopes.csv (issue 6 section 1).
+// profiles.csv and envelopes.csv.
 #include "app/report_pipeline.hpp"
 
 #include <algorithm>

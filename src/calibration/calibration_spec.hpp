@@ -44,7 +44,7 @@ struct CurveWeight {
   bool shape_only = false;
 };
 
-/// A lab datum (science.md section 4) the fitted model must also reproduce, in its own CNL
+/// A lab datum (docs/theory.md section 10) the fitted model must also reproduce, in its own CNL
 /// element test at `sigma_n`.
 struct LabTarget {
   std::string quantity;   ///< "peak_friction_angle" or "critical_friction_angle"
@@ -60,7 +60,7 @@ struct FitSettings {
   CurveWeight dilation{0.5};       ///< v vs travel, normalised by the DEM curve's peak |v|
   CurveWeight normal_stress{0.5};  ///< sigma_n vs travel (CNS tests only), by its peak
   std::vector<LabTarget> lab_targets;
-  std::vector<PulloutTarget> pullout_targets;  ///< measured pull-outs (science.md section 5)
+  std::vector<PulloutTarget> pullout_targets;  ///< measured pull-outs (docs/theory.md section 10)
   /// Where the model's van Genuchten S_r(s) comes from: "start_model" (kept), or "dem": fitted
   /// (Mualem m = 1 - 1/n, least squares in ln S_r) to the DEM's own degree of saturation of the
   /// tests with suction (mean over each test's shear phase and seeds) before the curve fit.
@@ -71,7 +71,7 @@ struct FitSettings {
   double model_step = 10e-6;  ///< slip increment of the model's element tests [m]
 };
 
-/// Liquid bridges of the tests with suction (science.md section 6): suction-controlled
+/// Liquid bridges of the tests with suction (docs/theory.md section 8): suction-controlled
 /// Laplace-Young bridges (pendular regime), created at contact and ruptured where no solution
 /// exists. By the scaling law the DEM's surface tension is the prototype liquid's times f_s, so
 /// the capillary stress and the degree of saturation are the prototype soil's.

@@ -1,5 +1,5 @@
 // The schema of calibration specs: the keys read_calibration_spec accepts, with units and meanings
-// (DEM micro-parameters: science.md section 6).
+// (DEM micro-parameters: docs/theory.md section 8).
 #include "calibration/calibration_spec_schema.hpp"
 
 #include "calibration/calibration_spec.hpp"
@@ -75,7 +75,7 @@ io::InputSchema build() {
           {"model",
            "",
            "laplace_young",
-           "suction-controlled Laplace-Young bridges (pendular regime, science.md section 6)",
+           "suction-controlled Laplace-Young bridges (pendular regime, docs/theory.md section 8)",
            {"laplace_young"}},
           {"surface_tension", "surface tension", "0.073 N/m",
            "gamma_t of the prototype's liquid; the DEM's is gamma_t * f_s (scaling law)"},

@@ -9,7 +9,7 @@
 
 namespace aspi::calibration {
 
-/// The DEM's degree of saturation at one suction (science.md section 6: bridge liquid over void
+/// The DEM's degree of saturation at one suction (docs/theory.md section 8: bridge liquid over void
 /// volume), the mean over the shear-phase rows of every seed of every test at that suction.
 struct SaturationPoint {
   double suction = 0.0;  ///< matric suction s [Pa], > 0

@@ -1,5 +1,5 @@
-// Measured pull-out results (science.md section 5) as calibration targets: the fitted interface
-// must also reproduce them in the case's own pipe-section pull-out.
+// Measured pull-out results (docs/theory.md section 10) as calibration targets: the fitted
+// interface must also reproduce them in the case's own pipe-section pull-out.
 #pragma once
 
 #include <filesystem>

@@ -51,7 +51,7 @@ ShearCurve model_curve(const drivers::InterfaceDefinition& d, const VirtualTest&
 CurveMetrics curve_metrics(const ShearCurve& c);
 
 /// Peak and critical friction angles [rad] of the model's CNL direct shear at sigma_n [Pa] over
-/// 12 mm of slip (the lab test the angles of science.md section 4 come from): peak
+/// 12 mm of slip (the lab test the angles of docs/theory.md section 10 come from): peak
 /// max (tau - c_int)/sigma_n, critical the mean over the last fifth.
 struct FrictionAngles {
   double peak = 0.0;

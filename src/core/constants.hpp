@@ -3,10 +3,10 @@
 
 namespace aspi::core {
 
-/// Gravitational acceleration [m/s^2]. science.md uses 9.8 in the DEM; 9.81 here.
+/// Gravitational acceleration [m/s^2]. The thesis uses 9.8 in the DEM; 9.81 here.
 inline constexpr double g = 9.81;
 
-/// Atmospheric reference pressure p_a of science.md [Pa] (Oztoprak-Bolton G, Bolton).
+/// Atmospheric reference pressure p_a of the thesis [Pa] (Oztoprak-Bolton G, Bolton).
 inline constexpr double p_atm = 100e3;
 
 /// Ratio of a circle's circumference to its diameter [-].

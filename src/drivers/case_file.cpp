@@ -1,4 +1,4 @@
-// Case files: keys, units and ranges checked at the input boundary, SI inside (design.md).
+// Case files: keys, units and ranges checked at the input boundary, SI inside (docs/design.md).
 #include "drivers/case_file.hpp"
 
 #include <cmath>

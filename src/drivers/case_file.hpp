@@ -15,7 +15,7 @@ namespace aspi::drivers {
 
 /// What a case runs.
 enum class CaseKind {
-  pullout,       ///< pipe-section pull-out in the test box (science.md section 5)
+  pullout,       ///< pipe-section pull-out in the test box (docs/theory.md section 10)
   direct_shear,  ///< interface direct shear under CNL or CNS
 };
 

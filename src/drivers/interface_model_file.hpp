@@ -9,7 +9,7 @@
 
 namespace aspi::drivers {
 
-/// A soil as models/soils/*.yaml describes it (science.md section 4). SI units.
+/// A soil as models/soils/*.yaml describes it (docs/theory.md section 10). SI units.
 struct SoilProperties {
   std::string name;
   double d50 = 0.0;          ///< median particle size (m)

@@ -1,5 +1,5 @@
 // The schemas of soil and interface model files: the keys read_soil and read_interface_model
-// accept, with units and meanings (science.md sections 3 to 5).
+// accept, with units and meanings (docs/theory.md sections 1 and 10).
 #include "drivers/model_file_schema.hpp"
 
 namespace aspi::drivers {

@@ -14,10 +14,10 @@ struct PipeGeometry {
   double weight() const;         ///< self-weight plus contents per length (N/m)
 };
 
-/// The section of science.md section 5's test box: nominal net pressure sigma_c at the pipe centre,
-/// K0 from the soil (lowered by suction through K0_unsaturated_drop), CNS stiffness 4G/D with G
-/// from Oztoprak-Bolton at the mean initial (Bishop) contact stress, bearing and uplift springs
-/// of ALA 2001 for the equivalent cover H = sigma_c / gamma.
+/// The section of the thesis's test box (docs/theory.md section 10): nominal net pressure sigma_c
+/// at the pipe centre, K0 from the soil (lowered by suction through K0_unsaturated_drop), CNS
+/// stiffness 4G/D with G from Oztoprak-Bolton at the mean initial (Bishop) contact stress, bearing
+/// and uplift springs of ALA 2001 for the equivalent cover H = sigma_c / gamma.
 interface::PipeSectionSetup build_pullout_section(const InterfaceDefinition& model,
                                                   const PipeGeometry& pipe, double sigma_c,
                                                   double suction);

@@ -5,8 +5,8 @@
 
 namespace aspi::drivers {
 
-/// A displacement-controlled protocol (thesis programme, science.md section 5): first a pull to
-/// +amplitude, then two-way cycles between +amplitude and -amplitude, then optionally a final
+/// A displacement-controlled protocol (thesis programme, docs/theory.md section 10): first a pull
+/// to +amplitude, then two-way cycles between +amplitude and -amplitude, then optionally a final
 /// monotonic pull. A cycle is pull to +A, push to -A, and back to 0... encoded as turning points.
 struct ShearProtocol {
   double monotonic_displacement = 0.0;    ///< monotonic pull length (m) when cycles == 0

@@ -1,4 +1,4 @@
-// ALA (2001) axial spring: alpha(c_u), coating factor f and T_u (science.md section 2).
+// ALA (2001) axial spring: alpha(c_u), coating factor f and T_u (docs/theory.md section 5).
 #pragma once
 
 #include <string_view>

@@ -1,4 +1,4 @@
-// ALA (2001) App. B transverse springs: lateral, uplift, bearing (science.md section 8).
+// ALA (2001) App. B transverse springs: lateral, uplift, bearing (docs/theory.md section 5).
 #include "guidelines/ala2001_transverse.hpp"
 
 #include <algorithm>
@@ -35,7 +35,8 @@ void check_input(const Ala2001TransverseInput& in, const char* who) {
   }
 }
 
-// ALA (2001) Appendix B coefficients of N_qh at phi = 20, 25, ..., 45 deg (science.md section 8).
+// ALA (2001) Appendix B coefficients of N_qh at phi = 20, 25, ..., 45 deg (docs/theory.md section
+// 5).
 struct NqhRow {
   double phi_deg, a, b, c, d, e;
 };

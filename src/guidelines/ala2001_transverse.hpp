@@ -1,4 +1,4 @@
-// ALA (2001) App. B transverse springs: lateral, uplift, bearing (science.md section 8).
+// ALA (2001) App. B transverse springs: lateral, uplift, bearing (docs/theory.md section 5).
 #pragma once
 
 namespace aspi::guidelines {

@@ -1,4 +1,5 @@
-// ASCE (1984) axial spring: sand, clay (alpha) and the bilinear t-u curve (science.md section 2).
+// ASCE (1984) axial spring: sand, clay (alpha) and the bilinear t-u curve (docs/theory.md section
+// 5).
 #include "guidelines/asce1984.hpp"
 
 #include <cmath>

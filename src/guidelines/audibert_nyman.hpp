@@ -1,4 +1,4 @@
-// Critical displacement u_c of a curve after Audibert & Nyman (1977) (science.md section 3).
+// Critical displacement u_c of a curve after Audibert & Nyman (1977) (docs/theory.md section 4).
 #pragma once
 
 #include <vector>

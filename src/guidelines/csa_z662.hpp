@@ -1,4 +1,4 @@
-// CSA Z662 Annex C compressive strain capacity of a steel pipe (science.md section 9).
+// CSA Z662 Annex C compressive strain capacity of a steel pipe (docs/theory.md section 7).
 #pragma once
 
 #include <limits>

@@ -1,4 +1,4 @@
-// PRCI (2009) axial spring: alpha bounds, T with K from K0 to 2 (science.md section 2).
+// PRCI (2009) axial spring: alpha bounds, T with K from K0 to 2 (docs/theory.md section 5).
 #include "guidelines/prci2009.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Sarvanis et al. (2018) softening axial soil spring t(u) (science.md section 2).
+// Sarvanis et al. (2018) softening axial soil spring t(u) (docs/theory.md section 5).
 #include "guidelines/sarvanisa2018.hpp"
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// Thesis closed-form peak axial resistance: dry Eq. 4-10, unsaturated Eq. 6-4 (science.md sec. 3).
+// Thesis closed-form peak axial resistance: dry Eq. 4-10, unsaturated Eq. 6-4 (docs/theory.md
+// section 5).
 #pragma once
 
 namespace aspi::guidelines {

@@ -1,4 +1,5 @@
-// Monotonic backbone of the OpenSees TzSimple1 t-z material, types 1 and 2 (science.md section 8).
+// Monotonic backbone of the OpenSees TzSimple1 t-z material, types 1 and 2 (docs/theory.md section
+// 5).
 #pragma once
 
 namespace aspi::guidelines {

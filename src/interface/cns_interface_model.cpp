@@ -1,4 +1,5 @@
-// Implicit integration and consistent tangent of the CNS interface model (science.md section 10).
+// Implicit integration and consistent tangent of the CNS interface model (docs/theory.md section
+// 2).
 #include "interface/cns_interface_model.hpp"
 #include "interface/small_lu.hpp"
 
@@ -61,8 +62,8 @@ void residual(const CnsInterfaceParameters& p, const CnsStepConstants& c, const 
   dR_dq(0, 0) = -r.K_t.value() / scale;
   dR_dq(1, 1) = r.K_n.value() / scale;
   // Fabric terms over the step: the back-stress relaxes exactly, and the reversal contraction
-  // and band memory follow the slip against it integrated along the step (science.md section
-  // 10); the stress-dilatancy and hardening use the end-of-step state (backward Euler).
+  // and band memory follow the slip against it integrated along the step (docs/theory.md
+  // section 2); the stress-dilatancy and hardening use the end-of-step state (backward Euler).
   const Ad against = slip_against_back_stress<Ad>(p, in.s, in.alpha0, dl);
   const Ad opening = plastic_opening(p, r, dl, against);
   R(0) = (tau - in.tau0 - r.K_t * (du - in.s * dl)) / scale;

@@ -1,4 +1,4 @@
-// The state-dependent critical-state interface model under CNS (science.md sections 7 and 10).
+// The state-dependent critical-state interface model under CNS (docs/theory.md section 2).
 #pragma once
 
 #include "interface/cns_interface_parameters.hpp"

@@ -1,11 +1,11 @@
-// Parameters of the critical-state CNS interface model (science.md sections 7 and 10).
+// Parameters of the critical-state CNS interface model (docs/theory.md section 2).
 #pragma once
 
 #include <string>
 
 namespace aspi::interface {
 
-/// Van Genuchten water-retention curve as the interface model needs it (science.md section 3).
+/// Van Genuchten water-retention curve as the interface model needs it (docs/theory.md section 1).
 struct RetentionCurve {
   double a = 0.0;                                     ///< a_vG (1/Pa); 0 means "always saturated"
   double n = 2.0;                                     ///< n_vG (-)
@@ -51,7 +51,7 @@ struct CnsInterfaceParameters {
   RetentionCurve swrc;      ///< S_r(s) of the soil at the interface
   double kappa_int = 1.0;   ///< chi_int = S_r^kappa_int (-)
   double de_Gamma_s = 0.0;  ///< CSL rise with desaturation: e_Gamma + de_Gamma_s (1 - S_r) (-)
-  // Capillary bridges beyond the Bishop shift (science.md section 10 item 9: cohesion and
+  // Capillary bridges beyond the Bishop shift (docs/theory.md section 2: cohesion and
   // suction-dependent constants), calibrated on the pendular DEM (cases/calibration/
   // dem_rough_pendular.yaml). All vanish at S_r = 1, i.e. in saturated and in dry (s = 0) soil.
   /// Capillary cohesion, c_int + c_s (1 - S_r) (Pa). A pendular bridge between touching grains

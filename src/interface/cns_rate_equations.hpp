@@ -1,6 +1,6 @@
 // Rate equations of the CNS interface model, shared by the implicit and the CVODE integrators
-// (science.md section 10). Templated on the scalar so the implicit integrator differentiates them
-// exactly (forward-mode automatic differentiation) for its consistent tangent.
+// (docs/theory.md section 2). Templated on the scalar so the implicit integrator differentiates
+// them exactly (forward-mode automatic differentiation) for its consistent tangent.
 #pragma once
 
 #include <algorithm>
@@ -10,8 +10,8 @@
 
 namespace aspi::interface {
 
-/// Conditions that stay fixed through a step (suction is constant while shearing, science.md
-/// section 5): the Bishop shift chi_int*s, the apparent cohesion, the suction-dependent CSL
+/// Conditions that stay fixed through a step (suction is constant while shearing, the thesis's
+/// tensiometers): the Bishop shift chi_int*s, the apparent cohesion, the suction-dependent CSL
 /// intercept, and the band's hardening factor and thickness at this suction.
 struct CnsStepConstants {
   double bishop_shift = 0.0;  ///< chi_int * s (Pa), added to sigma_n for the effective stress

@@ -1,4 +1,4 @@
-// The material-point contract of every interface model (design.md, after MFront/MGIS).
+// The material-point contract of every interface model (docs/design.md, after MFront/MGIS).
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 // Pipeline alignment: a polyline in plan and profile with optional circular bends at its
-// vertices, node positions by chainage and local frames (issue 3 section 1, "Pipe").
+// vertices, node positions by chainage and local frames.
 #pragma once
 
 #include <array>

@@ -20,7 +20,7 @@ struct PipeProperties {
   /// Thin-wall hoop stress sigma_h = p D / (2 t) (Pa) for internal pressure p (Pa).
   double hoop_stress(double p) const { return p * D / (2.0 * t); }
   /// Free axial strain of the unrestrained pipe without end cap: alpha dT - nu sigma_h / E
-  /// (science.md section 9: a fully restrained pipe carries N = -EA times this).
+  /// (docs/theory.md section 7: a fully restrained pipe carries N = -EA times this).
   double free_strain(double dT, double p) const { return alpha * dT - nu * hoop_stress(p) / E; }
   void validate() const;  ///< throws std::invalid_argument for a non-physical value
 };

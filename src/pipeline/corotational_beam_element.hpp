@@ -1,5 +1,5 @@
 // 3D corotational pipe beam element: the PipeBeamElement carried in a frame that follows the
-// element's rigid motion, for large displacements and rotations (issue 3 section 1).
+// element's rigid motion, for large displacements and rotations (Battini & Pacoste 2002).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // Fibre section of a thin-walled steel pipe: N, M and the 3x3 section tangent from fibres around
-// the wall, with the hoop stress of internal pressure (issue 3 section 1, "Pipe").
+// the wall, with the hoop stress of internal pressure (docs/theory.md section 6).
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// Ground displacement patterns (science.md section 9): block, ramp, cosine, half sine, step,
+// Ground displacement patterns (docs/theory.md section 7): block, ramp, cosine, half sine, step,
 // fault crossing and tables of displacement against chainage and load factor.
 #include "pipeline/ground_movement.hpp"
 

@@ -1,5 +1,6 @@
-// Ground displacement patterns applied at the far end of the soil springs (science.md section 9,
-// O'Rourke and Nordberg's longitudinal and transverse PGD patterns, Newmark-Hall fault crossing).
+// Ground displacement patterns applied at the far end of the soil springs (docs/theory.md section
+// 7, O'Rourke and Nordberg's longitudinal and transverse PGD patterns, Newmark-Hall fault
+// crossing).
 #pragma once
 
 #include <array>

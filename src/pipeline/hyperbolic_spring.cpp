@@ -1,4 +1,5 @@
-// Hyperbolic transverse soil spring (ALA 2001 App. B form) with Masing unloading (science.md 8).
+// Hyperbolic transverse soil spring (ALA 2001 App. B form) with Masing unloading (docs/theory.md
+// section 5).
 #include "pipeline/hyperbolic_spring.hpp"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// Hyperbolic transverse soil spring (ALA 2001 App. B form) with Masing unloading (science.md 8).
+// Hyperbolic transverse soil spring (ALA 2001 App. B form) with Masing unloading (docs/theory.md
+// section 5).
 #pragma once
 
 #include <vector>

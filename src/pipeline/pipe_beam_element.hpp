@@ -1,5 +1,5 @@
 // 3D pipe beam element in its own local frame: total-Lagrangian moderate-rotation (von Karman)
-// strains, Hermite bending, fibre section at three Gauss-Lobatto points (issue 3 section 1).
+// strains, Hermite bending, fibre section at three Gauss-Lobatto points (docs/theory.md section 6).
 #pragma once
 
 #include <array>

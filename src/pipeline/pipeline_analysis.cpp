@@ -1,5 +1,5 @@
 // Pipeline analysis on PETSc: DMDA mesh, one element loop for residual and Jacobian, SNES load
-// stepping with cut-back, and the fields along the pipe (checked against science.md section 9).
+// stepping with cut-back, and the fields along the pipe (checked against docs/theory.md section 7).
 #include "pipeline/pipeline_analysis.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Checkpoints of a pipeline analysis: the committed state in global node order, written
-// atomically on rank 0 and read back by any number of ranks (issue 3, restart).
+// atomically on rank 0 and read back by any number of ranks for a restart.
 #include <chrono>
 #include <cstdint>
 #include <cstring>

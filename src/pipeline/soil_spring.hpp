@@ -48,8 +48,8 @@ class LinearSpring final : public SoilSpring {
 
 /// Elastic-perfectly-plastic (bilinear) spring with unloading memory: r = k (z - z_p), limited to
 /// [-r_neg, r_pos]. With r_pos != r_neg it is the ALA vertical spring (uplift Q_u above, bearing
-/// Q_d below); a small yield displacement makes it the rigid-plastic friction of science.md
-/// section 9.
+/// Q_d below); a small yield displacement makes it the rigid-plastic friction of docs/theory.md
+/// section 7.
 class BilinearSpring final : public SoilSpring {
  public:
   /// @param r_pos capacity for z > 0 (N/m), > 0; @param z_pos its yield displacement (m), > 0

@@ -1,5 +1,5 @@
 // Uniaxial elastic-plastic steel for pipe fibres: elastic, bilinear kinematic, Ramberg-Osgood
-// with Masing branches (issue 3 section 1, "Pipe"), with a small committed/trial state.
+// with Masing branches (Ramberg & Osgood 1943, Masing 1926), with a small committed/trial state.
 #pragma once
 
 namespace aspi::pipeline {

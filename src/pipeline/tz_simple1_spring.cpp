@@ -1,4 +1,5 @@
-// TzSimple1-type axial soil spring with its cyclic rule (science.md section 8, OpenSees TzSimple1).
+// TzSimple1-type axial soil spring with its cyclic rule (docs/theory.md section 5, OpenSees
+// TzSimple1).
 #include "pipeline/tz_simple1_spring.hpp"
 
 #include <cmath>

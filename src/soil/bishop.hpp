@@ -1,4 +1,4 @@
-// Bishop effective stress with chi = S_r^kappa (science.md section 3).
+// Bishop effective stress with chi = S_r^kappa (docs/theory.md section 1).
 #pragma once
 
 namespace aspi::soil {

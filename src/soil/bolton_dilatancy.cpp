@@ -1,4 +1,4 @@
-// Peak dilation angle from Bolton's (1986) dilatancy index, thesis form (science.md section 3).
+// Peak dilation angle from Bolton's (1986) dilatancy index, thesis form (docs/theory.md section 1).
 #include "soil/bolton_dilatancy.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// At-rest earth pressure coefficient K0 after Jaky (science.md section 2).
+// At-rest earth pressure coefficient K0 after Jaky (docs/theory.md section 5).
 #include "soil/k0.hpp"
 
 #include <cmath>

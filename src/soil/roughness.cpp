@@ -1,4 +1,5 @@
-// Normalised roughness R_n, roughness factor f_R and hardness rule (science.md sections 3, 4, 6).
+// Normalised roughness R_n, roughness factor f_R and hardness rule (docs/theory.md sections 1 and
+// 8).
 #include "soil/roughness.hpp"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// Normalised roughness R_n, roughness factor f_R and hardness rule (science.md sections 3, 4, 6).
+// Normalised roughness R_n, roughness factor f_R and hardness rule (docs/theory.md sections 1 and
+// 8).
 #pragma once
 
 namespace aspi::soil {
@@ -27,7 +28,7 @@ double normalised_roughness(double R_max, double d50);
 /// Normalised roughness of a DEM pipe made of a row of overlapping spheres:
 /// R_n = (d_sphere - sqrt(d_sphere^2 - dl^2))/2/d50, the depth of the valley between two
 /// spheres of diameter d_sphere whose centres are dl apart, over d50.
-/// @param d_sphere diameter of the clump spheres [m], > 0 (science.md calls it d_pipe)
+/// @param d_sphere diameter of the clump spheres [m], > 0 (the thesis calls it d_pipe)
 /// @param dl centre spacing of neighbouring spheres along the axis [m], 0 <= dl <= d_sphere
 /// @param d50 mean particle size of the soil next to the pipe [m], > 0
 double clump_roughness(double d_sphere, double dl, double d50);

@@ -1,4 +1,5 @@
-// Secant shear modulus after Oztoprak & Bolton (2013), dry and unsaturated (science.md section 3).
+// Secant shear modulus after Oztoprak & Bolton (2013), dry and unsaturated (docs/theory.md section
+// 1).
 #include "soil/shear_modulus.hpp"
 
 #include <cmath>

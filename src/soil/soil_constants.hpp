@@ -1,4 +1,5 @@
-// Constants of the soil relations: core's pi, g, p_atm plus water and unit helpers (science.md 3).
+// Constants of the soil relations: core's pi, g, p_atm plus water and unit helpers (docs/theory.md
+// section 1).
 #pragma once
 
 #include "core/constants.hpp"

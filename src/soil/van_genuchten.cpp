@@ -1,4 +1,4 @@
-// Van Genuchten soil-water retention curve S_r(s) and its inverse (science.md section 3).
+// Van Genuchten soil-water retention curve S_r(s) and its inverse (docs/theory.md section 1).
 #include "soil/van_genuchten.hpp"
 
 #include <cmath>

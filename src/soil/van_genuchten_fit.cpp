@@ -1,4 +1,5 @@
-// Least-squares fit of the van Genuchten curve to measured (s, S_r) pairs (science.md section 3).
+// Least-squares fit of the van Genuchten curve to measured (s, S_r) pairs (docs/theory.md section
+// 1).
 #include "soil/van_genuchten_fit.hpp"
 
 #include <Eigen/Dense>

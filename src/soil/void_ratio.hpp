@@ -1,4 +1,4 @@
-// Void ratio, relative density, porosity and dry unit weight (science.md section 4).
+// Void ratio, relative density, porosity and dry unit weight (docs/theory.md section 10).
 #pragma once
 
 #include "soil/soil_constants.hpp"

@@ -13,7 +13,7 @@ const std::string kCases = std::string(ASPI_SOURCE_DIR) + "/cases/thesis/";
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-// Rough-34 written out from science.md sections 2-4: D 102 mm, sigma_c' 34 kPa, phi' 39.6 deg,
+// Rough-34 written out from the thesis sections 2-4: D 102 mm, sigma_c' 34 kPa, phi' 39.6 deg,
 // K0 = 1 - sin(phi'), e_0 at I_D 0.85, Oztoprak-Bolton A 126, m 1, Bolton psi_max, f_R at the
 // rough bound R_n 0.5, u_c 2.85 mm, dgamma of a 4 mm steel wall against 17 kN/m^3 sand.
 TEST(GuidelineBaselines, ThesisDryClosedFormOfRough34) {
@@ -25,7 +25,7 @@ TEST(GuidelineBaselines, ThesisDryClosedFormOfRough34) {
   const double G = 126.0 * 100.0 / std::pow(1.0 + e0, 3) * (sigma_i / 100.0);  // kPa
   const double I_R = 0.85 * (7.1 + 0.75 * std::log(sigma_i) - std::log(sigma_i)) - 1.0;
   const double psi = 3.8 / 0.62 * I_R * kDeg;
-  EXPECT_NEAR(psi / kDeg, 26.8, 0.05);  // science.md's worked check
+  EXPECT_NEAR(psi / kDeg, 26.8, 0.05);  // the thesis's worked check
   const double W = kPi * (D * D - 0.094 * 0.094) / 4.0 * 7930.0 * 9.81;  // N/m
   const double dgamma = (W / (kPi * D * D / 4.0) - 17.0e3) / 1e3;        // kN/m^3
   const double f_R = 1.13 + 0.20 * std::log(0.5);
@@ -51,8 +51,8 @@ TEST(GuidelineBaselines, Ala2001OfRough34AndFbe34) {
 }
 
 // P17W14 with Eq. 6-4: the case's u_c 0.74 mm, psi_max 5.71 deg, dgamma 1.10 kN/m^3 and S_r
-// 0.692; the thesis's own c_int' 10.8 kPa, delta' 24.8 deg and kappa_int 2.5 (science.md section
-// 5); G_u = 6.113 MPa/(1 + e)^3 (sigma' in kPa)^0.448 with chi = S_r^2
+// 0.692; the thesis's own c_int' 10.8 kPa, delta' 24.8 deg and kappa_int 2.5 (docs/theory.md
+// section 10); G_u = 6.113 MPa/(1 + e)^3 (sigma' in kPa)^0.448 with chi = S_r^2
 // (models/soils/cdg_clayey_sand).
 TEST(GuidelineBaselines, ThesisUnsaturatedClosedFormOfP17W14) {
   const drivers::CaseDefinition c = drivers::read_case_file(kCases + "unsat_P17W14.yaml");

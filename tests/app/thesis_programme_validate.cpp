@@ -1,4 +1,4 @@
-// Validate: the thesis pull-out programme (cases/thesis) against the targets of issue 2 section 5.
+// Validate: the thesis pull-out programme (cases/thesis) against its measured targets.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,7 +29,7 @@ const fs::path kThesis = fs::path(ASPI_SOURCE_DIR) / "cases" / "thesis";
 
 /// The model the rough-pipe cases run with (Fujian sand on turned steel): the case files' own,
 /// the hand-calibrated models/interfaces/fujian_sand_rough.yaml, or a calibrated set in its place
-/// (issue 5 section 3: the calibrated sets must pass these validations too).
+/// (a calibrated set must pass these validations too).
 struct RoughModel {
   const char* label;
   const char* file;  ///< relative to the source tree; "" = as the case files say
@@ -112,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(
 //   build/release/tests/test_app_validate --gtest_also_run_disabled_tests \
 //     --gtest_filter='DISABLED_Candidates/*'
 // Each takes its monotonic constants from a DEM box alone (the lab-first 25.5 mm box, the full
-// 60 mm one, and the full one with a quarter of science.md's rolling stiffness) and two cyclic
+// 60 mm one, and the full one with a quarter of the thesis's rolling stiffness) and two cyclic
 // constants from R-34-A20 and R-34-A2.5.
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_Candidates, ThesisProgramme,

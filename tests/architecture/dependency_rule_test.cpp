@@ -1,5 +1,5 @@
-// Checks design.md's dependency rule: every #include in src/ and dem_reference/ stays within the
-// modules (and third-party libraries) its folder may use.
+// Checks docs/design.md's dependency rule: every #include in src/ and dem_reference/ stays within
+// the modules (and third-party libraries) its folder may use.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// design.md, "Dependency rule": module -> modules it may include (itself always allowed).
+// docs/design.md, "Dependency rule": module -> modules it may include (itself always allowed).
 const std::map<std::string, std::set<std::string>> kAllowedModules = {
     {"core", {}},
     {"io", {"core"}},
@@ -29,7 +29,7 @@ const std::map<std::string, std::set<std::string>> kAllowedModules = {
 };
 
 // Third-party headers reserved to some modules (prefix of the <...> include).
-// The app may use everything (design.md), so it owns every library too.
+// The app may use everything (docs/design.md), so it owns every library too.
 const std::map<std::string, std::set<std::string>> kLibraryOwners = {
     {"petsc", {"pipeline", "app"}},      {"cvode", {"interface", "app"}},
     {"sundials", {"interface", "app"}},  {"sunlinsol", {"interface", "app"}},

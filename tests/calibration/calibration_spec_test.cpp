@@ -124,8 +124,8 @@ TEST(CalibrationSpec, RejectsStartOutsideBoundsAndUnknownParameter) {
 }
 
 // A test with suction runs the DEM with suction-controlled Laplace-Young bridges and the
-// prototype's surface tension times f_s (science.md section 6 scaling law); a dry test keeps the
-// base materials and no capillary slot, so its content hash is the one stored before suction.
+// prototype's surface tension times f_s (docs/theory.md section 8 scaling law); a dry test keeps
+// the base materials and no capillary slot, so its content hash is the one stored before suction.
 TEST(CalibrationSpec, SuctionGivesLaplaceYoungBridgesWithScaledSurfaceTension) {
   std::string text = spec_text(kTest +
                                    "\n  - {name: s_100, normal_stress: 34 kPa, suction: 100 kPa}"

@@ -1,5 +1,5 @@
 // Validate: the model calibrated on the pendular DEM suction matrix follows the DEM's strength
-// against suction (issue 5 section 3). Uses stored DEM curves only; never runs the DEM.
+// against suction. Uses stored DEM curves only; never runs the DEM.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -132,9 +132,9 @@ TEST(CalibrationPendularDem, PeakStrengthRisesFromDryIntoThePendularRegime) {
   expect_same_trend(p.levels, 0, p.levels.size(), /*pairs_with_first_only=*/true);
 }
 
-// Issue 5 section 3: in the pendular regime the model follows the DEM's trend of strength against
+// In the pendular regime the model follows the DEM's trend of strength against
 // suction, including its fall at high suction; and it reproduces the DEM curves' peak and
-// critical (last-fifth mean) shear stress within 10 % (issue 5's tolerance, as for the dry
+// critical (last-fifth mean) shear stress within 10 % (the calibration's tolerance, as for the dry
 // curves in calibration_validate.cpp) at every suction level.
 //
 // The DEM's peak falls from 55.95 kPa at 50 kPa suction to 50.01 kPa at 1000 kPa (resolved

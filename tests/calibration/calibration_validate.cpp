@@ -1,5 +1,5 @@
 // Validate: the calibrated rough-interface models against the stored DEM curves and the thesis
-// pull-out programme (issue 5 section 3). Uses stored DEM curves only; never runs the DEM.
+// pull-out programme. Uses stored DEM curves only; never runs the DEM.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,9 +61,9 @@ struct DemFittedSet {
 // stored monotonic DEM curve of its spec: peak and critical (last-fifth mean) shear stress within
 // 10 %, the largest dilation of the same sign and within 25 % of the DEM's (the DEM mean of three
 // seeds scatters by about 10 % in its dilation; 25 % asks the model for the DEM's dilation, not
-// just its sign). The science.md box, the lab-first boxes (whose full-size boxes reproduce the
+// just its sign). The the thesis box, the lab-first boxes (whose full-size boxes reproduce the
 // lab angles) for the rough and the smooth pipe, and the full-size lab-first rough box itself
-// (with science.md's rolling stiffness, and with a quarter of it).
+// (with the thesis's rolling stiffness, and with a quarter of it).
 class CalibrationDemOnly : public ::testing::TestWithParam<DemFittedSet> {};
 
 TEST_P(CalibrationDemOnly, ReproducesTheStoredDemCurves) {
@@ -97,7 +97,7 @@ INSTANTIATE_TEST_SUITE_P(
         // passes the thesis programme but for the rough/smooth ratios, see
         // models/README.md): those constants leave the monotonic curves alone.
         DemFittedSet{"LabFirstFullBoxPullouts", "fujian_sand_rough_labfirst_full_pullouts.yaml"},
-        // The full box with a quarter of science.md's rolling stiffness, and the
+        // The full box with a quarter of the thesis's rolling stiffness, and the
         // same with its cyclic memory fitted to the two cyclic pull-outs.
         DemFittedSet{"SoftRollFullBox", "fujian_sand_rough_dem_softroll_full.yaml"},
         DemFittedSet{"SoftRollFullBoxPullouts", "fujian_sand_rough_softroll_full_pullouts.yaml"},
@@ -178,8 +178,8 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(i.param.label);
     });
 
-// The lab-friction, DEM-shape set reproduces the lab targets it was given (science.md section 4:
-// peak 37.9 and critical 33.5 deg at 34 kPa) within 0.5 deg in its CNL element test (weight 50
+// The lab-friction, DEM-shape set reproduces the lab targets it was given (docs/theory.md section
+// 10: peak 37.9 and critical 33.5 deg at 34 kPa) within 0.5 deg in its CNL element test (weight 50
 // each: the lab fixes the level).
 TEST(CalibrationRoughDemShape, ReproducesTheLabFrictionAngles) {
   const Calibrated& c = calibrated("fujian_sand_rough_lab.yaml");

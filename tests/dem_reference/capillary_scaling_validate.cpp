@@ -1,4 +1,4 @@
-// Validate: the capillary scaling law (science.md section 6) in a reduced triaxial. A sample
+// Validate: the capillary scaling law (docs/theory.md section 8) in a reduced triaxial. A sample
 // scaled by f_s = 10 (sizes and box), with the suction kept and gamma_t scaled by f_s, carries the
 // prototype's deviatoric stress; with gamma_t unscaled it does not. The stored full-size check is
 // dem_reference/results/triaxial_scaling_fs10_* (2,448 particles each, to 6 % strain).
@@ -12,7 +12,7 @@
 namespace aspi::dem {
 namespace {
 
-/// The stored prototype's sand (0.01-0.02 mm, science.md's micro-parameters) at 34 kPa and
+/// The stored prototype's sand (0.01-0.02 mm, the thesis's micro-parameters) at 34 kPa and
 /// s = 500 kPa, in a cube of 0.1 mm at f_s = 1 (about 300 particles), scaled as a whole by
 /// `f_s` with surface tension `gamma` (N/m); compressed to 3 % axial strain at a strain rate
 /// divided by f_s (the same number of steps and inertial number).

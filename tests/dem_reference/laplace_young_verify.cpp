@@ -1,4 +1,4 @@
-// Verify the Laplace-Young bridges (science.md section 6): tables against direct solves off the
+// Verify the Laplace-Young bridges (docs/theory.md section 8): tables against direct solves off the
 // grid, the profile's first integral, the closed forms in their range, rupture, the slot.
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 // The force is the same through every section of the bridge: at the neck (y' = 0) it is
-// 2 pi y0 + pi y0^2 s* (dimensionless), at the contact line the formula of science.md.
+// 2 pi y0 + pi y0^2 s* (dimensionless), at the contact line the formula of the thesis.
 TEST(LaplaceYoung, NeckForceEqualsContactLineForce) {
   for (double theta : {0.0, 20.0 * kDeg})
     for (double s : {0.05, 1.0, 30.0, 2000.0})

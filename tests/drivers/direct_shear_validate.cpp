@@ -1,5 +1,5 @@
-// Validate: interface direct shear of the calibrated models against the lab data of science.md
-// section 4 (friction angles, dilation signs, the unsaturated peak-strength table).
+// Validate: interface direct shear of the calibrated models against the lab data of the thesis
+// (friction angles, dilation signs, the unsaturated peak-strength table).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,8 +46,8 @@ CnlResult cnl(const drivers::InterfaceDefinition& d, double sigma_n, double suct
   return r;
 }
 
-// Lab interface friction angles (peak / critical) of science.md section 4, 17-100 kPa. The model
-// matches the peak at 34 kPa by construction (n_b: auto); the other stresses and the critical
+// Lab interface friction angles (peak / critical) of docs/theory.md section 10, 17-100 kPa. The
+// model matches the peak at 34 kPa by construction (n_b: auto); the other stresses and the critical
 // angle are checks. Tolerance 1 degree, the resolution of the reported angles' scatter.
 struct Surface {
   const char* model;
@@ -81,7 +81,7 @@ TEST(DirectShearAgainstLab, RoughDilatesMoreThanSmoothAndSoftens) {
 
 TEST(DirectShearAgainstLab, ClayeySandDilationSigns) {
   const auto d = load("cdg_steel");
-  // Saturated: slight dilation at 17 kPa, contraction at 100 kPa (science.md section 4).
+  // Saturated: slight dilation at 17 kPa, contraction at 100 kPa (docs/theory.md section 10).
   EXPECT_GT(cnl(d, 17e3).v_end, 0.0);
   EXPECT_LT(cnl(d, 100e3).v_end, 0.0);
   // At 50 kPa suction it dilates at every stress, by at most about 0.1 mm.

@@ -1,4 +1,4 @@
-// Verification of guidelines/ala2001_axial.hpp on the thesis's dry tests (science.md 1, 2, 4).
+// Verification of guidelines/ala2001_axial.hpp on the thesis's dry tests (docs/theory.md, 2, 4).
 #include "guidelines/ala2001_axial.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ TEST(Ala2001AxialVerify, ThesisRoughPipe34kPa) {
 }
 
 TEST(Ala2001AxialVerify, GuidelineRoughToSmoothRatio) {
-  // science.md section 1: rough pipes carry 2.70-2.85 times the smooth resistance; the
+  // docs/theory.md: rough pipes carry 2.70-2.85 times the smooth resistance; the
   // guidelines predict 1.17: tan(0.8*39.6 deg)/tan(0.7*39.6 deg) = 0.617129/0.525452 = 1.1745.
   const double K0 = soil::k0_jaky(39.6 * deg);
   for (double sigma_c : {17e3, 34e3, 50e3}) {

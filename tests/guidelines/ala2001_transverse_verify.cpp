@@ -1,4 +1,5 @@
-// Regression of guidelines/ala2001_transverse.hpp and ALA T_u (science.md section 8).
+// Regression of guidelines/ala2001_transverse.hpp and ALA T_u (ALA 2001 Appendix B; docs/theory.md
+// section 5).
 #include "guidelines/ala2001_transverse.hpp"
 
 #include <gtest/gtest.h>

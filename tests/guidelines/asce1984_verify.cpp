@@ -1,4 +1,5 @@
-// Verification of guidelines/asce1984.hpp on the thesis's dry pull-outs (science.md 2, 4, 5).
+// Verification of guidelines/asce1984.hpp on the thesis's dry pull-outs (docs/theory.md section 5,
+// 4, 5).
 #include "guidelines/asce1984.hpp"
 
 #include <gtest/gtest.h>
@@ -22,8 +23,9 @@ TEST(Asce1984Verify, Rough34kPaHandValue) {
 }
 
 TEST(Asce1984Verify, MeasuredPeaksExceedGuidelineWithPeakDelta) {
-  // science.md section 5: the first-load peak exceeds the guideline value with the peak delta by
-  // 64-95 % (rough, delta 37.9 deg) and 35-60 % (smooth, delta 18.4 deg, T_smooth = T_rough/2.85).
+  // docs/theory.md section 10: the first-load peak exceeds the guideline value with the peak delta
+  // by 64-95 % (rough, delta 37.9 deg) and 35-60 % (smooth, delta 18.4 deg, T_smooth =
+  // T_rough/2.85).
   const double K0 = soil::k0_jaky(39.6 * deg);
   const double sigma[3] = {17e3, 34e3, 50e3};
   const double T_rough[3] = {5.63e3, 9.49e3, 14.02e3};

@@ -1,4 +1,4 @@
-// Verification of guidelines/audibert_nyman.hpp on a curve of known u_c (science.md section 3).
+// Verification of guidelines/audibert_nyman.hpp on a curve of known u_c (docs/theory.md section 4).
 #include "guidelines/audibert_nyman.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Verification of guidelines/prci2009.hpp against hand values (science.md section 2).
+// Verification of guidelines/prci2009.hpp against hand values (docs/theory.md section 5).
 #include "guidelines/prci2009.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Verification of guidelines/sarvanisa2018.hpp against hand values (science.md section 2).
+// Verification of guidelines/sarvanisa2018.hpp against hand values (docs/theory.md section 5).
 #include "guidelines/sarvanisa2018.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// Verification of guidelines/thesis_closed_form.hpp, thesis materials (science.md 3, 4, 5).
+// Verification of guidelines/thesis_closed_form.hpp, thesis materials (docs/theory.md section 5, 4,
+// 5).
 #include "guidelines/thesis_closed_form.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +20,7 @@ namespace {
 using soil::deg;
 using soil::pi;
 
-// Dry Fujian sand around the 102 mm pipe (science.md section 4) at sigma_c' = 34 kPa.
+// Dry Fujian sand around the 102 mm pipe (docs/theory.md section 10) at sigma_c' = 34 kPa.
 ThesisDryInput fujian_34(double R_n, double u_c) {
   const double D = 0.102;
   const double phi = 39.6 * deg;
@@ -70,7 +71,7 @@ TEST(ThesisClosedFormVerify, DryRough34kPa) {
 }
 
 TEST(ThesisClosedFormVerify, UnsaturatedSharesAt70kPaSuction) {
-  // P17W14 (science.md section 5): s = 70.2 kPa, S_r 0.692, u_c 0.74 mm, dgamma 1.10 kN/m^3,
+  // P17W14 (docs/theory.md section 10): s = 70.2 kPa, S_r 0.692, u_c 0.74 mm, dgamma 1.10 kN/m^3,
   // psi 5.71 deg, kappa 2, kappa_int 2.5, delta' 24.8, c' 10.8 kPa, phi' 38, e 0.538, and the
   // thesis's A = 6.113, M = 0.448 read with p_ref = 1 kPa, G_ref = 1 MPa (G_u = 9.28 MPa).
   // Against the saturated closed form (psi 0, 5.203 kN/m) the chi_int*s term gives 67.5 % of the

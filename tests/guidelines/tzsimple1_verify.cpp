@@ -1,4 +1,5 @@
-// Verification of guidelines/tzsimple1.hpp against the OpenSees constants (science.md section 8).
+// Verification of guidelines/tzsimple1.hpp against the OpenSees constants (ALA 2001 Appendix B;
+// docs/theory.md section 5).
 #include "guidelines/tzsimple1.hpp"
 
 #include <gtest/gtest.h>

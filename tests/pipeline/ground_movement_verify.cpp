@@ -2,7 +2,7 @@
 // sinusoidal and ramp longitudinal PGD against an independent finite-difference solution of
 // E A u'' = k (u - g(x)), the transverse distributed PGD against one of E I w'''' + k (w - g) = 0,
 // the fault crossing against both, and rigid-plastic shakedown over two generated heat-cool
-// cycles (science.md section 9).
+// cycles (docs/theory.md section 7).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -204,7 +204,7 @@ TEST(GroundMovementVerify, SinusoidalLongitudinalPgdMatchesFiniteDifferences) {
 }
 
 // Two generated heat-cool cycles on rigid-plastic friction (a bilinear spring slipping at
-// 0.01 mm): the first cycle leaves the residual force of science.md section 9 (peak tension
+// 0.01 mm): the first cycle leaves the residual force of docs/theory.md section 7 (peak tension
 // F_r/2 at L_a/2, residual end movement F_r^2/(4 t_u E A)), and the second repeats the first:
 // the pipe shakes down, no walking.
 TEST(GroundMovementVerify, RigidPlasticThermalCyclesShakeDownAfterTheFirst) {

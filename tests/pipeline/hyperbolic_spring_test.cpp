@@ -12,7 +12,7 @@ namespace {
 using aspi::pipeline::HyperbolicBranch;
 using aspi::pipeline::HyperbolicSpring;
 
-// Lateral: P_u 158.65 kN/m at y_u 60 mm (science.md section 8 regression); vertical-like:
+// Lateral: P_u 158.65 kN/m at y_u 60 mm (docs/theory.md section 5 regression); vertical-like:
 // uplift 32.22 kN/m at 15 mm, bearing 550.08 kN/m at 50 mm.
 const HyperbolicBranch kLateral{158.65e3, 0.06};
 const HyperbolicBranch kUplift{32.22e3, 0.015};

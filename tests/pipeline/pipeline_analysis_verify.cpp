@@ -1,4 +1,4 @@
-// Verification of the pipeline analysis against the closed forms of science.md section 9.
+// Verification of the pipeline analysis against the closed forms of docs/theory.md section 7.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,7 +76,7 @@ double slip_length(const Profile& p, double capacity, double h) {
   return n * h;
 }
 
-// Rigid-plastic friction (science.md section 9): L_a = F_r/t_u, N = -t_u x up to L_a, w(0) =
+// Rigid-plastic friction (docs/theory.md section 7): L_a = F_r/t_u, N = -t_u x up to L_a, w(0) =
 // F_r^2/(2 t_u E A). The spring is elastic-plastic with slip at 0.01 mm (rigid-plastic for a
 // 17 mm end movement); the comparison with the exact bilinear solution isolates the mesh error.
 TEST(PipelineThermalVerify, RigidPlasticFrictionAnchorLengthForceAndEndMovement) {

@@ -1,5 +1,5 @@
 // Verification of the geometrically nonlinear pipeline: membrane tension under transverse ground
-// movement against the Newmark-Hall fault-crossing strain (science.md section 9) and against
+// movement against the Newmark-Hall fault-crossing strain (docs/theory.md section 7) and against
 // N = EA (1/L) int v'^2/2 dx of the computed deflected shape.
 #include <gtest/gtest.h>
 
@@ -91,7 +91,7 @@ TEST(PipelineNonlinearVerify, MembraneForceOfTheDeflectedShape) {
   EXPECT_NEAR(li.profile().N_element[60], 0.0, 1e-6 * N_shape);
 }
 
-// A fully restrained pressurised pipe (science.md section 9) heated past yield, elastic-
+// A fully restrained pressurised pipe (docs/theory.md section 7) heated past yield, elastic-
 // perfectly-plastic steel: the axial stress stops on the von Mises ellipse at the compressive
 // yield sigma_h/2 - sqrt(sigma_y^2 - 3 sigma_h^2/4), the von Mises stress equals sigma_y; cooling
 // back unloads elastically by E alpha dT (kinematic hardening, no reverse yield). The same in

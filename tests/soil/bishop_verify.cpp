@@ -1,4 +1,5 @@
-// Verification of soil/bishop.hpp: the thesis's Vanapalli interface fit (science.md sec. 3, 4).
+// Verification of soil/bishop.hpp: the thesis's Vanapalli interface fit (docs/theory.md section 1,
+// 4).
 #include "soil/bishop.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 namespace aspi::soil {
 namespace {
 
-// Peak interface shear strength of clayey sand on steel (R_n 1.02), CNL, science.md section 4.
+// Peak interface shear strength of clayey sand on steel (R_n 1.02), CNL, docs/theory.md section 10.
 struct Row {
   double S_r;     // [-]
   double s;       // [Pa]

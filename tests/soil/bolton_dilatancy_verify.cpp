@@ -1,4 +1,4 @@
-// Verification of soil/bolton_dilatancy.hpp: the thesis's worked check (science.md section 3).
+// Verification of soil/bolton_dilatancy.hpp: the thesis's worked check (docs/theory.md section 1).
 #include "soil/bolton_dilatancy.hpp"
 
 #include <gtest/gtest.h>

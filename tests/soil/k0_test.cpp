@@ -1,4 +1,4 @@
-// Unit tests of soil/k0.hpp: Jaky's K0 (science.md section 2).
+// Unit tests of soil/k0.hpp: Jaky's K0 (docs/theory.md section 5).
 #include "soil/k0.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Verification of soil/k0.hpp against hand values for the thesis soils (science.md sections 2, 4).
+// Verification of soil/k0.hpp against hand values for the thesis soils (the thesis sections 2, 4).
 #include "soil/k0.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// Verification of soil/roughness.hpp on the thesis's pipe surfaces (science.md sec. 3, 4, 6).
+// Verification of soil/roughness.hpp on the thesis's pipe surfaces (docs/theory.md section 1, 4,
+// 6).
 #include "soil/roughness.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Verification of soil/shear_modulus.hpp with the thesis soils (science.md sections 3, 4).
+// Verification of soil/shear_modulus.hpp with the thesis soils (docs/theory.md section 1, 4).
 #include "soil/shear_modulus.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// Verification of soil/van_genuchten_fit.hpp on the thesis's (s, S_r) pairs (science.md 3, 5).
+// Verification of soil/van_genuchten_fit.hpp on the thesis's (s, S_r) pairs (docs/theory.md section
+// 1, 5).
 #include "soil/van_genuchten_fit.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 namespace aspi::soil {
 namespace {
 
-// Mean suction and S_r "after" of the unsaturated pull-out tests (science.md section 5); the
+// Mean suction and S_r "after" of the unsaturated pull-out tests (docs/theory.md section 10); the
 // saturated test counts as (0, 1.0). The same pairs appear in the interface table of section 4.
 const std::vector<std::pair<double, double>> kThesisPairs = {{0.0, 1.0},      {17.8e3, 0.833},
                                                              {17.3e3, 0.837}, {50.0e3, 0.745},

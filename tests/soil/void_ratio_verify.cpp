@@ -1,4 +1,4 @@
-// Verification of soil/void_ratio.hpp against the thesis's soil data (science.md sections 4, 6).
+// Verification of soil/void_ratio.hpp against the thesis's soil data (the thesis sections 4, 6).
 #include "soil/void_ratio.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# Issue 4 strength study: medium rough-interface box (30 x 30 x 10 mm), science.md micro-parameters.
+# Strength study of the DEM interface: medium rough-interface box (30 x 30 x 10 mm), the thesis's micro-parameters (Chapter 7, Table 7.2).
 # Variants are made from this file by dem_reference/scripts/strength-study (see
 # dem_reference/results/issue4_strength_study/README.md for the table of results).
 kind: direct_shear
