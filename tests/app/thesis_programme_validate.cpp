@@ -1,10 +1,12 @@
-// Validate: the thesis pull-out programme (cases/thesis) against the targets of issue 2 section 5.
+// Validate: the thesis pull-out programme (cases/thesis) against its measured targets.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "app/case_runner.hpp"
+#include "app/validation_document.hpp"
 #include "app/validation_table.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
@@ -26,7 +29,7 @@ const fs::path kThesis = fs::path(ASPI_SOURCE_DIR) / "cases" / "thesis";
 
 /// The model the rough-pipe cases run with (Fujian sand on turned steel): the case files' own,
 /// the hand-calibrated models/interfaces/fujian_sand_rough.yaml, or a calibrated set in its place
-/// (issue 5 section 3: the calibrated sets must pass these validations too).
+/// (a calibrated set must pass these validations too).
 struct RoughModel {
   const char* label;
   const char* file;  ///< relative to the source tree; "" = as the case files say
@@ -109,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(
 //   build/release/tests/test_app_validate --gtest_also_run_disabled_tests \
 //     --gtest_filter='DISABLED_Candidates/*'
 // Each takes its monotonic constants from a DEM box alone (the lab-first 25.5 mm box, the full
-// 60 mm one, and the full one with a quarter of science.md's rolling stiffness) and two cyclic
+// 60 mm one, and the full one with a quarter of the thesis's rolling stiffness) and two cyclic
 // constants from R-34-A20 and R-34-A2.5.
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_Candidates, ThesisProgramme,
@@ -290,6 +293,33 @@ TEST_P(ThesisProgramme, AspiBeatsBothBaselinesOnEachSet) {
   }
   EXPECT_EQ(table.dry.tests.size(), 3u);
   EXPECT_EQ(table.unsaturated.tests.size(), 2u);
+}
+
+// docs/validation.md is what `aspi validate --doc` writes from the code: the results of every
+// thesis case (the ones this binary has run anyway) and the calibrated models against the stored
+// DEM curves, formatted by the same function.
+TEST_P(ThesisProgramme, ValidationDocumentIsCurrent) {
+  if (programme().replaces()) GTEST_SKIP() << "the document shows the case files' models";
+  const std::vector<std::string> names = all_thesis_cases();
+  programme().need(names);
+  std::vector<BatchOutcome> outcomes;
+  for (const auto& name : names) outcomes.push_back(programme().outcome(name));
+  const fs::path root(ASPI_SOURCE_DIR);
+  const std::string generated = validation_markdown(
+      outcomes, dem_comparisons(root / "cases" / "calibration",
+                                root / "dem_reference" / "results" / "calibration"));
+  const fs::path file = root / "docs" / "validation.md";
+  std::ifstream in(file, std::ios::binary);
+  const std::string committed((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+  EXPECT_TRUE(generated == committed)
+      << file.string() << " differs from what the code computes; regenerate it with\n  "
+      << ASPI_BINARY_DIR << "/aspi validate --doc " << file.string();
+  if (generated != committed) {
+    const fs::path fresh = fs::path(ASPI_BINARY_DIR) / "validation.generated.md";
+    std::ofstream(fresh, std::ios::binary) << generated;
+    std::printf("generated document written to %s\n", fresh.string().c_str());
+  }
 }
 
 }  // namespace
