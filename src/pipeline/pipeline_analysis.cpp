@@ -35,6 +35,7 @@ PipelineAnalysis::~PipelineAnalysis() {
   if (K_elements_) MatDestroy(&K_elements_);
   if (X_) VecDestroy(&X_);
   if (X_last_) VecDestroy(&X_last_);
+  if (X_prev_) VecDestroy(&X_prev_);
   if (F_) VecDestroy(&F_);
   if (S_) VecDestroy(&S_);
   if (E_) VecDestroy(&E_);
@@ -65,9 +66,17 @@ void PipelineAnalysis::run() {
       double target = std::min(1.0, at.lambda + at.dl);
       if (1.0 - target < 1e-9) target = 1.0;
       petsc_check(VecCopy(X_, X_last_), "VecCopy");
+      // Secant predictor: x = x_n + r (x_n - x_{n-1}), r the ratio of the load increments, entry
+      // by entry (the same arithmetic on any number of ranks). The held dofs are imposed anew.
+      if (extrapolate_ && at.dl_last > 0.0) {
+        const double r = (target - at.lambda) / at.dl_last;
+        petsc_check(VecAXPBY(X_, -r, 1.0 + r, X_prev_), "VecAXPBY");
+      }
       const int iterations = solve_step(at.stage, target);
       if (iterations >= 0) {
         commit_springs();
+        petsc_check(VecCopy(X_last_, X_prev_), "VecCopy");
+        at.dl_last = target - at.lambda;
         at.lambda = target;
         output_results(at.stage, ++at.step, at.lambda, iterations, cuts);
         cuts = 0;
@@ -123,6 +132,8 @@ void PipelineAnalysis::setup_mesh() {
 void PipelineAnalysis::setup_system() {
   petsc_check(DMCreateGlobalVector(da_, &X_), "DMCreateGlobalVector");
   petsc_check(VecDuplicate(X_, &X_last_), "VecDuplicate");
+  petsc_check(VecDuplicate(X_, &X_prev_), "VecDuplicate");
+  petsc_check(VecZeroEntries(X_prev_), "VecZeroEntries");
   petsc_check(VecDuplicate(X_, &F_), "VecDuplicate");
   petsc_check(VecDuplicate(X_, &S_), "VecDuplicate");
   petsc_check(VecZeroEntries(X_), "VecZeroEntries");
@@ -194,6 +205,8 @@ void PipelineAnalysis::setup_system() {
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_easy_iterations", &easy_iterations_, &set),
               "options");
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_max_cuts", &max_cuts_, &set), "options");
+  petsc_check(PetscOptionsGetBool(nullptr, prefix, "-aspi_extrapolate", &extrapolate_, &set),
+              "options");
   ordered_newton_.max_translation = setup_.pipe.D;
   petsc_check(PetscOptionsGetReal(nullptr, prefix, "-aspi_max_translation",
                                   &ordered_newton_.max_translation, &set),

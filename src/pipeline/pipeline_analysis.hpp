@@ -92,7 +92,9 @@ using StepObserver = std::function<void(const StepRecord&, const Profile&)>;
 /// Solver knobs are PETSc options under the setup's prefix: the usual -snes_*, -ksp_*, -pc_*,
 /// and -aspi_dlambda_min (smallest load-factor increment, 1e-6), -aspi_growth (increase after
 /// an easy increment, 1.5), -aspi_easy_iterations (4), -aspi_max_cuts (20) and
-/// -aspi_max_translation (longest node displacement of one Newton update, m; the pipe diameter
+/// -aspi_extrapolate (start each increment but a stage's first from the last two converged states
+/// extrapolated to the new load factor, the secant predictor; true) and -aspi_max_translation
+/// (longest node displacement of one Newton update, m; the pipe diameter
 /// D: a longer Newton step, as where the soil's tangent softens to zero and leaves the
 /// linearised pipe nearly free, is shortened to it).
 class PipelineAnalysis {
@@ -112,6 +114,9 @@ class PipelineAnalysis {
     double lambda = 0.0;  ///< load factor reached within the stage (-)
     double dl = 0.0;      ///< next load-factor increment (-), 0: the stage's nominal
     int step = 0;         ///< converged increments in the stage (-)
+    /// Load-factor increment of the last converged step of this stage (-); 0 before the
+    /// first (the predictor extrapolates only within a stage).
+    double dl_last = 0.0;
   };
 
   explicit PipelineAnalysis(PipelineSetup setup, MPI_Comm comm = PETSC_COMM_WORLD);
@@ -231,6 +236,8 @@ class PipelineAnalysis {
   SNES snes_ = nullptr;
   OrderedNewton ordered_newton_;  // context of the line search and convergence test
   Vec X_ = nullptr, X_last_ = nullptr, F_ = nullptr, S_ = nullptr;
+  Vec X_prev_ = nullptr;  // the converged state before X_last_'s (the predictor's secant)
+  PetscBool extrapolate_ = PETSC_TRUE;  // -aspi_extrapolate: secant predictor within a stage
   Mat J_ = nullptr;
   Mat K_elements_ = nullptr;  // the elastic linear pipe's element stiffness, assembled once
   PetscInt xs_ = 0, xm_ = 0;  // owned node range

@@ -18,7 +18,7 @@ namespace aspi::pipeline {
 
 namespace {
 
-constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '2'};
+constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '3'};
 
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -166,12 +166,14 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
               MPI_DOUBLE, 0, comm_);
   // The solution in global (natural) order.
   const std::vector<double> x_all = gather_to_zero(X_);
+  const std::vector<double> x_prev_all = gather_to_zero(X_prev_);  // the predictor's secant
   if (rank_ == 0) {
     Writer w;
     w.bytes.insert(w.bytes.end(), kMagic, kMagic + sizeof(kMagic));
     w.put(fingerprint(setup_));
     w.put(at);
     w.put_array(x_all.data(), x_all.size());
+    w.put_array(x_prev_all.data(), x_prev_all.size());
     w.put_array(springs.data(), springs.size());
     w.put_array(history_.data(), history_.size());
     const std::string extra = extra_save_ ? extra_save_() : std::string();
@@ -208,11 +210,13 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
         "movement or ends)");
   const LoopState at = r.get<LoopState>();
   const std::vector<double> x = r.get_array<double>();
+  const std::vector<double> x_prev = r.get_array<double>();
   const std::vector<double> springs = r.get_array<double>();
   history_ = r.get_array<StepRecord>();
   const std::vector<char> extra = r.get_array<char>();
   const PetscInt n_nodes = setup_.elements + 1;
-  if (static_cast<PetscInt>(x.size()) != n_nodes * kDofsPerNode) r.fail("wrong solution size");
+  if (static_cast<PetscInt>(x.size()) != n_nodes * kDofsPerNode || x_prev.size() != x.size())
+    r.fail("wrong solution size");
 
   // The owned part of the solution.
   NodeDofs* xa;
@@ -220,6 +224,10 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
   for (PetscInt i = xs_; i < xs_ + xm_; ++i)
     std::memcpy(&xa[i], x.data() + kDofsPerNode * i, sizeof(NodeDofs));
   petsc_check(DMDAVecRestoreArray(da_, X_, &xa), "DMDAVecRestoreArray");
+  petsc_check(DMDAVecGetArray(da_, X_prev_, &xa), "DMDAVecGetArray");
+  for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+    std::memcpy(&xa[i], x_prev.data() + kDofsPerNode * i, sizeof(NodeDofs));
+  petsc_check(DMDAVecRestoreArray(da_, X_prev_, &xa), "DMDAVecRestoreArray");
   // Walk the node blocks: element states where the element is held, soil states where the node
   // is owned.
   const bool element_states = element_state_size() > 0;

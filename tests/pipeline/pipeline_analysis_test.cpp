@@ -91,6 +91,28 @@ TEST(PipelineAnalysis, ShortensNewtonUpdatesToTheLongestTranslation) {
   EXPECT_NEAR(limited.profile().u.front().ux, reference.profile().u.front().ux, 1e-10);
 }
 
+// The secant predictor extrapolates the last two converged states to the next load factor: on
+// a linear problem under equal increments that is the answer, so every increment after a
+// stage's first converges without a Newton update; without it each one needs an update. Both
+// reach the same state.
+TEST(PipelineAnalysis, SecantPredictorStartsIncrementsFromTheExtrapolatedState) {
+  PipelineSetup plain = thermal(linear(5e6), 4);
+  plain.options_prefix = "nopredictor_";
+  plain.petsc_options = {{"aspi_extrapolate", "false"}};
+  PipelineAnalysis without(plain);
+  without.run();
+  PipelineAnalysis with(thermal(linear(5e6), 4));
+  with.run();
+  ASSERT_EQ(with.history().size(), 4u);
+  ASSERT_EQ(without.history().size(), 4u);
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_EQ(with.history()[k].newton_iterations, 0) << "increment " << k + 1;
+    EXPECT_GE(without.history()[k].newton_iterations, 1) << "increment " << k + 1;
+  }
+  if (with.rank() != 0) return;
+  EXPECT_NEAR(with.profile().u.front().ux, without.profile().u.front().ux, 1e-10);
+}
+
 TEST(PipelineAnalysis, RefusesANonPositiveLongestTranslation) {
   PipelineSetup s = thermal(linear(5e6), 1);
   s.options_prefix = "badtranslation_";
