@@ -55,6 +55,14 @@ PipelineSetup thermal(SpringFactory axial, int steps) {
   return s;
 }
 
+/// The setup with one case PETSc option, under a prefix of its own.
+PipelineSetup with_option(PipelineSetup s, const std::string& prefix, const std::string& name,
+                          const std::string& value) {
+  s.options_prefix = prefix;
+  s.petsc_options = {{name, value}};
+  return s;
+}
+
 TEST(PipelineAnalysis, CutsTheStepWhenASpringFailsAndReachesTheSameAnswer) {
   PipelineAnalysis reference(thermal(linear(5e6), 1));
   reference.run();
@@ -77,10 +85,8 @@ TEST(PipelineAnalysis, CutsTheStepWhenASpringFailsAndReachesTheSameAnswer) {
 TEST(PipelineAnalysis, ShortensNewtonUpdatesToTheLongestTranslation) {
   PipelineAnalysis reference(thermal(linear(5e6), 1));
   reference.run();
-  PipelineSetup s = thermal(linear(5e6), 1);
-  s.options_prefix = "maxtranslation_";
-  s.petsc_options = {{"aspi_max_translation", "1e-3"}};
-  PipelineAnalysis limited(s);
+  PipelineAnalysis limited(
+      with_option(thermal(linear(5e6), 1), "maxtranslation_", "aspi_max_translation", "1e-3"));
   limited.run();
   ASSERT_EQ(reference.history().size(), 1u);
   ASSERT_EQ(limited.history().size(), 1u);
@@ -96,10 +102,8 @@ TEST(PipelineAnalysis, ShortensNewtonUpdatesToTheLongestTranslation) {
 // stage's first converges without a Newton update; without it each one needs an update. Both
 // reach the same state.
 TEST(PipelineAnalysis, SecantPredictorStartsIncrementsFromTheExtrapolatedState) {
-  PipelineSetup plain = thermal(linear(5e6), 4);
-  plain.options_prefix = "nopredictor_";
-  plain.petsc_options = {{"aspi_extrapolate", "false"}};
-  PipelineAnalysis without(plain);
+  PipelineAnalysis without(
+      with_option(thermal(linear(5e6), 4), "nopredictor_", "aspi_extrapolate", "false"));
   without.run();
   PipelineAnalysis with(thermal(linear(5e6), 4));
   with.run();
@@ -114,10 +118,8 @@ TEST(PipelineAnalysis, SecantPredictorStartsIncrementsFromTheExtrapolatedState) 
 }
 
 TEST(PipelineAnalysis, RefusesANonPositiveLongestTranslation) {
-  PipelineSetup s = thermal(linear(5e6), 1);
-  s.options_prefix = "badtranslation_";
-  s.petsc_options = {{"aspi_max_translation", "0"}};
-  PipelineAnalysis a(s);
+  PipelineAnalysis a(
+      with_option(thermal(linear(5e6), 1), "badtranslation_", "aspi_max_translation", "0"));
   EXPECT_THROW(a.run(), std::invalid_argument);
 }
 
