@@ -14,7 +14,10 @@
 #include <sstream>
 #include <vector>
 
+#include "dem/case_output.hpp"
+#include "dem/case_reader.hpp"
 #include "dem/packing.hpp"
+#include "dem/pullout_case.hpp"
 #include "dem/quantity.hpp"
 
 namespace aspi::dem {
@@ -23,223 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-/// A YAML mapping whose keys are read once each; finish() rejects the keys nobody read.
-class Reader {
- public:
-  Reader(YAML::Node node, std::string file, std::string path)
-      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
-    if (!node_.IsMap()) fail(node_, path_.empty() ? "(top)" : path_, "must be a mapping");
-  }
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
-                         const std::string& what) const {
-    const YAML::Mark m = at.Mark();
-    throw CaseError(file_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
-                    ": " + key + ": " + what);
-  }
-  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  bool has(const std::string& key) { return static_cast<bool>(node_[key]); }
-  YAML::Node get(const std::string& key, bool required) {
-    allowed_.insert(key);
-    YAML::Node v = node_[key];
-    if (!v && required) fail(node_, full(key), "missing (required)");
-    if (v && !v.IsScalar() && !v.IsMap()) fail(v, full(key), "must be a value or a mapping");
-    return v;
-  }
-  void quantity(const std::string& key, Dimension dim, double& out, bool required = false) {
-    const YAML::Node v = get(key, required);
-    if (!v) return;
-    if (!v.IsScalar()) fail(v, full(key), "expected a " + dimension_name(dim));
-    try {
-      out = parse_quantity(v.Scalar(), dim);
-    } catch (const std::invalid_argument& e) {
-      fail(v, full(key), e.what());
-    }
-  }
-  void number(const std::string& key, double& out, bool required = false) {
-    const YAML::Node v = get(key, required);
-    if (!v) return;
-    try {
-      out = v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(v, full(key), "expected a plain number (dimensionless), got '" + v.Scalar() + "'");
-    }
-    if (!std::isfinite(out)) fail(v, full(key), "must be finite");
-  }
-  template <class Int>
-  void integer(const std::string& key, Int& out) {
-    const YAML::Node v = get(key, false);
-    if (!v) return;
-    try {
-      out = v.as<Int>();
-    } catch (const YAML::Exception&) {
-      fail(v, full(key), "expected an integer, got '" + v.Scalar() + "'");
-    }
-  }
-  void text(const std::string& key, std::string& out, bool required = false) {
-    const YAML::Node v = get(key, required);
-    if (!v) return;
-    if (!v.IsScalar()) fail(v, full(key), "expected text");
-    out = v.Scalar();
-  }
-  /// A YAML sequence (empty node when absent).
-  YAML::Node sequence(const std::string& key) {
-    allowed_.insert(key);
-    YAML::Node v = node_[key];
-    if (v && !v.IsSequence()) fail(v, full(key), "must be a list");
-    return v;
-  }
-  /// A quantity from a scalar node (inside a list).
-  double quantity_of(const YAML::Node& v, const std::string& key, Dimension dim) const {
-    if (!v.IsScalar()) fail(v, key, "expected a " + dimension_name(dim));
-    try {
-      return parse_quantity(v.Scalar(), dim);
-    } catch (const std::invalid_argument& e) {
-      fail(v, key, e.what());
-    }
-  }
-  double number_of(const YAML::Node& v, const std::string& key) const {
-    try {
-      const double x = v.as<double>();
-      if (std::isfinite(x)) return x;
-    } catch (const YAML::Exception&) {
-    }
-    fail(v, key, "expected a plain number (dimensionless)");
-  }
-  Reader child_of(const YAML::Node& v, const std::string& key) const {
-    return Reader(v, file_, key);
-  }
-  Reader child(const std::string& key, bool required = false) {
-    YAML::Node v = get(key, required);
-    if (!v) v = YAML::Node(YAML::NodeType::Map);
-    return Reader(v, file_, full(key));
-  }
-  void finish() const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (allowed_.count(key)) continue;
-      std::string hint;
-      std::size_t best = 3;
-      for (const auto& k : allowed_) {
-        const std::size_t d = edit_distance(key, k);
-        if (d < best) {
-          best = d;
-          hint = " (did you mean '" + k + "'?)";
-        }
-      }
-      fail(kv.first, full(key), "unknown key" + hint);
-    }
-  }
-
- private:
-  YAML::Node node_;
-  std::string file_;
-  std::string path_;
-  std::set<std::string> allowed_;
-};  // class Reader
-
-void read_material(Reader r, Material& m) {
-  r.quantity("density", Dimension::density, m.density);
-  r.quantity("kn_over_r", Dimension::stress, m.kn_over_r);
-  r.number("ks_over_kn", m.ks_over_kn);
-  r.quantity("friction", Dimension::angle, m.friction_angle);
-  r.number("rolling_stiffness", m.rolling_stiffness);
-  r.number("rolling_strength", m.rolling_strength);
-  r.quantity("surface_tension", Dimension::surface_tension, m.surface_tension);
-  r.finish();
-  try {
-    m.validate();
-  } catch (const std::invalid_argument& e) {
-    throw CaseError(e.what());
-  }
-}
-
-/// Writes text to path through a temporary name, so an interrupted run leaves no half file.
-void write_atomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
-std::string vtu(const Simulation& sim) {
-  const Particles& P = sim.particles;
-  std::ostringstream o;
-  o.precision(9);
-  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
-       "<UnstructuredGrid><Piece NumberOfPoints=\""
-    << P.size()
-    << "\" NumberOfCells=\"0\">\n<Points><DataArray type=\"Float64\" "
-       "NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec3& x : P.x) o << x.x << ' ' << x.y << ' ' << x.z << '\n';
-  o << "</DataArray></Points>\n<PointData Scalars=\"radius\">\n"
-       "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
-  for (double r : P.r) o << r << '\n';
-  o << "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
-       "format=\"ascii\">\n";
-  for (const Vec3& v : P.v) o << v.x << ' ' << v.y << ' ' << v.z << '\n';
-  o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"clump\" format=\"ascii\">\n";
-  for (int c : P.clump) o << c << '\n';
-  o << "</DataArray>\n</PointData>\n<Cells><DataArray type=\"Int32\" Name=\"connectivity\" "
-       "format=\"ascii\"></DataArray><DataArray type=\"Int32\" Name=\"offsets\" "
-       "format=\"ascii\"></DataArray><DataArray type=\"UInt8\" Name=\"types\" "
-       "format=\"ascii\"></DataArray></Cells>\n</Piece></UnstructuredGrid></VTKFile>\n";
-  return o.str();
-}
-
 constexpr double kDeg = 180.0 / M_PI;
-
-/// specimen.gradation: [[diameter, mass fraction passing], ...], e.g. [["1 mm", 0], ["2 mm", 1]]
-/// (absent: `out` stays empty and the uniform [d_min, d_max] applies).
-void read_gradation(Reader& g, SizeDistribution& out) {
-  const YAML::Node grad = g.sequence("gradation");
-  if (!grad) return;
-  for (std::size_t k = 0; k < grad.size(); ++k) {
-    const std::string key = "specimen.gradation[" + std::to_string(k) + "]";
-    if (!grad[k].IsSequence() || grad[k].size() != 2)
-      g.fail(grad[k], key, "expected [diameter, passing fraction]");
-    out.diameters.push_back(g.quantity_of(grad[k][0], key, Dimension::length));
-    out.passing.push_back(g.number_of(grad[k][1], key));
-  }
-  try {
-    out.validate();
-  } catch (const std::invalid_argument& e) {
-    g.fail(grad, "specimen.gradation", e.what());
-  }
-}
-
-void read_capillary(Reader& r, const YAML::Node& root, std::string& model, double& suction,
-                    double& volume, double& theta) {
-  Reader g = r.child("capillary");
-  g.text("model", model);
-  if (model != "none" && model != "willett" && model != "rabinovich" && model != "laplace_young")
-    g.fail(root["capillary"]["model"], "capillary.model",
-           "unknown model '" + model + "' (known: none, willett, rabinovich, laplace_young)");
-  g.quantity("suction", Dimension::stress, suction, model == "laplace_young");
-  g.quantity("bridge_volume", Dimension::volume, volume,
-             model == "willett" || model == "rabinovich");
-  g.quantity("contact_angle", Dimension::angle, theta);
-  g.finish();
-}
 
 void read_triaxial(Reader& r, const YAML::Node& root, const std::string& path, CaseSpec& c) {
   TriaxialSpec& s = c.triaxial;
@@ -386,13 +173,18 @@ CaseSpec read_case(const std::string& path) {
   Reader r(root, path, "");
   CaseSpec c;
   r.text("kind", c.kind, true);
-  if (c.kind != "direct_shear" && c.kind != "triaxial")
-    r.fail(root["kind"], "kind", "unknown kind '" + c.kind + "' (known: direct_shear, triaxial)");
+  if (c.kind != "direct_shear" && c.kind != "triaxial" && c.kind != "pullout")
+    r.fail(root["kind"], "kind",
+           "unknown kind '" + c.kind + "' (known: direct_shear, triaxial, pullout)");
   r.text("title", c.title);
   r.integer("threads", c.threads);
   if (c.threads < 1) r.fail(root["threads"], "threads", "must be >= 1");
   if (c.kind == "triaxial") {
     read_triaxial(r, root, path, c);
+    return c;
+  }
+  if (c.kind == "pullout") {
+    read_pullout(r, root, path, c);
     return c;
   }
   DirectShearSpec& s = c.shear;
@@ -405,6 +197,11 @@ CaseSpec read_case(const std::string& path) {
     g.quantity("d_min", Dimension::length, s.d_min, true);
     g.quantity("d_max", Dimension::length, s.d_max, true);
     g.number("porosity", s.porosity);
+    std::string boundary = "periodic";
+    g.text("boundary", boundary);
+    if (boundary != "periodic" && boundary != "rigid")
+      g.fail(root["specimen"]["boundary"], "specimen.boundary", "must be periodic or rigid");
+    s.rigid_walls = boundary == "rigid";
     read_gradation(g, s.gradation);
     // zones: [{from: 0 mm, to: 10 mm, f_s: 1, scale_surface_tension: true}, ...]
     const YAML::Node zones = g.sequence("zones");
@@ -504,6 +301,7 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
     }
     return run_triaxial(c, case_path, out);
   }
+  if (c.kind == "pullout") return run_pullout(c, case_path, out_dir, resume);
   const fs::path ckpt = out / "checkpoint.bin";
   std::vector<ShearRecord> rows;
   std::vector<std::pair<double, std::string>> snaps;  // (time, file) for the .pvd
@@ -619,6 +417,7 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
     std::ostringstream j;
     j.precision(8);
     j << "{\n  \"kind\": \"direct_shear\",\n  \"title\": \"" << c.title << "\",\n"
+      << "  \"boundary\": \"" << (c.shear.rigid_walls ? "rigid" : "periodic") << "\",\n"
       << "  \"control\": \"" << (c.shear.cns ? "cns" : "cnl") << "\",\n"
       << "  \"peak_friction_angle_deg\": " << peak << ",\n"
       << "  \"critical_friction_angle_deg\": " << crit << ",\n"
@@ -638,17 +437,7 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
       << (seconds > 0.0 ? particles * static_cast<double>(shear_steps) / seconds : 0.0) << "\n}\n";
     write_atomic(out / "summary.json", j.str());
 
-    std::ostringstream p;
-    p << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(out / "snapshots"))
-      if (e.path().extension() == ".vtu") files.push_back(e.path().filename());
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files)
-      p << "<DataSet timestep=\"" << std::stol(f.stem().string().substr(10))
-        << "\" file=\"snapshots/" << f.string() << "\"/>\n";
-    p << "</Collection>\n</VTKFile>\n";
-    write_atomic(out / "particles.pvd", p.str());
+    write_pvd(out);
   } catch (const std::invalid_argument& e) {
     std::cerr << "aspi-dem run: " << case_path << ": " << e.what() << "\n";
     return 2;

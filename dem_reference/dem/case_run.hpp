@@ -4,31 +4,29 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem/case_reader.hpp"
 #include "dem/direct_shear.hpp"
+#include "dem/pullout.hpp"
 #include "dem/triaxial.hpp"
 
 namespace aspi::dem {
-
-/// Bad input: the message names the file, line, column and key (exit code 2).
-class CaseError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};  // class CaseError
 
 /// Output settings of a case.
 struct CaseOutput {
   long history_every = 200;       ///< steps between history rows
   long snapshot_every = 0;        ///< steps between VTU snapshots (0: first and last only)
   long checkpoint_every = 20000;  ///< steps between checkpoints (always one at the end)
+  double progress_every = 30.0;   ///< [s] wall time between progress lines (pull-out)
 };                                // struct CaseOutput
 
-/// A parsed case file (kind: direct_shear or triaxial).
+/// A parsed case file (kind: direct_shear, triaxial or pullout).
 struct CaseSpec {
   std::string kind;
   std::string title;
   int threads = 1;
   DirectShearSpec shear;  ///< kind: direct_shear
   TriaxialSpec triaxial;  ///< kind: triaxial
+  PulloutSpec pullout;    ///< kind: pullout
   CaseOutput output;
 };  // struct CaseSpec
 

@@ -54,7 +54,14 @@ DirectShear::DirectShear(const DirectShearSpec& s) : spec_(s) {
   area_ = s.length * width;
   const double R = 0.5 * D;
   const double z_top = R + s.height;
-  Domain dom{{0.0, 0.0, 0.0}, {s.length, width, z_top}, {true, true, false}};
+  // Rigid box: the clump reaches beyond both ends by the largest travel plus a sphere.
+  const double travel = s.cycles > 0 ? s.amplitude : s.displacement;
+  const int n_ext = s.rigid_walls ? static_cast<int>(std::ceil((travel + D) / spacing_)) : 0;
+  const double x_ext = n_ext * spacing_;
+  clump_fraction_ = static_cast<double>(nx) / (nx + 2 * n_ext);
+  Domain dom{{-x_ext, 0.0, 0.0},
+             {s.length + x_ext, width, z_top},
+             {!s.rigid_walls, !s.rigid_walls, false}};
   Settings set;
   set.local_damping = s.damping;
   set.gravity = {0.0, 0.0, -s.gravity};
@@ -84,7 +91,7 @@ DirectShear::DirectShear(const DirectShearSpec& s) : spec_(s) {
   std::vector<Vec3> centres;
   std::vector<double> radii;
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
+    for (int i = -n_ext; i < nx + n_ext; ++i) {
       centres.push_back({(i + 0.5) * spacing_, (j + 0.5) * spacing_y_, 0.0});
       radii.push_back(R);
     }
@@ -95,7 +102,22 @@ DirectShear::DirectShear(const DirectShearSpec& s) : spec_(s) {
   Wall wt = Wall::axis_plane(2, -1, z_top);
   wt.name = "top";
   wt.material = kTopWall;
+  wb.area = wt.area = area_;
   sim.walls = {wb, wt};
+  if (s.rigid_walls) {
+    // Five frictionless rigid walls (the bottom plane and these four); the clump passes beneath.
+    const double planes[4][3] = {{0, 1, 0.0}, {0, -1, s.length}, {1, 1, 0.0}, {1, -1, width}};
+    const char* names[4] = {"x_low", "x_high", "y_low", "y_high"};
+    for (int k = 0; k < 4; ++k) {
+      Wall w = Wall::axis_plane(static_cast<int>(planes[k][0]), static_cast<int>(planes[k][1]),
+                                planes[k][2]);
+      w.name = names[k];
+      w.material = kBottomWall;
+      w.acts_on_members = false;
+      w.area = (k < 2 ? width : s.length) * s.height;
+      sim.walls.push_back(w);
+    }
+  }
 }
 
 void DirectShear::prepare() {
@@ -213,7 +235,7 @@ double DirectShear::free_volume() const {
   // Box between the walls less the surface spheres' union above the bottom plane (the voxel
   // union volume of the clump, symmetric about the plane through the centres).
   const Simulation& sim = *sim_;
-  const double solid = 0.5 * sim.clumps.m[0] / spec_.surface.density;
+  const double solid = 0.5 * clump_fraction_ * sim.clumps.m[0] / spec_.surface.density;
   return area_ * sim.walls[kTop].point.z - solid;
 }
 
@@ -262,6 +284,8 @@ void DirectShear::load(std::istream& in) {
   in.read(reinterpret_cast<char*>(&reached_negative_), sizeof reached_negative_);
   if (!in || phase < 0 || phase > 2)
     throw std::runtime_error("direct_shear: truncated or corrupt checkpoint");
+  for (std::size_t w = 2; w < sim_->walls.size(); ++w)
+    sim_->walls[w].acts_on_members = false;  // the rigid box's side walls (not in the checkpoint)
   phase_ = static_cast<Phase>(phase);
   // A longer monotonic programme than the one checkpointed continues the shear.
   if (phase_ == Phase::done && spec_.cycles == 0 && displacement_ < spec_.displacement)

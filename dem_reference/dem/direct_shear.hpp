@@ -17,9 +17,9 @@ namespace aspi::dem {
 /// roughness R_n = (D - sqrt(D^2 - dl^2)) / 2 / d50, and spacing across (y) either dl (square
 /// grid, the default) or a given across_spacing (the thesis' pipe: 1.2 degree circumferential
 /// spacing, about 1.07 mm on its 102 mm diameter, i.e. ridges across the shear direction);
-/// x (shear) and y are periodic: dl is rounded so that a whole number fits the length; across,
-/// the width becomes a whole number of dl (square grid) or is kept with across_spacing rounded
-/// to fit it.
+/// x (shear) and y are periodic (or walled: rigid_walls): dl is rounded so that a whole number
+/// fits the length; across, the width becomes a whole number of dl (square grid) or is kept with
+/// across_spacing rounded to fit it.
 struct DirectShearSpec {
   double length = 12e-3;            ///< [m] box length along the shear direction x (periodic)
   double width = 12e-3;             ///< [m] box width along y (periodic)
@@ -32,17 +32,21 @@ struct DirectShearSpec {
   double sphere_diameter = 4.5e-3;  ///< [m] D of the surface spheres
   double roughness = 0.1;           ///< [-] R_n
   double across_spacing = 0.0;      ///< [m] sphere spacing along y (0: the same as along x)
-  double sigma_n = 50e3;            ///< [Pa] normal stress (CNL target, CNS initial)
-  bool cns = false;                 ///< constant normal stiffness instead of constant load
-  double k_cns = 0.0;               ///< [Pa/m] CNS stiffness d sigma / d dilation
-  double velocity = 0.05;           ///< [m/s] surface speed
-  double displacement = 3e-3;       ///< [m] monotonic: total shear displacement
-  int cycles = 0;                   ///< two-way cycles (0: monotonic)
-  double amplitude = 1e-3;          ///< [m] cyclic displacement amplitude
-  double damping = 0.2;             ///< [-] local non-viscous damping
-  double gravity = 9.81;            ///< [m/s^2] along -z
-  double time_step_factor = 1.0;    ///< [-] dt = factor * critical_time_step()
-  std::uint64_t seed = 1;           ///< lattice jitter and radii
+  /// Side boundaries: false, x and y periodic; true, the thesis' calibration box (Chapter 7):
+  /// four frictionless rigid side walls (with the frictionless bottom plane, five) around the
+  /// specimen and the interface clump passing beneath them, long enough for the whole shear.
+  bool rigid_walls = false;
+  double sigma_n = 50e3;                  ///< [Pa] normal stress (CNL target, CNS initial)
+  bool cns = false;                       ///< constant normal stiffness instead of constant load
+  double k_cns = 0.0;                     ///< [Pa/m] CNS stiffness d sigma / d dilation
+  double velocity = 0.05;                 ///< [m/s] surface speed
+  double displacement = 3e-3;             ///< [m] monotonic: total shear displacement
+  int cycles = 0;                         ///< two-way cycles (0: monotonic)
+  double amplitude = 1e-3;                ///< [m] cyclic displacement amplitude
+  double damping = 0.2;                   ///< [-] local non-viscous damping
+  double gravity = 9.81;                  ///< [m/s^2] along -z
+  double time_step_factor = 1.0;          ///< [-] dt = factor * critical_time_step()
+  std::uint64_t seed = 1;                 ///< lattice jitter and radii
   double consolidation_tolerance = 0.02;  ///< [-] |sigma - sigma_n| / sigma_n to start shear
   long max_consolidation_steps = 200000;  ///< numerical failure beyond this
   std::string capillary = "none";  ///< capillary slot: none | willett | rabinovich | laplace_young
@@ -103,12 +107,13 @@ class DirectShear {
   DirectShearSpec spec_;
   std::unique_ptr<Simulation> sim_;
   Phase phase_ = Phase::setup;
-  double spacing_ = 0.0;       // [m] along x (shear direction)
-  double spacing_y_ = 0.0;     // [m] along y (across)
-  double roughness_ = 0.0;     // [-]
-  double area_ = 0.0;          // [m^2]
-  double displacement_ = 0.0;  // [m]
-  double direction_ = 1.0;     // [-] +1 or -1
+  double spacing_ = 0.0;         // [m] along x (shear direction)
+  double spacing_y_ = 0.0;       // [m] along y (across)
+  double roughness_ = 0.0;       // [-]
+  double area_ = 0.0;            // [m^2]
+  double clump_fraction_ = 1.0;  // [-] share of the clump's length under the specimen
+  double displacement_ = 0.0;    // [m]
+  double direction_ = 1.0;       // [-] +1 or -1
   int cycles_done_ = 0;
   bool reached_negative_ = false;  // cyclic: went to -amplitude in the current cycle
 };                                 // class DirectShear

@@ -43,6 +43,8 @@ const std::vector<Unit>& units() {
       {"kPa/mm", Dimension::stress_gradient, 1e6},
       {"MPa/m", Dimension::stress_gradient, 1e6},
       {"kPa/m", Dimension::stress_gradient, 1e3},
+      {"N/m^3", Dimension::stress_gradient, 1.0},
+      {"kN/m^3", Dimension::stress_gradient, 1e3},
   };
   return table;
 }

@@ -29,6 +29,10 @@ struct Wall {
   double max_speed = 0.0;  ///< [m/s] servo speed limit (0: none)
   Vec3 point_0;            ///< [m] `point` when the control started (dilation reference)
   double area = 0.0;       ///< [m^2] loaded area for stresses (axis-aligned: set by the engine)
+  /// Whether the wall touches clump members too (false: free spheres only, e.g. a rigid box
+  /// wall that a driven interface clump passes beneath). Not in the checkpoint: the drivers
+  /// set it again after loading.
+  bool acts_on_members = true;
 
   // measured in the last step
   Vec3 force;          ///< [N] total force of the particles on the wall

@@ -18,6 +18,7 @@ void build_wall_list(WallList& list, const Particles& p, const std::vector<Wall>
   for (int w = 0; w < nw; ++w) {
     const Wall& wall = walls[w];
     for (int a = 0; a < n; ++a) {
+      if (!wall.acts_on_members && p.motion[a] == Motion::member) continue;
       const double dist = wall.distance(p.x[a]);  // [m]
       if (dist < p.r[a] + range(a, w) + 2.0 * skin) list.spheres.push_back(a);
     }

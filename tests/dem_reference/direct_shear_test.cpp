@@ -3,6 +3,7 @@
 // surface grid (square by default, ridges across the shear direction with across_spacing).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -83,6 +84,82 @@ TEST(DirectShearSurface, AcrossSpacingMakesRidgesDefaultIsSquare) {
   std::ofstream(dir / "bad.yaml") << bad;
   EXPECT_EQ(run_case((dir / "bad.yaml").string(), (dir / "bad_out").string(), false), 2)
       << "across_spacing not below the sphere diameter";
+}
+
+TEST(DirectShearRigidBox, FiveFrictionlessWallsAndALongerClump) {
+  // The thesis' calibration box (Chapter 7): rigid side walls instead of periodic sides.
+  std::ifstream in(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases/shear_rough_reduced.yaml");
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  const fs::path dir = fs::temp_directory_path() / "aspi_dem_shear_rigid";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string rigid = text;
+  const auto at = rigid.find("  porosity: 0.40\n");
+  ASSERT_NE(at, std::string::npos);
+  rigid.insert(at, "  boundary: rigid\n");
+  std::ofstream(dir / "periodic.yaml") << text;
+  std::ofstream(dir / "rigid.yaml") << rigid;
+  const CaseSpec cp = read_case((dir / "periodic.yaml").string());
+  const CaseSpec cr = read_case((dir / "rigid.yaml").string());
+  EXPECT_FALSE(cp.shear.rigid_walls);
+  ASSERT_TRUE(cr.shear.rigid_walls);
+  const DirectShear p(cp.shear);
+  const DirectShear r(cr.shear);
+  EXPECT_TRUE(p.sim().domain.periodic[0] && p.sim().domain.periodic[1]);
+  EXPECT_FALSE(r.sim().domain.periodic[0] || r.sim().domain.periodic[1]);
+  ASSERT_EQ(p.sim().walls.size(), 2u);
+  ASSERT_EQ(r.sim().walls.size(), 6u);
+  for (std::size_t w = 2; w < 6; ++w) {
+    const Wall& wall = r.sim().walls[w];
+    EXPECT_EQ(r.sim().materials[wall.material].friction_angle, 0.0) << wall.name;
+    EXPECT_FALSE(wall.acts_on_members) << wall.name;
+  }
+  // Bottom plane frictionless, top 90 degrees, as in the periodic box.
+  EXPECT_EQ(r.sim().materials[r.sim().walls[0].material].friction_angle, 0.0);
+  EXPECT_DOUBLE_EQ(r.sim().materials[r.sim().walls[1].material].friction_angle, M_PI / 2);
+  // Same spacing and R_n; the clump reaches beyond both side walls by the 2 mm travel plus a
+  // sphere diameter (whole spacings), so the specimen always sees the same surface.
+  EXPECT_DOUBLE_EQ(r.spacing(), p.spacing());
+  EXPECT_DOUBLE_EQ(r.roughness(), p.roughness());
+  const double dl = r.spacing();
+  const int n_ext = static_cast<int>(std::ceil((2e-3 + 4.5e-3) / dl));
+  const long nx = std::lround(12e-3 / dl);
+  EXPECT_EQ(r.sim().clumps.members.size(), p.sim().clumps.members.size() * (nx + 2 * n_ext) / nx);
+  double x_lo = 1.0, x_hi = -1.0;
+  for (int a : r.sim().clumps.members) {
+    x_lo = std::min(x_lo, r.sim().particles.x[a].x);
+    x_hi = std::max(x_hi, r.sim().particles.x[a].x);
+  }
+  EXPECT_LT(x_lo, -(2e-3 + 4.5e-3) + dl);
+  EXPECT_GT(x_hi, 12e-3 + 2e-3 + 4.5e-3 - dl);
+  // The soil sees the same free volume (the clump's share under the box) and stress area; the
+  // clumps' voxel unions are not periodic, so each line's two end spheres lack the overlap of a
+  // neighbour: a fixed excess that the longer rigid clump spreads thinner (0.7 % of this box).
+  EXPECT_NEAR(r.free_volume(), p.free_volume(), 0.01 * p.free_volume());
+  EXPECT_GT(r.free_volume(), p.free_volume());
+  EXPECT_DOUBLE_EQ(r.area(), p.area());
+  EXPECT_DOUBLE_EQ(r.sim().walls[1].area, p.area());
+
+  // A short shear: the specimen resists the surface under the servoed normal stress.
+  std::string short_rigid = rigid;
+  short_rigid.replace(short_rigid.find("displacement: 2 mm"), 18, "displacement: 0.3 mm");
+  std::ofstream(dir / "short.yaml") << short_rigid;
+  ASSERT_EQ(run_case((dir / "short.yaml").string(), (dir / "out").string(), false), 0);
+  std::ifstream h(dir / "out" / "history.csv");
+  std::string line, last;
+  std::getline(h, line);
+  while (std::getline(h, line)) last = line;
+  std::vector<double> row;
+  std::stringstream ss(last);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+  ASSERT_GE(row.size(), 5u);
+  EXPECT_GT(row[3], 0.0) << "shear stress resists the surface's motion";
+  EXPECT_NEAR(row[4], 50.0, 10.0) << "the servo keeps the normal stress";
+  std::string bad = rigid;
+  bad.replace(bad.find("boundary: rigid"), 15, "boundary: walls");
+  std::ofstream(dir / "bad.yaml") << bad;
+  EXPECT_EQ(run_case((dir / "bad.yaml").string(), (dir / "bad_out").string(), false), 2);
 }
 
 }  // namespace
