@@ -2,10 +2,10 @@
 # The pipe clump is the thesis' rough pipe (4.5 mm spheres, axial spacing 4.24 mm, 1.2 degree
 # rows), but zone A has f_s = 8 (d50 3 mm), so its R_n is 0.5 (R_n is normalised by d50 of zone A);
 # a 51 mm pipe (the thesis' small-diameter case) in a 60 x 140 mm half section, two zones instead
-# of Table 7.1's five, 4 spacings along the axis, and a 6 mm pull at 50 mm/s (25 times the
+# of Table 7.1's five, 4 spacings along the axis, and an 8 mm pull at 50 mm/s (25 times the
 # thesis' 2 mm/s: a regression case, not shown quasi-static).
 kind: pullout
-title: reduced rough pull-out (D 51 mm, R_n 0.5 at f_s 8), lab-first set, 34 kPa, 6 mm
+title: reduced rough pull-out (D 51 mm, R_n 0.5 at f_s 8), lab-first set, 34 kPa, 8 mm
 seed: 1
 threads: 1
 pipe:
@@ -45,7 +45,7 @@ loading:
   unit_weight: 17 kN/m^3
   crown_depth: 199 mm
   pull_velocity: 50 mm/s
-  pull_displacement: 6 mm
+  pull_displacement: 8 mm
 equilibrium:
   unbalanced_force: 0.01
   top_wall_speed: 0.01 mm/s
