@@ -21,11 +21,13 @@ constexpr const char* kBuild = "default";
 const char* const kRunUsage =
     "usage: aspi-dem run CASE.yaml --out DIR [--resume] [--threads N]\n"
     "  -o, --out DIR    output directory: history.csv, summary.json, snapshots/, checkpoint.bin\n"
-    "  --resume         continue from DIR/checkpoint.bin (direct shear)\n"
+    "  --resume         continue from DIR/checkpoint.bin (direct shear, pull-out)\n"
     "  -j, --threads N  threads (replaces the case's `threads:`)\n"
     "  -h, --help       this help\n"
-    "example:\n"
-    "  aspi-dem run dem_reference/cases/shear_rough_reduced.yaml --out runs/dem_rough\n";
+    "kinds: direct_shear (periodic or rigid box), triaxial, pullout\n"
+    "examples:\n"
+    "  aspi-dem run dem_reference/cases/shear_rough_reduced.yaml --out runs/dem_rough\n"
+    "  aspi-dem run dem_reference/cases/pullout_rough_reduced.yaml --out runs/dem_pullout\n";
 
 const char* const kBenchUsage =
     "usage: aspi-dem bench [--particles N] [--threads N] [--physics linear|full] [--steps S]\n"

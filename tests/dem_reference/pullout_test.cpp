@@ -151,6 +151,30 @@ TEST(PulloutModel, SectorStressesOfAUniformLoadAreThatLoad) {
   (void)L;
 }
 
+TEST(PulloutModel, SuctionScalesSurfaceTensionPerZone) {
+  // Capillary bridges at a given suction; each zone's gamma_t is the soil's times its f_s (the
+  // capillary scaling law), so 0.073 N/m becomes 0.292 ... 1.478 N/m in zones A-E.
+  std::string t =
+      slurp(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases/pullout_rough34_full.yaml");
+  const std::string soil = "  rolling_strength: 0.5\nloading:";
+  const auto at = t.find(soil);
+  ASSERT_NE(at, std::string::npos);
+  t.replace(at, soil.size(),
+            "  rolling_strength: 0.5\n  surface_tension: 0.073 N/m\n"
+            "capillary:\n  model: laplace_young\n  suction: 20 kPa\nloading:");
+  const fs::path dir = fs::temp_directory_path() / "aspi_dem_pullout_wet";
+  fs::create_directories(dir);
+  std::ofstream(dir / "wet.yaml") << t;
+  const CaseSpec c = read_case((dir / "wet.yaml").string());
+  EXPECT_EQ(c.pullout.capillary, "laplace_young");
+  EXPECT_DOUBLE_EQ(c.pullout.suction, 20e3);
+  const Pullout po(c.pullout);
+  EXPECT_TRUE(po.sim().law().has_capillary());
+  const double f_s[5] = {4, 6, 9, 13.5, 20.25};
+  for (int k = 0; k < 5; ++k)
+    EXPECT_DOUBLE_EQ(po.sim().materials[3 + k].surface_tension, 0.073 * f_s[k]) << "zone " << k;
+}
+
 TEST(PulloutCase, BadInputIsRejectedWithTheKey) {
   const std::string base =
       slurp(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases/pullout_rough34_full.yaml");
