@@ -1,7 +1,7 @@
 # Rigid against periodic calibration box (thesis Chapter 7: periodic sides 17.9 % weaker at 34 kPa,
-# displacement to peak 126.9 % larger): shear_rough_labfirst.yaml at 34 kPa to 4 mm, periodic sides.
+# displacement to peak 126.9 % larger): shear_rough_labfirst.yaml at 34 kPa to 3 mm, periodic sides.
 kind: direct_shear
-title: lab-first rough interface (R_n 1.01), periodic box 60 x 60 x 20 mm, CNL 34 kPa, 4 mm
+title: lab-first rough interface (R_n 1.01), periodic box 60 x 60 x 20 mm, CNL 34 kPa, 3 mm
 seed: 1
 threads: 1
 specimen:
@@ -37,7 +37,7 @@ loading:
   control: cnl
   normal_stress: 34 kPa
   velocity: 20 mm/s
-  displacement: 4 mm
+  displacement: 3 mm
 output:
   history_every: 1000
   checkpoint_every: 50000
