@@ -2,6 +2,7 @@
 // line.
 #include "dem/pullout_case.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -210,7 +211,10 @@ int run_pullout(const CaseSpec& c, const std::string& case_path, const std::stri
       const Pullout::Phase before = po.phase();
       const auto t0 = std::chrono::steady_clock::now();
       const long s0 = sim.steps();
-      po.advance(c.output.history_every);
+      // Equilibration records no rows: short chunks keep the progress line regular (the
+      // criteria are checked inside advance every 100 steps whatever the chunk).
+      po.advance(before == Pullout::Phase::equilibrium ? std::min<long>(c.output.history_every, 100)
+                                                       : c.output.history_every);
       const double dt_wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (before == Pullout::Phase::pull) {
