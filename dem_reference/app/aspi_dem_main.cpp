@@ -19,10 +19,11 @@ constexpr const char* kBuild = "default";
 #endif
 
 const char* const kRunUsage =
-    "usage: aspi-dem run CASE.yaml --out DIR [--resume] [--threads N]\n"
+    "usage: aspi-dem run CASE.yaml --out DIR [--resume] [--threads N] [--max-input-mb M]\n"
     "  -o, --out DIR    output directory: history.csv, summary.json, snapshots/, checkpoint.bin\n"
     "  --resume         continue from DIR/checkpoint.bin (direct shear)\n"
     "  -j, --threads N  threads (replaces the case's `threads:`)\n"
+    "  --max-input-mb M largest case file read, in MB (default 4)\n"
     "  -h, --help       this help\n"
     "example:\n"
     "  aspi-dem run dem_reference/cases/shear_rough_reduced.yaml --out runs/dem_rough\n";
@@ -52,6 +53,8 @@ int run(int argc, char** argv) {
   std::string out;
   bool resume = false;
   int threads = 0;
+  double max_input_mb = static_cast<double>(aspi::dem::kDefaultInputSizeLimit) / (1u << 20);
+  bool out_given = false;
   for (int a = 2; a < argc; ++a) {
     const std::string arg = argv[a];
     if (is_help(arg)) {
@@ -60,6 +63,16 @@ int run(int argc, char** argv) {
     }
     if ((arg == "--out" || arg == "-o") && a + 1 < argc) {
       out = argv[++a];
+      out_given = true;
+    } else if (arg == "--max-input-mb" && a + 1 < argc) {
+      const std::string val = argv[++a];
+      char* end = nullptr;
+      max_input_mb = std::strtod(val.c_str(), &end);
+      if (end == val.c_str() || *end != '\0' || !(max_input_mb >= 0.001 && max_input_mb <= 1e6)) {
+        std::cerr << "aspi-dem run: bad value '" << val
+                  << "' for --max-input-mb (a number of MB in [0.001, 1e6])\n";
+        return 2;
+      }
     } else if (arg == "--resume") {
       resume = true;
     } else if ((arg == "--threads" || arg == "-j") && a + 1 < argc) {
@@ -80,11 +93,16 @@ int run(int argc, char** argv) {
       return 2;
     }
   }
+  if (out_given && out.empty()) {
+    std::cerr << "aspi-dem run: --out is empty (an unset shell variable?); give a directory\n";
+    return 2;
+  }
   if (case_path.empty() || out.empty()) {
     std::cerr << kRunUsage;
     return 2;
   }
-  return aspi::dem::run_case(case_path, out, resume, threads);
+  return aspi::dem::run_case(case_path, out, resume, threads,
+                             static_cast<std::uintmax_t>(max_input_mb * (1u << 20)));
 }
 
 int bench(int argc, char** argv) {

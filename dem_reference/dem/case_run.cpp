@@ -3,10 +3,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,8 +16,11 @@
 #include <sstream>
 #include <vector>
 
+#include "dem/checksum.hpp"
 #include "dem/packing.hpp"
 #include "dem/quantity.hpp"
+#include "dem/run_manifest.hpp"
+#include "dem/stop_signals.hpp"
 
 namespace aspi::dem {
 
@@ -241,6 +246,60 @@ void read_capillary(Reader& r, const YAML::Node& root, std::string& model, doubl
   g.finish();
 }
 
+/// Particles a case may hold before anything is placed: the specimen's memory and every step's
+/// cost grow with them. 2e6 is about a hundred times the largest stored case (23 351).
+constexpr double kMaxParticles = 2e6;
+
+/// [m^3] mean cube of the diameter of the size distribution prepare() samples: the gradation,
+/// or uniform by number in [d_min, d_max].
+double mean_d3(const SizeDistribution& gradation, double d_min, double d_max) {
+  if (!gradation.empty()) return gradation.mean_d3();
+  if (!(d_max > d_min)) return d_min * d_min * d_min;
+  return (std::pow(d_max, 4) - std::pow(d_min, 4)) / (4.0 * (d_max - d_min));
+}
+
+/// Refuses a specimen that would hold more than kMaxParticles: its solid volume over the mean
+/// particle volume (each refinement zone with f_s^3 fewer), as prepare() counts them, plus the
+/// surface spheres of a direct shear box (`surface` of them).
+void check_particles(Reader& r, const YAML::Node& at, const std::string& key, double volume,
+                     double porosity, double d3, double per_volume, double surface) {
+  const double n = volume * (1.0 - porosity) / (M_PI / 6.0 * d3) * per_volume + surface;
+  if (!std::isfinite(n) || n > kMaxParticles) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the specimen would hold about %.3g particles; at most %.3g are allowed "
+                  "(larger d_min and d_max, a coarser gradation or a smaller box)",
+                  n, kMaxParticles);
+    r.fail(at, key, text);
+  }
+}
+
+/// Time steps a case may take in its shear or compression phase: each costs a pass over every
+/// particle. 1e7 is about thirty times the longest stored case (298 444).
+constexpr double kMaxSteps = 1e7;
+
+/// [s] the time step prepare() will take: time_step_factor times Simulation::critical_time_step,
+/// 0.2 sqrt(m / k) of the smallest particle (diameter `d_smallest`, m = rho 4/3 pi r^3,
+/// k = kn_over_r r).
+double time_step_estimate(const Material& soil, double d_smallest, double factor) {
+  const double r = 0.5 * d_smallest;
+  return factor * 0.2 * r * std::sqrt(4.0 / 3.0 * M_PI * soil.density / soil.kn_over_r);
+}
+
+/// Refuses a loading programme of more than kMaxSteps time steps (`travel` over `rate` in steps
+/// of `dt`), at the smallest particle's key, which sets the time step.
+void check_steps(Reader& r, const YAML::Node& at, const std::string& key, double steps, double dt) {
+  if (!std::isfinite(steps) || steps > kMaxSteps) {
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  "the loading would take about %.3g time steps of %.3g s (set by the smallest "
+                  "particle); at most %.3g are allowed (larger particles, a shorter or faster "
+                  "loading)",
+                  steps, dt, kMaxSteps);
+    r.fail(at, key, text);
+  }
+}
+
 void read_triaxial(Reader& r, const YAML::Node& root, const std::string& path, CaseSpec& c) {
   TriaxialSpec& s = c.triaxial;
   r.integer("seed", s.seed);
@@ -253,6 +312,10 @@ void read_triaxial(Reader& r, const YAML::Node& root, const std::string& path, C
     g.number("porosity", s.porosity);
     read_gradation(g, s.gradation);
     g.finish();
+    if (s.side > 0.0 && (s.gradation.empty() ? s.d_min > 0.0 && s.d_max > s.d_min : true) &&
+        s.f_s > 0.0)
+      check_particles(r, root["specimen"], "specimen", s.side * s.side * s.side, s.porosity,
+                      mean_d3(s.gradation, s.d_min, s.d_max), 1.0 / (s.f_s * s.f_s * s.f_s), 0.0);
   }
   s.soil.name = "soil";
   s.soil.friction_angle = 22.0 / kDeg;
@@ -288,6 +351,14 @@ void read_triaxial(Reader& r, const YAML::Node& root, const std::string& path, C
     if (c.output.history_every < 1) throw CaseError(path + ": output.history_every must be >= 1");
   }
   r.finish();
+  {
+    const double d_small = s.gradation.empty() ? s.d_min : s.gradation.diameters.front();
+    const double dt = time_step_estimate(s.soil, d_small * s.f_s, s.time_step_factor);
+    if (dt > 0.0 && s.strain_rate > 0.0)
+      check_steps(r, s.gradation.empty() ? root["specimen"]["d_min"] : root["specimen"],
+                  s.gradation.empty() ? "specimen.d_min" : "specimen",
+                  s.axial_strain / (s.strain_rate * dt), dt);
+  }
   try {
     Triaxial probe(s);
   } catch (const std::invalid_argument& e) {
@@ -297,6 +368,8 @@ void read_triaxial(Reader& r, const YAML::Node& root, const std::string& path, C
 
 /// The triaxial run: history.csv, summary.json, first and last snapshots (no checkpoint).
 int run_triaxial(const CaseSpec& c, const std::string& case_path, const fs::path& out) {
+  std::set<std::string> written;
+  const StopSignals signals;
   try {
     fs::create_directories(out / "snapshots");
     Triaxial tx(c.triaxial);
@@ -308,6 +381,7 @@ int run_triaxial(const CaseSpec& c, const std::string& case_path, const fs::path
       char name[64];
       std::snprintf(name, sizeof name, "particles_%09ld.vtu", sim.steps());
       write_atomic(out / "snapshots" / name, vtu(sim));
+      written.insert(std::string("snapshots/") + name);
     };
     snapshot();
     const long s0 = sim.steps();
@@ -320,6 +394,12 @@ int run_triaxial(const CaseSpec& c, const std::string& case_path, const fs::path
         return 1;
       }
       rows.push_back(rec);
+      if (const int sig = StopSignals::signal_number()) {
+        update_manifest(out, written, false);
+        std::cerr << "aspi-dem run: interrupted by signal " << sig << " at step " << sim.steps()
+                  << " (a triaxial run has no checkpoint: run it again)\n";
+        return 128 + sig;
+      }
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -360,6 +440,8 @@ int run_triaxial(const CaseSpec& c, const std::string& case_path, const fs::path
       << (seconds > 0.0 ? particles * static_cast<double>(sim.steps() - s0) / seconds : 0.0)
       << "\n}\n";
     write_atomic(out / "summary.json", j.str());
+    written.insert({"history.csv", "summary.json"});
+    update_manifest(out, written, false);
   } catch (const std::invalid_argument& e) {
     std::cerr << "aspi-dem run: " << case_path << ": " << e.what() << "\n";
     return 2;
@@ -370,17 +452,58 @@ int run_triaxial(const CaseSpec& c, const std::string& case_path, const fs::path
   return 0;
 }
 
+/// Why `out` cannot be the output directory (empty when it can): empty, an existing file, or
+/// not creatable or writable (the nearest existing folder above it is checked).
+std::string output_directory_problem(const std::string& out) {
+  if (out.empty()) return "--out is empty (an unset shell variable?); give a directory";
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    return "--out '" + out + "' exists and is not a directory";
+  fs::path existing = fs::absolute(out, ec);
+  while (!existing.empty() && !fs::exists(existing, ec) && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    return "--out: cannot create '" + out + "': '" + existing.string() + "' is not a directory";
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    return "--out: cannot write '" + out + "': '" + existing.string() + "' is not writable (" +
+           std::strerror(errno) + ")";
+  return "";
+}
+
+// A checkpoint file is the engine's state, the history rows and the consolidation porosity,
+// then this trailer: 8 bytes "ADEMSUM1" and the FNV-1a 64 of every byte before the trailer.
+constexpr char kTrailerTag[8] = {'A', 'D', 'E', 'M', 'S', 'U', 'M', '1'};
+
+/// The content of a checkpoint file with its trailer checked and removed; CaseError naming the
+/// file when it is missing its trailer (an older aspi-dem, or cut short) or does not match it.
+std::string read_checked_checkpoint(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseError("--resume: no checkpoint " + file.string());
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t trailer = sizeof kTrailerTag + sizeof(std::uint64_t);
+  if (bytes.size() < trailer ||
+      std::memcmp(bytes.data() + bytes.size() - trailer, kTrailerTag, sizeof kTrailerTag) != 0)
+    throw CaseError("checkpoint " + file.string() +
+                    ": no checksum at its end (cut short, or written by an older aspi-dem); run "
+                    "again without --resume");
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+  bytes.resize(bytes.size() - trailer);
+  if (fnv1a64(bytes.data(), bytes.size()) != stored)
+    throw CaseError("checkpoint " + file.string() +
+                    ": damaged (its checksum does not match its content); run again without "
+                    "--resume");
+  return bytes;
+}
+
 }  // namespace
 
-CaseSpec read_case(const std::string& path) {
+CaseSpec read_case(const std::string& path, std::uintmax_t input_limit) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw CaseError(path + ": cannot open the case file");
-  } catch (const YAML::ParserException& e) {
-    throw CaseError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                    std::to_string(e.mark.column + 1) + ": YAML syntax: " + e.msg);
+    root = parse_checked_yaml(read_input_file(path, input_limit), path);
+  } catch (const InputFileError& e) {
+    throw CaseError(e.what());
   }
   if (!root) throw CaseError(path + ": empty case file");
   Reader r(root, path, "");
@@ -479,6 +602,31 @@ CaseSpec read_case(const std::string& path) {
     if (c.output.history_every < 1) throw CaseError(path + ": output.history_every must be >= 1");
   }
   r.finish();
+  if (s.d_min > 0.0 && s.d_max >= s.d_min && s.length > 0.0 && s.width > 0.0 && s.height > 0.0) {
+    double per_volume = 0.0;  // the zones' shares of the height over their f_s^3
+    for (const RefinementZone& z : s.zones)
+      per_volume += (z.z_hi - z.z_lo) / s.height / (z.f_s * z.f_s * z.f_s);
+    if (s.zones.empty()) per_volume = 1.0;
+    // Surface spheres: spacing dl from the roughness rise 2 R_n d50 (DirectShear's rule).
+    const double d50 = 0.5 * (s.d_min + s.d_max);
+    const double D = s.sphere_diameter;
+    const double rise = 2.0 * s.roughness * d50;
+    double surface = 0.0;
+    if (D > 0.0 && rise > 0.0 && rise < D) {
+      const double dl = std::sqrt(D * D - (D - rise) * (D - rise));
+      const double dy = s.across_spacing > 0.0 ? s.across_spacing : dl;
+      surface = (s.length / dl) * (s.width / dy);
+    }
+    check_particles(r, root["specimen"]["d_min"], "specimen.d_min", s.length * s.width * s.height,
+                    s.porosity, mean_d3(s.gradation, s.d_min, s.d_max), per_volume, surface);
+    double f_min = s.zones.empty() ? 1.0 : s.zones.front().f_s;
+    for (const RefinementZone& z : s.zones) f_min = std::min(f_min, z.f_s);
+    const double d_small = (s.gradation.empty() ? s.d_min : s.gradation.diameters.front()) * f_min;
+    const double dt = time_step_estimate(s.soil, d_small, s.time_step_factor);
+    const double travel = s.cycles > 0 ? 4.0 * s.amplitude * s.cycles : s.displacement;
+    if (dt > 0.0 && s.velocity > 0.0)
+      check_steps(r, root["specimen"]["d_min"], "specimen.d_min", travel / (s.velocity * dt), dt);
+  }
   try {
     DirectShear probe(s);  // checks the geometry and loading before any output is written
   } catch (const std::invalid_argument& e) {
@@ -487,12 +635,17 @@ CaseSpec read_case(const std::string& path) {
   return c;
 }
 
-int run_case(const std::string& case_path, const std::string& out_dir, bool resume, int threads) {
+int run_case(const std::string& case_path, const std::string& out_dir, bool resume, int threads,
+             std::uintmax_t input_limit) {
   CaseSpec c;
   try {
-    c = read_case(case_path);
+    c = read_case(case_path, input_limit);
   } catch (const CaseError& e) {
     std::cerr << "aspi-dem run: " << e.what() << "\n";
+    return 2;
+  }
+  if (const std::string problem = output_directory_problem(out_dir); !problem.empty()) {
+    std::cerr << "aspi-dem run: " << problem << "\n";
     return 2;
   }
   if (threads > 0) c.threads = threads;
@@ -507,15 +660,18 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
   const fs::path ckpt = out / "checkpoint.bin";
   std::vector<ShearRecord> rows;
   std::vector<std::pair<double, std::string>> snaps;  // (time, file) for the .pvd
+  std::set<std::string> written;                      // for the manifest
+  const StopSignals signals;
   try {
-    fs::create_directories(out / "snapshots");
     DirectShear ds(c.shear);
     ds.sim().settings.threads = c.threads;
     double porosity_0 = 0.0;
     if (resume) {
-      std::ifstream in(ckpt, std::ios::binary);
-      if (!in) {
-        std::cerr << "aspi-dem run: --resume: no checkpoint " << ckpt << "\n";
+      std::istringstream in;
+      try {
+        in.str(read_checked_checkpoint(ckpt));
+      } catch (const CaseError& e) {
+        std::cerr << "aspi-dem run: " << e.what() << "\n";
         return 2;
       }
       ds.load(in);
@@ -528,6 +684,12 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
       in.read(reinterpret_cast<char*>(&porosity_0), sizeof porosity_0);
       if (!in) throw std::runtime_error("checkpoint: truncated history");
       ds.sim().settings.threads = c.threads;
+      if (ds.phase() != DirectShear::Phase::shear && fs::exists(out / "summary.json")) {
+        // Finished before: its outputs stand as they are (rewriting them would time no steps).
+        std::cerr << "aspi-dem run: the run in " << out.string()
+                  << " had finished; its outputs are unchanged\n";
+        return 0;
+      }
     } else {
       ds.prepare();
       porosity_0 = porosity_0 == 0.0 ? 1.0 : porosity_0;
@@ -542,24 +704,33 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
       porosity_0 = 1.0 - vs / v;
       rows.push_back(ds.record());
     }
+    fs::create_directories(out / "snapshots");
     auto checkpoint = [&]() {
+      std::ostringstream body;
+      ds.save(body);
+      const std::uint64_t n = rows.size();
+      body.write(reinterpret_cast<const char*>(&n), sizeof n);
+      body.write(reinterpret_cast<const char*>(rows.data()),
+                 static_cast<std::streamsize>(n * sizeof(ShearRecord)));
+      body.write(reinterpret_cast<const char*>(&porosity_0), sizeof porosity_0);
+      const std::string bytes = body.str();
+      const std::uint64_t sum = fnv1a64(bytes.data(), bytes.size());
       const fs::path tmp = ckpt.string() + ".tmp";
       {
         std::ofstream f(tmp, std::ios::binary);
-        ds.save(f);
-        const std::uint64_t n = rows.size();
-        f.write(reinterpret_cast<const char*>(&n), sizeof n);
-        f.write(reinterpret_cast<const char*>(rows.data()),
-                static_cast<std::streamsize>(n * sizeof(ShearRecord)));
-        f.write(reinterpret_cast<const char*>(&porosity_0), sizeof porosity_0);
+        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        f.write(kTrailerTag, sizeof kTrailerTag);
+        f.write(reinterpret_cast<const char*>(&sum), sizeof sum);
         if (!f) throw std::runtime_error("cannot write " + tmp.string());
       }
       fs::rename(tmp, ckpt);
+      written.insert("checkpoint.bin");
     };
     auto snapshot = [&]() {
       char name[64];
       std::snprintf(name, sizeof name, "particles_%09ld.vtu", sim.steps());
       write_atomic(out / "snapshots" / name, vtu(sim));
+      written.insert(std::string("snapshots/") + name);
     };
     snapshot();
     const long particles = static_cast<long>(sim.particles.size());
@@ -585,6 +756,14 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
       if (sim.steps() - last_ckpt >= c.output.checkpoint_every) {
         checkpoint();
         last_ckpt = sim.steps();
+      }
+      if (const int sig = StopSignals::signal_number()) {
+        checkpoint();
+        update_manifest(out, written, resume);
+        std::cerr << "aspi-dem run: interrupted by signal " << sig << " at step " << sim.steps()
+                  << ", checkpointed to " << ckpt.string() << "; continue with `aspi-dem run "
+                  << case_path << " --out " << out_dir << " --resume`\n";
+        return 128 + sig;
       }
     }
     const double seconds =
@@ -634,9 +813,17 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
       << "  \"steps\": " << sim.steps() << ",\n"
       << "  \"time_step_s\": " << sim.settings.dt << ",\n"
       << "  \"threads\": " << c.threads << ",\n"
-      << "  \"particle_steps_per_second\": "
-      << (seconds > 0.0 ? particles * static_cast<double>(shear_steps) / seconds : 0.0) << "\n}\n";
+      << "  \"particle_steps_per_second\": ";
+    // No step timed (a finished run resumed for its missing outputs): no rate to report.
+    if (shear_steps > 0 && seconds > 0.0)
+      j << particles * static_cast<double>(shear_steps) / seconds;
+    else
+      j << "null";
+    j << "\n}\n";
     write_atomic(out / "summary.json", j.str());
+    written.insert({"history.csv", "summary.json", "particles.pvd"});
+    // Stale snapshots of an earlier run go before the collection lists the folder.
+    update_manifest(out, written, resume);
 
     std::ostringstream p;
     p << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";

@@ -1,10 +1,12 @@
 // `aspi-dem run CASE.yaml --out DIR`: case file reading, run loop, history, summary, snapshots.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
 #include "dem/direct_shear.hpp"
+#include "dem/input_file.hpp"
 #include "dem/triaxial.hpp"
 
 namespace aspi::dem {
@@ -32,14 +34,19 @@ struct CaseSpec {
   CaseOutput output;
 };  // struct CaseSpec
 
-/// Reads and validates a case file. Throws CaseError.
-CaseSpec read_case(const std::string& path);
+/// Reads and validates a case file (a regular file of at most `input_limit` bytes; duplicate
+/// keys and specimens of more than 2e6 particles are refused). Throws CaseError.
+CaseSpec read_case(const std::string& path, std::uintmax_t input_limit = kDefaultInputSizeLimit);
 
 /// Runs a case into out_dir (created): history.csv, summary.json, snapshots/*.vtu with a .pvd,
 /// checkpoint.bin. resume: continue from out_dir/checkpoint.bin. Returns the process exit code
 /// (0 ok, 1 numerical failure, 2 bad input) after printing any message to stderr. threads > 0
-/// replaces the case's `threads:` (the command line's --threads); 0 keeps it.
-int run_case(const std::string& case_path, const std::string& out_dir, bool resume,
-             int threads = 0);
+/// replaces the case's `threads:` (the command line's --threads); 0 keeps it. An unusable
+/// out_dir (empty, a file, not writable) is bad input. SIGINT or SIGTERM stops a direct shear
+/// run with a checkpoint and exit 128 + signal; resuming a finished run leaves its outputs.
+/// DIR/.aspi-manifest lists the run's files; a fresh run removes those of an earlier run that
+/// it does not write again (run_manifest.hpp).
+int run_case(const std::string& case_path, const std::string& out_dir, bool resume, int threads = 0,
+             std::uintmax_t input_limit = kDefaultInputSizeLimit);
 
 }  // namespace aspi::dem

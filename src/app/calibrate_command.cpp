@@ -18,6 +18,7 @@
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
+#include "io/run_manifest.hpp"
 
 namespace aspi::app {
 
@@ -96,6 +97,10 @@ int calibrate_command(const CalibrateOptions& options) {
     model_dir.write(model_file.filename().string(), text);
     write_calibration_report(dir, *spec, *result, model_file.string());
     if (options.report) report_file = write_report(options.out).string();
+    if (fs::absolute(model_file).parent_path() == fs::absolute(options.out))
+      dir.record(model_file.filename().string());
+    if (options.report) dir.record("report.html");
+    io::update_manifest(options.out, dir.written(), false);
   } catch (...) {
     return report_failure(std::current_exception(), Phase::output);
   }

@@ -16,6 +16,7 @@
 #include "app/validate_command.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
+#include "io/input_file.hpp"
 
 namespace aspi::app {
 
@@ -47,6 +48,22 @@ int run_cli(int argc, char** argv) {
   CLI::App* bench_pipeline = add_bench_command(app, bench_options);
   KeysOptions keys_options;
   CLI::App* keys = add_keys_command(app, keys_options);
+  // Every command that reads input files takes the same bound on their size.
+  double max_input_mb = static_cast<double>(io::kDefaultInputSizeLimit) / (1u << 20);
+  for (CLI::App* reader : {run, validate, calibrate})
+    reader
+        ->add_option("--max-input-mb", max_input_mb,
+                     "Largest input file (case, model, spec, history table) read, in MB "
+                     "(default 4)")
+        ->check(CLI::Range(0.001, 1e6));
+  // An empty path (an unset shell variable) is a usage error wherever a path is asked for.
+  const CLI::Validator non_empty(
+      [](std::string& value) {
+        return value.empty() ? std::string("is empty (an unset shell variable?)") : std::string();
+      },
+      "", "non-empty");
+  for (CLI::App* command : {run, report, calibrate}) command->get_option("--out")->check(non_empty);
+  validate->get_option("--json")->check(non_empty);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,6 +71,7 @@ int run_cli(int argc, char** argv) {
     const int printed = app.exit(e);
     return printed == 0 ? core::kExitOk : core::kExitInput;
   }
+  io::set_input_size_limit(static_cast<std::uintmax_t>(max_input_mb * (1u << 20)));
   try {
     if (run->parsed()) return run_command(run_options);
     if (validate->parsed()) return validate_command(validate_options);

@@ -23,6 +23,7 @@
 #include "guidelines/ala2001_transverse.hpp"
 #include "guidelines/tzsimple1.hpp"
 #include "interface/cns_interface_model.hpp"
+#include "io/input_file.hpp"
 #include "pipeline/hyperbolic_spring.hpp"
 #include "pipeline/soil_spring.hpp"
 #include "pipeline/tz_simple1_spring.hpp"
@@ -206,11 +207,12 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     // A pipeline's Newton iterates move a node by millimetres at once, and its anchored
     // stretches by round-off: adaptive substeps (PipeSectionSetup::min_substep), and the
     // committed tangent for increments below 1 nm.
-    section.min_substep = a.has("min_substep")
-                              ? a.quantity_in("min_substep", dim::length, 0.0, 1e-2, false, true)
-                              : 1e-5;
+    // Bounded below so that a node's slip takes at most 1e5 substeps per metre once the
+    // substeps have grown (a 1e-12 m max_substep would take 1e12).
+    section.min_substep =
+        a.has("min_substep") ? a.quantity_in("min_substep", dim::length, 1e-7, 1e-2) : 1e-5;
     section.max_substep = a.has("max_substep")
-                              ? a.quantity_in("max_substep", dim::length, 0.0, 0.1, false, true)
+                              ? a.quantity_in("max_substep", dim::length, 1e-5, 0.1)
                               : std::max(2e-3, section.min_substep);
     if (section.max_substep < section.min_substep)
       a.fail("max_substep", "must be at least min_substep");
@@ -277,7 +279,7 @@ void read_ends(const io::InputNode& root, pipeline::PipelineSetup& s) {
 
 bool is_pipeline_case_file(const std::filesystem::path& file) {
   try {
-    const YAML::Node root = YAML::LoadFile(file.string());
+    const YAML::Node root = YAML::Load(io::read_input_file(file));
     return root.IsMap() && root["kind"] && root["kind"].IsScalar() &&
            root["kind"].as<std::string>() == "pipeline";
   } catch (const std::exception&) {

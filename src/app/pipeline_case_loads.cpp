@@ -10,6 +10,7 @@
 #include "app/pipeline_case_schema.hpp"
 #include "core/dimension.hpp"
 #include "core/quantity.hpp"
+#include "io/input_file.hpp"
 #include "pipeline/load_history.hpp"
 
 namespace aspi::app {
@@ -145,8 +146,12 @@ pipeline::GroundPattern read_pattern(const io::InputNode& n, double length) {
 /// pressure` per line, each value with its unit ("2 h, 60 K, 10 MPa").
 std::vector<pipeline::LoadHistoryRow> read_history_csv(const io::InputNode& table) {
   const std::filesystem::path file = table.path("file");
-  std::ifstream in(file);
-  if (!in) table.fail("file", "cannot read " + file.string());
+  std::istringstream in;
+  try {
+    in.str(io::read_input_file(file));
+  } catch (const core::InputError& e) {
+    table.fail("file", e.what());
+  }
   std::vector<pipeline::LoadHistoryRow> rows;
   std::string line;
   int line_no = 0;
@@ -225,6 +230,16 @@ std::vector<pipeline::LoadHistoryRow> read_history_rows(const io::InputNode& tab
   return out;
 }
 
+/// Load increments a case may run in all: each keeps a row of history.csv in memory and in every
+/// checkpoint, so the count is bounded before the stages are built (a cycles count of 1e6 with
+/// 100000 steps each would otherwise be 2e11 increments).
+constexpr double kMaxIncrements = 1e6;
+
+std::string increments_message(double n) {
+  return "gives " + core::format_number(n, 3) + " load increments; at most " +
+         core::format_number(kMaxIncrements, 3) + " are allowed (fewer cycles or steps)";
+}
+
 /// Appends the stages of `loads.history` after `previous` (the last stage's targets).
 void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
                   std::vector<pipeline::LoadStage>& stages) {
@@ -268,6 +283,9 @@ void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
     tc.steps_heat = steps("steps_heat", 1, 10);
     tc.steps_cool = steps("steps_cool", 1, 10);
     tc.steps_hold = steps("steps_hold", 0, 0);
+    const double increments =
+        static_cast<double>(tc.count) * (tc.steps_heat + tc.steps_cool + tc.steps_hold);
+    if (increments > kMaxIncrements) c.fail("count", increments_message(increments));
     more = pipeline::cycle_stages(tc, previous);
   } else {
     const io::InputNode t = h.at("table");
@@ -335,6 +353,10 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
     }
   }
   if (const auto h = loads.find("history")) read_history(*h, previous, stages);
+  double increments = 0.0;
+  for (const pipeline::LoadStage& stage : stages) increments += stage.steps;
+  if (increments > kMaxIncrements)
+    loads.fail(loads.has("history") ? "history" : "stages", increments_message(increments));
   if (!ground.empty() && !moves_ground)
     loads.fail("ground_movement", "no stage applies it (give a stage `ground_factor: 1`)");
   if (moves_ends && !moves_ground)

@@ -21,8 +21,10 @@
 #include "core/logger.hpp"
 #include "core/progress.hpp"
 #include "core/quantity.hpp"
+#include "io/input_node.hpp"
 #include "io/json_number.hpp"
 #include "io/run_directory.hpp"
+#include "io/run_manifest.hpp"
 #include "pipeline/pipeline_analysis.hpp"
 
 namespace aspi::app {
@@ -93,6 +95,38 @@ PipelineCase read_input(const RunOptions& options) {
                            "there is no checkpoint " + checkpoint_file(options).string() +
                                " to continue from; run without --resume to start");
   return c;
+}
+
+/// The solver options PETSc refused, as bad input at their key in the case: the first option
+/// nothing reads, or the one whose value PETSc's message names (an unknown type), else the
+/// `petsc_options` mapping; options of the environment (PETSC_OPTIONS) without a location.
+core::InputError bad_petsc_options(const PipelineCase& c,
+                                   const pipeline::PipelineAnalysis::BadOptions& e) {
+  const std::string what = e.what();
+  const io::InputNode root = io::InputNode::load_file(c.file);  // read before: reads again
+  const auto node = root.find("petsc_options");
+  if (!node)
+    return core::InputError({}, "PETSC_OPTIONS", "PETSc refused the solver options: " + what);
+  std::string key = e.unused.empty() ? "" : e.unused.front();
+  for (const auto& [name, value] : c.setup.petsc_options)
+    if (key.empty() && !value.empty() && what.find(value) != std::string::npos) key = name;
+  const std::string message =
+      e.unused.empty() ? "PETSc refused it: " + what
+                       : what + " (a typo? `-help` on PETSc's command line lists the options)";
+  return core::InputError(node->location(key),
+                          key.empty() ? "petsc_options" : "petsc_options." + key, message);
+}
+
+/// Options of the environment (PETSC_OPTIONS, ~/.petscrc) that nothing read: a warning.
+void warn_unused_petsc_options() {
+  PetscInt n = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  if (PetscOptionsLeftGet(nullptr, &n, &names, &values) != 0) return;
+  std::string list;
+  for (PetscInt k = 0; k < n; ++k) list += std::string(list.empty() ? "-" : ", -") + names[k];
+  PetscOptionsLeftRestore(nullptr, &n, &names, &values);
+  if (!list.empty()) core::log_warning("PETSc options that nothing read (typos?): " + list);
 }
 
 void log_case(const PipelineCase& c) {
@@ -185,8 +219,11 @@ void log_results(const nlohmann::json& s, double wall_s) {
                  std::to_string(s["steps"].get<int>()) + " steps, " +
                  std::to_string(s["newton_iterations"].get<int>()) + " Newton iterations");
   const nlohmann::json& checks = s["strain_checks"];
+  // Without strain_limits.tensile only the compressive limit was checked: say so.
+  const bool tensile_checked = checks.contains("tensile_strain_limit");
   core::log_info("strain utilisation " + core::format_number(checks["max_utilisation"], 3) +
-                 (checks["strain_checks_pass"].get<bool>() ? " (pass)" : " (FAILS)"));
+                 (checks["strain_checks_pass"].get<bool>() ? " (pass)" : " (FAILS)") +
+                 (tensile_checked ? "" : "; no tensile check was made (no strain_limits.tensile)"));
   if (s.contains("cyclic_response"))
     core::log_info(std::to_string(s["cycle_count"].get<int>()) +
                    " cycles: " + s["cyclic_response"].get<std::string>() + ", walking " +
@@ -212,6 +249,8 @@ int run_pipeline_command(const RunOptions& options) {
     std::optional<pipeline::PipelineAnalysis> analysis;
     try {
       analysis.emplace(c->setup);
+    } catch (const pipeline::PipelineAnalysis::BadOptions& e) {
+      throw bad_petsc_options(*c, e);
     } catch (const std::invalid_argument&) {
       throw;
     } catch (const std::exception& e) {
@@ -222,12 +261,23 @@ int run_pipeline_command(const RunOptions& options) {
     PipelineOutputs outputs(*c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
     std::optional<RunProgress> progress;
     if (root) progress.emplace(*c, options.quiet);
-    if (root) std::filesystem::create_directories(options.out);
+    if (root) {
+      std::error_code error;
+      std::filesystem::create_directories(options.out, error);
+      if (error)
+        throw core::InputError({}, "--out",
+                               "cannot create '" + options.out + "': " + error.message());
+    }
     MPI_Barrier(PETSC_COMM_WORLD);
     try {
       solve(*analysis, outputs, progress ? &*progress : nullptr, *c, options);
     } catch (const pipeline::PipelineAnalysis::Interrupted& e) {
       if (progress) progress->finish();
+      if (root) {  // what the interrupted run wrote belongs to it (and to its --resume)
+        directory.record("checkpoint.bin");
+        directory.record("profiles.csv.part");
+        io::update_manifest(options.out, directory.written(), options.resume);
+      }
       const int sig = StopSignals::signal_number();
       const std::string how =
           "; continue with `aspi run " + options.case_file + " --out " + options.out + " --resume`";
@@ -241,6 +291,7 @@ int run_pipeline_command(const RunOptions& options) {
     if (analysis->resumed())
       core::log_verbose("  continued from " + checkpoint_file(options).string());
     if (progress) progress->finish();
+    if (root) warn_unused_petsc_options();
     const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
     if (!root) return core::kExitOk;  // rank 0 holds the gathered results
     PipelineDocuments documents;
@@ -252,6 +303,9 @@ int run_pipeline_command(const RunOptions& options) {
     try {
       write_documents(directory, documents, outputs);
       if (options.report) report_file = write_report(options.out).string();
+      for (const char* name : {"checkpoint.bin", "profiles.csv"}) directory.record(name);
+      if (options.report) directory.record("report.html");
+      io::update_manifest(options.out, directory.written(), options.resume);
     } catch (...) {
       return report_failure(std::current_exception(), Phase::output);
     }

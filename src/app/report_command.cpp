@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
+#include "io/run_manifest.hpp"
 
 namespace aspi::app {
 
@@ -108,6 +109,9 @@ std::filesystem::path write_report(const std::filesystem::path& run_dir,
   const std::filesystem::path target =
       file.empty() ? run_dir / "report.html" : std::filesystem::absolute(file);
   io::RunDirectory(target.parent_path()).write(target.filename().string(), page);
+  // A report written into a run directory belongs to that run (a rerun replaces or removes it).
+  if (file.empty() && std::filesystem::exists(run_dir / io::kManifestName, ec))
+    io::update_manifest(run_dir, {"report.html"}, true);
   return target;
 }
 

@@ -1,7 +1,11 @@
 // The `run` subcommand: input phase (exit 2), computation (exit 1), atomic output writing.
 #include "app/run_command.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -18,6 +22,7 @@
 #include "core/quantity.hpp"
 #include "io/json_number.hpp"
 #include "io/run_directory.hpp"
+#include "io/run_manifest.hpp"
 
 namespace aspi::app {
 
@@ -42,7 +47,7 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
   run->add_option("--max-steps", options.max_steps,
                   "Pipeline: stop after this many increments with a checkpoint (exit 75), to "
                   "continue later with --resume (e.g. batch-queue time slots)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000000));
   run->footer(
       "Example:\n  aspi run cases/thesis/pullout_rough_34.yaml --out runs/pullout_rough_34 "
       "--report\n\n"
@@ -63,9 +68,24 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
 namespace {}  // namespace
 
 void check_out_folder(const std::string& out) {
+  namespace fs = std::filesystem;
+  if (out.empty())
+    throw core::InputError({}, "--out", "is empty (an unset shell variable?); give a directory");
   std::error_code ec;
-  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
     throw core::InputError({}, "--out", "'" + out + "' exists and is not a directory");
+  // The folder, or the nearest existing folder above it where it would be created, must be
+  // writable: an unwritable --out is bad input found before the run, not a failure after it.
+  fs::path existing = fs::absolute(out, ec);
+  while (!existing.empty() && !fs::exists(existing, ec) && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    throw core::InputError(
+        {}, "--out", "cannot create '" + out + "': '" + existing.string() + "' is not a directory");
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw core::InputError({}, "--out",
+                           "cannot write '" + out + "': '" + existing.string() +
+                               "' is not writable (" + std::strerror(errno) + ")");
 }
 
 int run_command(const RunOptions& options) {
@@ -114,8 +134,8 @@ int run_command(const RunOptions& options) {
   } catch (...) {
     return report_failure(std::current_exception(), Phase::computation);
   }
+  const io::RunDirectory directory(options.out);
   try {
-    const io::RunDirectory directory(options.out);
     directory.write("history.csv", history);
     write_run_inputs(directory, *prepared);
     directory.write_json("summary.json", summary);
@@ -134,12 +154,13 @@ int run_command(const RunOptions& options) {
   }
   core::log_verbose("  " + std::to_string(result->seconds) + " s");
   std::string report_file;
-  if (options.report) {
-    try {
-      report_file = write_report(options.out).string();
-    } catch (...) {
-      return report_failure(std::current_exception(), Phase::output);
-    }
+  try {
+    if (options.report) report_file = write_report(options.out).string();
+    // The directory's manifest: this run's files; an earlier run's others go (io::run_manifest).
+    if (options.report) directory.record("report.html");
+    io::update_manifest(options.out, directory.written(), false);
+  } catch (...) {
+    return report_failure(std::current_exception(), Phase::output);
   }
   if (!options.quiet) {
     const fs::path dir(options.out);

@@ -28,7 +28,8 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options);
 /// DIR/summary.json and DIR/history.csv through io::RunDirectory (temporary name + rename).
 int run_command(const RunOptions& options);
 
-/// Throws core::InputError (key '--out') if `out` exists and is not a directory.
+/// Throws core::InputError (key '--out') if `out` is empty, exists and is not a directory, or
+/// cannot be created or written (the nearest existing folder is checked; nothing is created).
 void check_out_folder(const std::string& out);
 
 }  // namespace aspi::app

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -275,6 +276,8 @@ class UnitParser {
       if (at_end()) {
         fail("unit ends unexpectedly");
       }
+      if (static_cast<unsigned char>(peek()) >= 0x80)
+        fail("unexpected " + non_ascii_here() + " (write units in ASCII letters)");
       fail("unexpected '" + text_.substr(pos_, 1) + "'");
     }
     const std::size_t start = pos_;
@@ -288,11 +291,36 @@ class UnitParser {
     const std::string name = text_.substr(start, pos_ - start);
     Unit unit;
     if (!lookup_symbol(name, unit)) {
+      // "kPа" with a Cyrillic а: name the character instead of suggesting "kip" for "kP".
+      if (static_cast<unsigned char>(peek()) >= 0x80)
+        fail("'" + name + "' is followed by " + non_ascii_here() +
+             ", not a Latin letter (a look-alike from another alphabet?); write units in ASCII");
       const std::string suggestion = closest_match(name, all_symbols());
       throw QuantityError("unknown unit '" + name + "'" +
                           (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"));
     }
     return unit;
+  }
+
+  /// The UTF-8 character at pos_ as "'a' (U+0430)", or its byte when it is not valid UTF-8.
+  std::string non_ascii_here() const {
+    const auto lead = static_cast<unsigned char>(peek());
+    const int length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 1;
+    unsigned long code = length == 1 ? lead : lead & (0x7F >> length);
+    for (int k = 1; k < length; ++k) {
+      const auto c = static_cast<unsigned char>(pos_ + k < text_.size() ? text_[pos_ + k] : 0);
+      if ((c & 0xC0) != 0x80) return "the byte 0x" + hex(lead) + " (not UTF-8)";
+      code = (code << 6) | (c & 0x3F);
+    }
+    if (length == 1) return "the byte 0x" + hex(lead) + " (not UTF-8)";
+    char u[16];
+    std::snprintf(u, sizeof u, "U+%04lX", code);
+    return "the non-ASCII character '" + text_.substr(pos_, length) + "' (" + u + ")";
+  }
+  static std::string hex(unsigned value) {
+    char b[8];
+    std::snprintf(b, sizeof b, "%02X", value);
+    return b;
   }
 
   bool starts_symbol() const {

@@ -127,6 +127,22 @@ MeasuredResults read_measured(const io::InputNode& root, CaseKind kind) {
   return m;
 }
 
+/// The increments a test runs are its travel over the step; each keeps a history row, so the
+/// count is bounded before anything runs (1e6: the longest protocol, 2 m, at 2 um steps).
+constexpr double kMaxSteps = 1e6;
+
+void check_step_count(const io::InputNode& root, const ShearProtocol& p, double step) {
+  const double travel = p.cycles > 0 ? 4.0 * p.amplitude * p.cycles + p.post_cyclic_displacement
+                                     : p.monotonic_displacement;
+  const double steps = travel / step;
+  if (steps > kMaxSteps)
+    root.fail(root.has("step") ? "step" : "protocol",
+              "the protocol's " + core::format_quantity(travel, "mm") + " of travel in steps of " +
+                  core::format_quantity(step, "mm") + " are " + core::format_number(steps, 3) +
+                  " steps; at most " + core::format_number(kMaxSteps, 3) +
+                  " are allowed (use a larger step)");
+}
+
 }  // namespace
 
 const char* case_kind_name(CaseKind kind) {
@@ -164,6 +180,7 @@ CaseDefinition read_case(const io::InputNode& root) {
   }
   c.suction = root.has("suction") ? root.quantity_in("suction", dim::pressure, 0.0, 1e8) : 0.0;
   c.protocol = read_protocol(root, c.step);
+  check_step_count(root, c.protocol, c.step);
   c.measured = read_measured(root, c.kind);
 
   c.interface = read_interface_model(root.include_or_inline("interface"));

@@ -14,6 +14,7 @@
 
 #include "core/did_you_mean.hpp"
 #include "core/quantity.hpp"
+#include "io/input_file.hpp"
 
 namespace aspi::io {
 namespace {
@@ -76,11 +77,29 @@ bool parse_plain_number(const std::string& text, double& value) {
   return error == std::errc() && end == last && first != last && std::isfinite(value);
 }
 
-// Rejects duplicate keys, which yaml-cpp silently accepts (the first one would win).
-void check_duplicates(const YAML::Node& node, const std::string& file, int depth) {
+// Values (scalars, lists, mappings) a document may stand for with its aliases expanded: far
+// above any case (a 1e6-element pipeline is written with a handful), and walked in well under a
+// second.
+constexpr std::size_t kMaxExpandedNodes = 2000000;
+
+// Rejects duplicate keys, which yaml-cpp silently accepts (the first one would win), and
+// bounds the tree as the readers will walk it: an alias (`*name`) stands for its whole anchored
+// node, so ten nested aliases of ten can stand for 1e10 nodes in a 1 kB file. `budget` counts
+// the nodes left to visit, aliases expanded.
+void check_duplicates(const YAML::Node& node, const std::string& file, int depth,
+                      std::size_t& budget) {
   if (depth > 200) {
-    return;  // an alias cycle; nothing sane to check below this
+    throw core::InputError(to_location(file, node.Mark()), "",
+                           "nested more than 200 levels deep (an alias cycle?)");
   }
+  if (budget == 0) {
+    throw core::InputError(to_location(file, node.Mark()), "",
+                           "the document stands for more than " +
+                               std::to_string(kMaxExpandedNodes) +
+                               " values once its aliases (*name) are expanded; write the "
+                               "values out or use fewer nested aliases");
+  }
+  --budget;
   if (node.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
@@ -93,11 +112,11 @@ void check_duplicates(const YAML::Node& node, const std::string& file, int depth
               "duplicate key (first given at line " + std::to_string(where->second.line + 1) + ")");
         }
       }
-      check_duplicates(it->second, file, depth + 1);
+      check_duplicates(it->second, file, depth + 1, budget);
     }
   } else if (node.IsSequence()) {
     for (const YAML::Node& element : node) {
-      check_duplicates(element, file, depth + 1);
+      check_duplicates(element, file, depth + 1, budget);
     }
   }
 }
@@ -107,9 +126,21 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw core::InputError(to_location(file, e.mark), "", "malformed YAML: " + e.msg);
+    // yaml-cpp reports a tab in the indentation as some other fault ("illegal map value").
+    std::string hint;
+    int line = 1;
+    for (std::size_t i = 0; i < text.size() && hint.empty(); ++line) {
+      const std::size_t end = std::min(text.find('\n', i), text.size());
+      const std::size_t first = std::min(text.find_first_not_of(" \t", i), end);
+      if (text.compare(i, first - i, std::string(first - i, ' ')) != 0)
+        hint =
+            " (line " + std::to_string(line) + " is indented with a tab; YAML indents with spaces)";
+      i = end + 1;
+    }
+    throw core::InputError(to_location(file, e.mark), "", "malformed YAML: " + e.msg + hint);
   }
-  check_duplicates(root, file, 0);
+  std::size_t budget = kMaxExpandedNodes;
+  check_duplicates(root, file, 0, budget);
   return root;
 }
 
@@ -161,33 +192,8 @@ InputNode& InputNode::operator=(const InputNode& other) {
   return *this;
 }
 
-namespace {
-
-/// The whole text of an input file; InputError without line when it cannot be read.
-std::string read_input_text(const std::filesystem::path& file) {
-  std::error_code error;
-  if (!fs::exists(file, error)) {
-    throw core::InputError(core::SourceLocation{file.string(), 0, 0}, "",
-                           "cannot open input file: no such file");
-  }
-  if (fs::is_directory(file, error)) {
-    throw core::InputError(core::SourceLocation{file.string(), 0, 0}, "",
-                           "cannot open input file: it is a directory");
-  }
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) {
-    throw core::InputError(core::SourceLocation{file.string(), 0, 0}, "",
-                           "cannot open input file for reading");
-  }
-  std::ostringstream content;
-  content << stream.rdbuf();
-  return content.str();
-}
-
-}  // namespace
-
 InputNode InputNode::load_file(const std::filesystem::path& file) {
-  std::string text = read_input_text(file);
+  std::string text = read_input_file(file);
   YAML::Node node = parse_yaml(text, file.string());
   return InputNode(
       node, file, "",
@@ -494,11 +500,20 @@ InputNode InputNode::include_or_inline(const std::string& key) const {
             "expected a file name or an inline mapping; got " + node_kind(found.value));
   }
   const fs::path included = path(key);
-  std::error_code error;
-  if (!fs::is_regular_file(included, error)) {
+  const std::string what = not_a_regular_file(included);
+  if (what == "no such file") {
     fail_at(found.value, child_path(key), "included file '" + included.string() + "' not found");
   }
-  std::string text = read_input_text(included);
+  if (!what.empty()) {
+    fail_at(found.value, child_path(key),
+            "included file '" + included.string() + "' is " + what + ", not a regular file");
+  }
+  std::string text;
+  try {
+    text = read_input_file(included);
+  } catch (const core::InputError& e) {
+    fail_at(found.value, child_path(key), std::string("included file ") + e.what());
+  }
   InputNode root(parse_yaml(text, included.string()), included, child_path(key), sources_);
   if (!root.node_.IsMap()) {
     throw core::InputError(

@@ -91,6 +91,11 @@ void InputSection::expect_keys(const InputNode& node, const std::string& variant
     usage_->accepted.insert(keys.begin(), keys.end());
   }
   node.expect_keys(keys);
+  // A text key (title, notes, source, ...) holds one scalar, never a list or a mapping.
+  for (const InputKey& k : keys_)
+    if (k.value == "text" && node.has(k.name) && !node.at(k.name).is_scalar())
+      node.fail(k.name, "expected text (one line or a quoted string); got a " +
+                            std::string(node.at(k.name).is_map() ? "mapping" : "list"));
 }
 
 std::string InputSection::choice(const InputNode& node, const std::string& name) const {

@@ -50,7 +50,8 @@ class InputSection {
   std::vector<std::string> allowed(const std::string& variant = "") const;
 
   /// Rejects any key of `node` not accepted in `variant` (InputNode::expect_keys: file, line,
-  /// column and "did you mean"), and records the accepted keys as used (see never_accepted).
+  /// column and "did you mean"), and a key declared "text" whose value is a list or a mapping;
+  /// records the accepted keys as used (see never_accepted).
   void expect_keys(const InputNode& node, const std::string& variant = "") const;
   /// node.choice(key, the schema's choices of `key`); std::logic_error if `key` has none.
   std::string choice(const InputNode& node, const std::string& key) const;

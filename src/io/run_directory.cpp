@@ -23,7 +23,14 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-RunDirectory::RunDirectory(std::filesystem::path directory) : directory_(std::move(directory)) {}
+RunDirectory::RunDirectory(std::filesystem::path directory)
+    : directory_(std::move(directory)), written_(std::make_shared<std::set<std::string>>()) {}
+
+void RunDirectory::record(const std::string& name) const {
+  written_->insert(fs::path(name).lexically_normal().string());
+}
+
+std::set<std::string> RunDirectory::written() const { return *written_; }
 
 void RunDirectory::write(const std::string& name, const std::string& content) const {
   const fs::path relative = fs::path(name).lexically_normal();
@@ -66,6 +73,7 @@ void RunDirectory::write(const std::string& name, const std::string& content) co
     fs::remove(temporary, ignored);
     fail(target, "cannot rename from temporary file: " + error.message());
   }
+  written_->insert(relative.string());
 }
 
 void RunDirectory::write_json(const std::string& name, const nlohmann::json& value) const {

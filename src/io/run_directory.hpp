@@ -4,6 +4,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <filesystem>
+#include <memory>
+#include <set>
 #include <string>
 
 namespace aspi::io {
@@ -31,8 +33,16 @@ class RunDirectory {
 
   std::filesystem::path path() const { return directory_; }
 
+  /// Records `name` as written by this run although another writer put it there (a streamed
+  /// part file renamed into place, the solver's checkpoint), for the manifest.
+  void record(const std::string& name) const;
+  /// Every name written or recorded so far, through this object or its copies (which share the
+  /// record), relative to the directory: what io::update_manifest lists.
+  std::set<std::string> written() const;
+
  private:
   std::filesystem::path directory_;
+  std::shared_ptr<std::set<std::string>> written_;
 };
 
 }  // namespace aspi::io

@@ -120,6 +120,19 @@ void PipelineAnalysis::setup_mesh() {
   setup_elements();
 }
 
+namespace {
+
+/// A PETSc error handler that keeps the first message of an error (in the std::string at `ctx`)
+/// and returns the error code instead of printing a traceback.
+PetscErrorCode keep_first_petsc_message(MPI_Comm, int, const char*, const char*, PetscErrorCode n,
+                                        PetscErrorType p, const char* message, void* ctx) {
+  auto* kept = static_cast<std::string*>(ctx);
+  if (p == PETSC_ERROR_INITIAL && kept->empty() && message) *kept = message;
+  return n;
+}
+
+}  // namespace
+
 void PipelineAnalysis::setup_system() {
   petsc_check(DMCreateGlobalVector(da_, &X_), "DMCreateGlobalVector");
   petsc_check(VecDuplicate(X_, &X_last_), "VecDuplicate");
@@ -185,7 +198,16 @@ void PipelineAnalysis::setup_system() {
     petsc_check(PCSetType(factor_pc, PCLU), "PCSetType");
   }
   petsc_check(PCFactorSetMatOrderingType(factor_pc, MATORDERINGNATURAL), "PCFactorSetOrdering");
-  petsc_check(SNESSetFromOptions(snes_), "SNESSetFromOptions");
+  // PETSc's message for a refused option (an unknown type), without the traceback its default
+  // handler prints.
+  std::string refused;
+  petsc_check(PetscPushErrorHandler(keep_first_petsc_message, &refused), "PetscPushErrorHandler");
+  const PetscErrorCode from_options = SNESSetFromOptions(snes_);
+  PetscPopErrorHandler();
+  if (from_options != kPetscOk) {
+    for (const std::string& option : case_options) PetscOptionsClearValue(nullptr, option.c_str());
+    throw BadOptions(refused.empty() ? "PETSc refused the solver options" : refused, {});
+  }
   PetscBool set = PETSC_FALSE;
   petsc_check(PetscOptionsGetReal(nullptr, prefix, "-aspi_dlambda_min", &dlambda_min_, &set),
               "options");
@@ -193,8 +215,21 @@ void PipelineAnalysis::setup_system() {
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_easy_iterations", &easy_iterations_, &set),
               "options");
   petsc_check(PetscOptionsGetInt(nullptr, prefix, "-aspi_max_cuts", &max_cuts_, &set), "options");
+  // A case option that nothing above read has no effect (a typo such as snes_rtoll, or one
+  // that PETSc reads only later, after the case's options are gone).
+  std::vector<std::string> unused;
+  for (const std::string& option : case_options) {
+    PetscBool used = PETSC_FALSE;
+    petsc_check(PetscOptionsUsed(nullptr, option.c_str(), &used), "PetscOptionsUsed");
+    if (!used) unused.push_back(option.substr(1 + setup_.options_prefix.size()));
+  }
   for (const std::string& option : case_options)
     petsc_check(PetscOptionsClearValue(nullptr, option.c_str()), "PetscOptionsClearValue");
+  if (!unused.empty()) {
+    std::string names;
+    for (const std::string& n : unused) names += (names.empty() ? "" : ", ") + n;
+    throw BadOptions("no PETSc solver reads " + names, unused);
+  }
   if (!(dlambda_min_ > 0.0) || !(growth_ >= 1.0))
     throw std::invalid_argument("-aspi_dlambda_min must be > 0 and -aspi_growth >= 1");
 }

@@ -103,6 +103,14 @@ class PipelineAnalysis {
   struct CheckpointRefused : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
   };
+  /// Thrown by the constructor when PETSc refuses the solver options (what(): PETSc's own
+  /// message, e.g. an unknown type, without its traceback) or when some of the case's
+  /// `petsc_options` are read by nothing (`unused`: their names as the case gives them).
+  struct BadOptions : std::invalid_argument {
+    BadOptions(const std::string& what, std::vector<std::string> unused_names)
+        : std::invalid_argument(what), unused(std::move(unused_names)) {}
+    std::vector<std::string> unused;
+  };
   /// Position in the load programme: the next increment goes from `lambda` in `stage`.
   struct LoopState {
     int stage = 0;        ///< stage index (-)

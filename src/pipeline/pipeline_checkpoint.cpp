@@ -18,7 +18,9 @@ namespace aspi::pipeline {
 
 namespace {
 
-constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '2'};
+// Format 3 ends with the FNV-1a 64 hash of every byte before it (format 2 had none).
+constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '3'};
+constexpr std::size_t kChecksumBytes = sizeof(std::uint64_t);
 
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -176,6 +178,7 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
     w.put_array(history_.data(), history_.size());
     const std::string extra = extra_save_ ? extra_save_() : std::string();
     w.put_array(extra.data(), extra.size());
+    w.put(core::fnv1a64_bytes(w.bytes.data(), w.bytes.size()));
     // Atomic: a reader sees the old checkpoint or the new one, never half of one.
     const std::string tmp = checkpoint_file_ + ".tmp";
     {
@@ -191,8 +194,7 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
 PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
   std::ifstream in(resume_file_, std::ios::binary);
   if (!in) throw CheckpointRefused("cannot open checkpoint " + resume_file_);
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Reader r(bytes, resume_file_);
   char magic[sizeof(kMagic)];
   for (char& c : magic) c = r.get<char>();
@@ -201,7 +203,17 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
   if (magic[sizeof(kMagic) - 1] != kMagic[sizeof(kMagic) - 1])
     r.fail("written by another version of aspi (checkpoint format " +
            std::string(1, magic[sizeof(kMagic) - 1]) + ", this one reads " +
-           std::string(1, kMagic[sizeof(kMagic) - 1]) + "); run without --resume");
+           std::string(1, kMagic[sizeof(kMagic) - 1]) +
+           ", which carries a checksum); run again without --resume");
+  // The checksum over the whole content: a changed or cut file is refused before it is read.
+  std::uint64_t stored = 0;
+  if (bytes.size() < sizeof(kMagic) + kChecksumBytes) r.fail("truncated");
+  std::memcpy(&stored, bytes.data() + bytes.size() - kChecksumBytes, kChecksumBytes);
+  bytes.resize(bytes.size() - kChecksumBytes);
+  if (core::fnv1a64_bytes(bytes.data(), bytes.size()) != stored)
+    r.fail(
+        "damaged (its checksum does not match its content: changed or cut short); run again "
+        "without --resume");
   if (!(r.get<Fingerprint>() == fingerprint(setup_)))
     r.fail(
         "written for other inputs (case file, the files it includes, mesh, pipe, loads, ground "

@@ -410,6 +410,26 @@ TEST(PipelineCase, BadHistoryNamesTheKey) {
             "loads.history");
 }
 
+TEST(PipelineCase, MoreLoadIncrementsThanTheLimitAreRefusedAtTheKey) {
+  // A million cycles of 10 + 10 increments: 2e7, refused before the cycles are built.
+  const core::InputError e =
+      input_error(with_loads("  history:\n    cycles: {count: 1000000, temperature_high: 60 K}\n"));
+  EXPECT_EQ(e.key(), "loads.history.cycles.count") << e.what();
+  EXPECT_GT(e.location().line, 0) << e.what();
+  EXPECT_NE(std::string(e.what()).find("2e+07 load increments; at most 1e+06"), std::string::npos)
+      << e.what();
+  // Many stages that add up beyond the limit: refused at loads.stages.
+  std::string stages = "  stages:\n";
+  for (int k = 0; k < 11; ++k) stages += "    - {temperature_change: 30 K, steps: 100000}\n";
+  EXPECT_EQ(input_error(with_loads(stages)).key(), "loads.stages");
+}
+
+TEST(PipelineCase, NotesAndTitlesAreText) {
+  EXPECT_EQ(input_error(replaced(valid_case(), "title: short heated pipe", "title: [a, b]")).key(),
+            "title");
+  EXPECT_EQ(input_error(valid_case() + "notes: {x: 1}\n").key(), "notes");
+}
+
 TEST(PipelineCase, RepositoryCasesReadWithTheirLoads) {
   const fs::path dir = fs::path(ASPI_SOURCE_DIR) / "cases" / "pipeline";
   const PipelineCase cycles = read_pipeline_case_file(dir / "hot_pipeline_2km_cycles.yaml");
@@ -492,6 +512,43 @@ TEST_F(PipelineRun, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(aspi_run(write("bad.yaml", valid_case("-100 m")), out), core::kExitInput);
   EXPECT_FALSE(fs::exists(out));
   EXPECT_NE(log_.str().find("bad.yaml:10:"), std::string::npos) << log_.str();
+}
+
+TEST_F(PipelineRun, EmptyOrUnwritableOutIsBadInputAndWritesNothing) {
+  const fs::path file = write("short.yaml", valid_case());
+  EXPECT_EQ(aspi({"run", file.string(), "--out", "", "-q"}), core::kExitInput);
+  fs::create_directories(dir_ / "locked");
+  fs::permissions(dir_ / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+  if (::access((dir_ / "locked").c_str(), W_OK) != 0) {  // (root may write anyway)
+    log_.str("");
+    EXPECT_EQ(aspi_run(file, dir_ / "locked" / "out"), core::kExitInput);
+    EXPECT_NE(log_.str().find("not writable"), std::string::npos) << log_.str();
+    EXPECT_FALSE(fs::exists(dir_ / "locked" / "out"));
+  }
+  fs::permissions(dir_ / "locked", fs::perms::owner_all);
+}
+
+TEST_F(PipelineRun, ARerunOfAnotherCaseRemovesTheFormerRunsFiles) {
+  // A pipeline run, then an element test into the same folder: the pipeline's profiles, VTU
+  // files and checkpoint go; a file of the user's stays.
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(aspi_run(write("short.yaml", valid_case()), out), core::kExitOk) << log_.str();
+  ASSERT_TRUE(fs::exists(out / "profiles.csv"));
+  ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
+  std::ofstream(out / "mine.txt") << "kept\n";
+  const std::string element =
+      "kind: pullout\ntitle: short\ninterface: " ASPI_SOURCE_DIR
+      "/models/interfaces/fujian_sand_rough.yaml\n"
+      "pipe: {diameter: 102 mm, wall_thickness: 4 mm, density: 7930 kg/m^3}\n"
+      "box: {nominal_pressure: 34 kPa}\nprotocol: {type: monotonic, displacement: 0.2 mm}\n"
+      "step: 0.02 mm\n";
+  ASSERT_EQ(aspi_run(write("element.yaml", element), out), core::kExitOk) << log_.str();
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "history.csv"));
+  EXPECT_FALSE(fs::exists(out / "profiles.csv"));
+  EXPECT_FALSE(fs::exists(out / "envelopes.csv"));
+  EXPECT_FALSE(fs::exists(out / "checkpoint.bin"));
+  EXPECT_TRUE(fs::exists(out / "mine.txt"));
 }
 
 TEST_F(PipelineRun, ShortRunWritesSummaryHistoryAndProfiles) {

@@ -77,6 +77,20 @@ TEST(Quantity, BareNumberIsAnErrorForDimensionalValues) {
   EXPECT_THROW(parse_quantity("20", dim::temperature), QuantityError);
 }
 
+TEST(Quantity, ANonAsciiLookAlikeInAUnitIsNamed) {
+  // "34 kPа" with a Cyrillic а (U+0430): named, not "did you mean 'kip'".
+  try {
+    parse_quantity("34 kP\xD0\xB0", dim::pressure);
+    FAIL() << "accepted";
+  } catch (const QuantityError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("non-ASCII character '\xD0\xB0' (U+0430)"), std::string::npos) << m;
+    EXPECT_EQ(m.find("kip"), std::string::npos) << m;
+  }
+  // Superscripts stay exponents.
+  EXPECT_DOUBLE_EQ(parse_quantity("7930 kg/m\xC2\xB3", dim::density), 7930.0);
+}
+
 TEST(Quantity, BareNumberIsFineWhenDimensionless) {
   EXPECT_DOUBLE_EQ(parse_quantity("0.3", dim::dimensionless), 0.3);
   EXPECT_DOUBLE_EQ(parse_quantity("  -2.5e-1 ", dim::dimensionless), -0.25);

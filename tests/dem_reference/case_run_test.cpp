@@ -2,6 +2,7 @@
 #include "dem/case_run.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -125,6 +126,89 @@ TEST(CaseFile, BadGradationAndZoneNameTheKey) {
       EXPECT_NE(m.find(key), std::string::npos) << m;
     }
   }
+}
+
+/// The CaseError message of reading `path` (fails the test when there is none).
+std::string case_error(const std::string& path, std::uintmax_t limit = kDefaultInputSizeLimit) {
+  try {
+    read_case(path, limit);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << path << " accepted";
+  return "";
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(CaseFile, DuplicateKeysAreRefusedWithBothLines) {
+  const fs::path p = write_case("dup.yaml", replace(reduced_case(), "  velocity: 50 mm/s",
+                                                    "  velocity: 50 mm/s\n  velocity: 5 mm/s"));
+  const std::string m = case_error(p.string());
+  EXPECT_TRUE(has(m, p.string() + ":31:3: velocity: duplicate key (first given at line 30)")) << m;
+}
+
+TEST(CaseFile, WhatIsNoRegularFileOrTooLargeIsRefusedBeforeReading) {
+  EXPECT_TRUE(has(case_error("/dev/zero"), "character device")) << case_error("/dev/zero");
+  const fs::path dir = fs::temp_directory_path() / "aspi_dem_case_test";
+  fs::create_directories(dir);
+  EXPECT_TRUE(has(case_error(dir.string()), "a directory"));
+  const fs::path fifo = dir / "case.fifo";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_TRUE(has(case_error(fifo.string()), "FIFO"));
+  fs::remove(fifo);
+  const std::string m = case_error(write_case("ok3.yaml", reduced_case()).string(), 100);
+  EXPECT_TRUE(has(m, "input size limit")) << m;
+  EXPECT_TRUE(has(m, "--max-input-mb")) << m;
+}
+
+TEST(CaseFile, AnAliasBombIsRefused) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k <= 10; ++k) {
+    const std::string p = "*a" + std::to_string(k - 1);
+    text += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [" + p;
+    for (int j = 1; j < 10; ++j) text += ", " + p;
+    text += "]\n";
+  }
+  EXPECT_TRUE(has(case_error(write_case("bomb.yaml", text).string()), "aliases"));
+}
+
+TEST(CaseFile, ASpecimenOfTooManyParticlesOrStepsIsRefusedAtItsKey) {
+  // Grains of 0.01 to 0.02 mm in the 12 x 12 x 8 mm box: about 4e8 particles.
+  const fs::path p =
+      write_case("fine.yaml", replace(replace(reduced_case(), "d_min: 1 mm", "d_min: 0.01 mm"),
+                                      "d_max: 2 mm", "d_max: 0.02 mm"));
+  const std::string m = case_error(p.string());
+  EXPECT_TRUE(has(m, p.string() + ":9:10: specimen.d_min")) << m;
+  EXPECT_TRUE(has(m, "particles; at most 2e+06")) << m;
+  // d_min 0.001 mm: few particles (uniform by number up to 2 mm), but a time step a thousand
+  // times shorter: about 3e7 steps for the 2 mm of shear.
+  const fs::path q =
+      write_case("steps.yaml", replace(reduced_case(), "d_min: 1 mm", "d_min: 0.001 mm"));
+  const std::string n = case_error(q.string());
+  EXPECT_TRUE(has(n, q.string() + ":9:10: specimen.d_min")) << n;
+  EXPECT_TRUE(has(n, "time steps of 1.36e-09 s")) << n;
+  EXPECT_TRUE(has(n, "at most 1e+07")) << n;
+  // The stored reduced case holds a few thousand: far inside.
+  EXPECT_NO_THROW(read_case(write_case("ok4.yaml", reduced_case()).string()));
+  const fs::path tri =
+      write_case("tri.yaml",
+                 "kind: triaxial\nspecimen: {side: 1 m, d_min: 1 mm, d_max: 2 mm}\n"
+                 "loading: {confining_stress: 100 kPa}\n");
+  EXPECT_TRUE(has(case_error(tri.string()), "specimen: the specimen would hold about"));
+  // Every stored case is far inside both limits.
+  for (const auto& e :
+       fs::directory_iterator(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases"))
+    if (e.path().extension() == ".yaml") EXPECT_NO_THROW(read_case(e.path().string())) << e.path();
+}
+
+TEST(CaseFile, EmptyOrUnwritableOutIsBadInput) {
+  const fs::path p = write_case("ok5.yaml", reduced_case());
+  EXPECT_EQ(run_case(p.string(), "", false), 2);
+  EXPECT_EQ(run_case(p.string(), p.string(), false), 2) << "a file as --out";
 }
 
 }  // namespace

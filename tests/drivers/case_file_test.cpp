@@ -273,6 +273,23 @@ TEST(CaseFileBadInput, KeyOfTheOtherProtocolType) {
                "unknown key 'cycles'");
 }
 
+TEST(CaseFileBadInput, MoreStepsThanTheLimitAreRefusedBeforeAnythingRuns) {
+  // 2 mm in steps of 1e-9 mm would be 2e9 steps (and as many history rows).
+  expect_error(with_line(14, "step: 1e-9 mm"), "step", 14, 7, "at most 1e+06");
+  // 2 mm at 4 nm, 5e5 steps, is inside the limit.
+  EXPECT_NO_THROW(read_text(with_line(14, "step: 4e-6 mm")));
+  // 20 cycles of 10 mm travel 800 mm: 8e5 steps of 0.001 mm are fine, 8e6 of 0.0001 mm not.
+  auto with_step = [](std::string text, const std::string& step) {
+    return text.replace(text.find("step: 0.02 mm"), 13, "step: " + step);
+  };
+  EXPECT_NO_THROW(read_text(with_step(cyclic("10 mm", "20"), "0.001 mm")));
+  expect_error(with_step(cyclic("10 mm", "20"), "0.0001 mm"), "step", 15, 7, "8e+06 steps");
+}
+
+TEST(CaseFileBadInput, NotesAreText) {
+  expect_error(join(base_lines()) + "notes: {a: 1}\n", "notes", 18, 8, "expected text");
+}
+
 TEST(CaseFileBadInput, MissingFile) {
   EXPECT_THROW(read_case_file("/nonexistent/case.yaml"), InputError);
 }
