@@ -4,6 +4,7 @@
 #include "app/pipeline_case_parts.hpp"
 #include "app/pipeline_case_schema.hpp"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -345,12 +346,31 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   } catch (const std::invalid_argument& e) {
     root.fail("", e.what());
   }
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0)
+    check_pipeline_memory(root, c, static_cast<double>(pages) * static_cast<double>(page));
   // The root's own text, then the files it included, as the reader parsed them.
   const std::vector<io::InputNode::SourceFile>& sources = root.sources();
   c.text = sources.front().text;
   for (std::size_t k = 1; k < sources.size(); ++k)
     c.included_text += sources[k].file.string() + "\n" + sources[k].text + "\n";
   return c;
+}
+
+// The need is the measured growth of `aspi bench pipeline`'s peak memory with the element count
+// (one rank, 4000 to 16000 elements): 9.5 kB per element with the interface axial law, 4.7 kB
+// with the other laws; counted low (8 and 4 kB), so a run that fits is never refused.
+void check_pipeline_memory(const io::InputNode& root, const PipelineCase& c, double machine) {
+  bool interface = false;
+  for (const PipelineSoilZone& z : c.zones) interface = interface || z.axial_law == "interface";
+  const double need = c.setup.elements * (interface ? 8e3 : 4e3);  // bytes
+  if (need <= machine) return;
+  root.fail("element_size", "the pipeline's " + std::to_string(c.setup.elements) +
+                                " elements need about " + core::format_number(need / 1e9, 3) +
+                                " GB of memory; this machine has " +
+                                core::format_number(machine / 1e9, 3) +
+                                " GB (use longer elements or a shorter pipe)");
 }
 
 PipelineCase read_pipeline_case_file(const std::filesystem::path& file) {

@@ -77,4 +77,9 @@ PipelineCase read_pipeline_case(const io::InputNode& root);
 /// Loads and reads a pipeline case file.
 PipelineCase read_pipeline_case_file(const std::filesystem::path& file);
 
+/// core::InputError at `root`'s element_size when the case `c` read from it needs more than
+/// `machine_bytes` of memory. read_pipeline_case checks against the machine's physical memory;
+/// the need is measured per element (pipeline_case.cpp).
+void check_pipeline_memory(const io::InputNode& root, const PipelineCase& c, double machine_bytes);
+
 }  // namespace aspi::app

@@ -111,8 +111,11 @@ core::InputError bad_petsc_options(const PipelineCase& c,
   for (const auto& [name, value] : c.setup.petsc_options)
     if (key.empty() && !value.empty() && what.find(value) != std::string::npos) key = name;
   const std::string message =
-      e.unused.empty() ? "PETSc refused it: " + what
-                       : what + " (a typo? `-help` on PETSc's command line lists the options)";
+      e.unused.empty()
+          ? "PETSc refused it: " + what
+          : what +
+                " while the solver is set up (a typo? options that PETSc reads only later, such "
+                "as viewers, go in PETSC_OPTIONS)";
   return core::InputError(node->location(key),
                           key.empty() ? "petsc_options" : "petsc_options." + key, message);
 }
@@ -261,8 +264,9 @@ int run_pipeline_command(const RunOptions& options) {
     PipelineOutputs outputs(*c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
     std::optional<RunProgress> progress;
     if (root) progress.emplace(*c, options.quiet);
+    std::error_code error;
+    const bool existed = std::filesystem::exists(options.out, error);
     if (root) {
-      std::error_code error;
       std::filesystem::create_directories(options.out, error);
       if (error)
         throw core::InputError({}, "--out",
@@ -271,6 +275,10 @@ int run_pipeline_command(const RunOptions& options) {
     MPI_Barrier(PETSC_COMM_WORLD);
     try {
       solve(*analysis, outputs, progress ? &*progress : nullptr, *c, options);
+    } catch (const pipeline::PipelineAnalysis::BadOptions& e) {
+      // Refused as the solver was built, before any output: the folder this run made goes.
+      if (root && !existed) std::filesystem::remove(options.out, error);
+      throw bad_petsc_options(*c, e);
     } catch (const pipeline::PipelineAnalysis::Interrupted& e) {
       if (progress) progress->finish();
       if (root) {  // what the interrupted run wrote belongs to it (and to its --resume)

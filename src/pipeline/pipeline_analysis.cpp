@@ -220,7 +220,8 @@ void PipelineAnalysis::setup_system() {
   std::vector<std::string> unused;
   for (const std::string& option : case_options) {
     PetscBool used = PETSC_FALSE;
-    petsc_check(PetscOptionsUsed(nullptr, option.c_str(), &used), "PetscOptionsUsed");
+    // (PETSc keeps option names without the leading '-'.)
+    petsc_check(PetscOptionsUsed(nullptr, option.c_str() + 1, &used), "PetscOptionsUsed");
     if (!used) unused.push_back(option.substr(1 + setup_.options_prefix.size()));
   }
   for (const std::string& option : case_options)

@@ -424,6 +424,21 @@ TEST(PipelineCase, MoreLoadIncrementsThanTheLimitAreRefusedAtTheKey) {
   EXPECT_EQ(input_error(with_loads(stages)).key(), "loads.stages");
 }
 
+TEST(PipelineCase, APipelineThatNeedsMoreMemoryThanTheMachineHasIsRefusedUpFront) {
+  const io::InputNode root = io::InputNode::from_string(valid_case(), "pipe_case.yaml");
+  const PipelineCase c = read_pipeline_case(root);  // 10 elements: about 40 to 80 kB
+  EXPECT_NO_THROW(check_pipeline_memory(root, c, 1e9));
+  try {
+    check_pipeline_memory(root, c, 1e4);
+    ADD_FAILURE() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.key(), "element_size");
+    EXPECT_EQ(e.location().line, 11) << e.what();
+    EXPECT_NE(std::string(e.what()).find("this machine has 1e-05 GB"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PipelineCase, NotesAndTitlesAreText) {
   EXPECT_EQ(input_error(replaced(valid_case(), "title: short heated pipe", "title: [a, b]")).key(),
             "title");
@@ -526,6 +541,30 @@ TEST_F(PipelineRun, EmptyOrUnwritableOutIsBadInputAndWritesNothing) {
     EXPECT_FALSE(fs::exists(dir_ / "locked" / "out"));
   }
   fs::permissions(dir_ / "locked", fs::perms::owner_all);
+}
+
+TEST_F(PipelineRun, PetscOptionsPetscRefusesOrNothingReadsAreBadInputAtTheirKey) {
+  // Line 32 of the case is the petsc_options line; the location is the option's value.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"{snes_type: bogus}",
+       "pipe_options.yaml:32:28: key 'petsc_options.snes_type': PETSc refused it"},
+      {"{snes_rtol: 1e-8, snes_rtoll: 1e-8}",
+       "pipe_options.yaml:32:46: key 'petsc_options.snes_rtoll': no PETSc solver reads"}};
+  for (const auto& [options, expected] : bad) {
+    log_.str("");
+    const fs::path out = dir_ / "out";
+    EXPECT_EQ(
+        aspi_run(write("pipe_options.yaml", valid_case() + "petsc_options: " + options + "\n"),
+                 out),
+        core::kExitInput)
+        << options;
+    EXPECT_NE(log_.str().find(expected), std::string::npos) << log_.str();
+    EXPECT_FALSE(fs::exists(out)) << options;
+  }
+  EXPECT_EQ(
+      aspi_run(write("ok.yaml", valid_case() + "petsc_options: {snes_rtol: 1e-8}\n"), dir_ / "ok"),
+      core::kExitOk)
+      << log_.str();
 }
 
 TEST_F(PipelineRun, ARerunOfAnotherCaseRemovesTheFormerRunsFiles) {
