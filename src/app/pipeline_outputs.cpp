@@ -473,6 +473,8 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
   s["step_cuts"] = cuts;
   s["vtu_files"] = vtu_files_.size();
   io::put_number(s, "wall_time_s", wall_s);
+  // With --resume wall_time_s is this invocation's; the total counts the interrupted ones too.
+  io::put_number(s, "wall_time_total_s", wall_before_s_ + wall_s);
   s["warnings"] = warnings;
   return s;
 }
@@ -492,6 +494,7 @@ std::string PipelineOutputs::save() const {
   j["chord_rotation"] = chord_rotation_.save();
   j["local_rotation"] = local_rotation_.save();
   j["rotation_warned"] = rotation_warned_;
+  j["wall_time_s"] = wall_before_s_ + elapsed_s_();
   return j.dump();
 }
 
@@ -511,6 +514,7 @@ void PipelineOutputs::load(const std::string& text) {
   chord_rotation_ = Extreme::load(j.at("chord_rotation"));
   local_rotation_ = Extreme::load(j.at("local_rotation"));
   rotation_warned_ = j.at("rotation_warned").get<bool>();
+  wall_before_s_ = j.at("wall_time_s").get<double>();
 }
 
 nlohmann::json pipeline_inputs_json(const PipelineCase& c) {

@@ -8,8 +8,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/pipeline_case.hpp"
@@ -66,6 +68,9 @@ class PipelineOutputs {
   const PipelineCycles& cycles() const { return cycles_; }
 
   /// The accumulators as text for a checkpoint, and back (same case).
+  /// The wall time (s) of this invocation so far, saved with the state so that a resumed run's
+  /// summary has the total (wall_time_total_s); none set: 0.
+  void set_clock(std::function<double()> elapsed_s) { elapsed_s_ = std::move(elapsed_s); }
   std::string save() const;
   void load(const std::string& text);
 
@@ -101,6 +106,9 @@ class PipelineOutputs {
     return local_rotation_.set ? local_rotation_ : chord_rotation_;
   }
   bool rotation_warned_ = false;  // the warning beyond kChordRotationLimit was logged
+  // Wall time (s) of the earlier invocations of a resumed run, and this one's clock.
+  double wall_before_s_ = 0.0;
+  std::function<double()> elapsed_s_ = [] { return 0.0; };
 };
 
 /// inputs.json of a pipeline run, in report units with the unit in each key: pipe, mesh, soil

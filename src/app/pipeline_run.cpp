@@ -262,6 +262,8 @@ int run_pipeline_command(const RunOptions& options) {
     const bool root = analysis->rank() == 0;
     const io::RunDirectory directory(options.out);
     PipelineOutputs outputs(*c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
+    outputs.set_clock(
+        [start] { return std::chrono::duration<double>(Clock::now() - start).count(); });
     std::optional<RunProgress> progress;
     if (root) progress.emplace(*c, options.quiet);
     std::error_code error;

@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -103,7 +105,10 @@ TEST_F(Hostile, ADamagedOrCutPipelineCheckpointIsRefusedNamingTheFile) {
   // The intact checkpoint still resumes to the end.
   spit(checkpoint, good);
   EXPECT_EQ(sh(run(file, out.string(), "--resume")), 0) << log();
-  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  // The wall time of both invocations, and of this one.
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_GT(summary.at("wall_time_total_s").get<double>(), summary.at("wall_time_s").get<double>());
 }
 
 TEST_F(Hostile, DevicesFifosAndAliasBombsAreRefusedAtOnce) {

@@ -15,8 +15,8 @@ namespace aspi::test {
 /// Counters and timings may differ between rank counts (round-off in the assembly order can
 /// change an iteration); results not.
 inline bool is_counter(const std::string& key) {
-  return key == "wall_time_s" || key == "newton_iterations" || key == "step_cuts" ||
-         key == "ranks" || key.find("iterations") != std::string::npos;
+  return key == "wall_time_s" || key == "wall_time_total_s" || key == "newton_iterations" ||
+         key == "step_cuts" || key == "ranks" || key.find("iterations") != std::string::npos;
 }
 
 inline void expect_same_summary(const nlohmann::json& a, const nlohmann::json& b,
