@@ -11,6 +11,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ASPI_BUILD_TESTS "Build the GoogleTest suite" ON)
+# libFuzzer harnesses of the input readers (fuzz/, the `fuzz` preset, scripts/fuzz-readers).
+option(ASPI_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 # The DEM engine compiled for this machine's CPU (-march=native): about 15 % faster here, for
 # benchmarks and long DEM runs on the machine that builds it. Its results differ from the default
 # build's in the last bits, and a DEM amplifies that, so stored DEM curves come from the default.
@@ -42,6 +44,11 @@ add_subdirectory(src/pipeline)
 add_subdirectory(dem_reference)
 add_subdirectory(src/calibration)
 add_subdirectory(src/app)
+
+if(ASPI_FUZZ)
+  add_subdirectory(fuzz)
+  target_compile_definitions(fuzz_element_case PRIVATE ASPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 if(ASPI_BUILD_TESTS)
   enable_testing()
