@@ -5,6 +5,7 @@
 #include "app/pipeline_case_parts.hpp"
 #include "app/pipeline_case_schema.hpp"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -24,6 +25,7 @@
 #include "guidelines/ala2001_transverse.hpp"
 #include "guidelines/tzsimple1.hpp"
 #include "interface/cns_interface_model.hpp"
+#include "io/input_file.hpp"
 #include "pipeline/hyperbolic_spring.hpp"
 #include "pipeline/soil_spring.hpp"
 #include "pipeline/tz_simple1_spring.hpp"
@@ -207,11 +209,12 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     // A pipeline's Newton iterates move a node by millimetres at once, and its anchored
     // stretches by round-off: adaptive substeps (PipeSectionSetup::min_substep), and the
     // committed tangent for increments below 1 nm.
-    section.min_substep = a.has("min_substep")
-                              ? a.quantity_in("min_substep", dim::length, 0.0, 1e-2, false, true)
-                              : 1e-5;
+    // Bounded below so that a node's slip takes at most 1e5 substeps per metre once the
+    // substeps have grown (a 1e-12 m max_substep would take 1e12).
+    section.min_substep =
+        a.has("min_substep") ? a.quantity_in("min_substep", dim::length, 1e-7, 1e-2) : 1e-5;
     section.max_substep = a.has("max_substep")
-                              ? a.quantity_in("max_substep", dim::length, 0.0, 0.1, false, true)
+                              ? a.quantity_in("max_substep", dim::length, 1e-5, 0.1)
                               : std::max(2e-3, section.min_substep);
     if (section.max_substep < section.min_substep)
       a.fail("max_substep", "must be at least min_substep");
@@ -278,7 +281,7 @@ void read_ends(const io::InputNode& root, pipeline::PipelineSetup& s) {
 
 bool is_pipeline_case_file(const std::filesystem::path& file) {
   try {
-    const YAML::Node root = YAML::LoadFile(file.string());
+    const YAML::Node root = YAML::Load(io::read_input_file(file));
     return root.IsMap() && root["kind"] && root["kind"].IsScalar() &&
            root["kind"].as<std::string>() == "pipeline";
   } catch (const std::exception&) {
@@ -344,12 +347,31 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   } catch (const std::invalid_argument& e) {
     root.fail("", e.what());
   }
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0)
+    check_pipeline_memory(root, c, static_cast<double>(pages) * static_cast<double>(page));
   // The root's own text, then the files it included, as the reader parsed them.
   const std::vector<io::InputNode::SourceFile>& sources = root.sources();
   c.text = sources.front().text;
   for (std::size_t k = 1; k < sources.size(); ++k)
     c.included_text += sources[k].file.string() + "\n" + sources[k].text + "\n";
   return c;
+}
+
+// The need is the measured growth of `aspi bench pipeline`'s peak memory with the element count
+// (one rank, 4000 to 16000 elements): 9.5 kB per element with the interface axial law, 4.7 kB
+// with the other laws; counted low (8 and 4 kB), so a run that fits is never refused.
+void check_pipeline_memory(const io::InputNode& root, const PipelineCase& c, double machine) {
+  bool interface = false;
+  for (const PipelineSoilZone& z : c.zones) interface = interface || z.axial_law == "interface";
+  const double need = c.setup.elements * (interface ? 8e3 : 4e3);  // bytes
+  if (need <= machine) return;
+  root.fail("element_size", "the pipeline's " + std::to_string(c.setup.elements) +
+                                " elements need about " + core::format_number(need / 1e9, 3) +
+                                " GB of memory; this machine has " +
+                                core::format_number(machine / 1e9, 3) +
+                                " GB (use longer elements or a shorter pipe)");
 }
 
 PipelineCase read_pipeline_case_file(const std::filesystem::path& file) {
