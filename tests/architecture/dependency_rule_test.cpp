@@ -23,9 +23,10 @@ const std::map<std::string, std::set<std::string>> kAllowedModules = {
     {"drivers", {"core", "io", "soil", "interface", "guidelines"}},
     {"pipeline", {"core", "io", "soil", "interface", "guidelines"}},
     {"calibration", {"core", "io", "interface", "drivers", "dem"}},
+    {"uq", {"core"}},
     {"app",
-     {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "calibration", "app",
-      "dem"}},
+     {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "calibration", "uq",
+      "app", "dem"}},
 };
 
 // Third-party headers reserved to some modules (prefix of the <...> include).
