@@ -1,5 +1,5 @@
-// The `aspi` command line: subcommands run, report, validate, calibrate, bench and keys, --help,
-// exit codes 0/1/2.
+// The `aspi` command line: subcommands run, report, validate, calibrate, bench, keys and uq,
+// --help, exit codes 0/1/2.
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -13,6 +13,7 @@
 #include "app/keys_command.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
+#include "app/uq_command.hpp"
 #include "app/validate_command.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
@@ -32,7 +33,8 @@ int run_cli(int argc, char** argv) {
       "  aspi validate --json runs/validation.json\n"
       "  aspi calibrate cases/calibration/fujian_sand_rough.yaml --out runs/calibration_rough\n"
       "  aspi bench pipeline --length-km 10 --element-m 0.5 --cycles 50\n"
-      "  aspi keys pipeline\n\n"
+      "  aspi keys pipeline\n"
+      "  aspi uq cases/uq/landslide_1km_rough_interface.yaml --out runs/uq_landslide\n\n"
       "Exit codes: 0 success, 1 the computation failed, 2 bad input.\n"
       "Run `aspi <subcommand> --help` for the options of each.");
   RunOptions run_options;
@@ -47,6 +49,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* bench_pipeline = add_bench_command(app, bench_options);
   KeysOptions keys_options;
   CLI::App* keys = add_keys_command(app, keys_options);
+  UqOptions uq_options;
+  CLI::App* uq = add_uq_command(app, uq_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -61,6 +65,7 @@ int run_cli(int argc, char** argv) {
     if (calibrate->parsed()) return calibrate_command(calibrate_options);
     if (bench_pipeline->parsed()) return bench_pipeline_command(bench_options);
     if (keys->parsed()) return keys_command(keys_options);
+    if (uq->parsed()) return uq_command(uq_options);
   } catch (...) {
     // The commands map their own errors; this is the last guard against a crash.
     return report_failure(std::current_exception(), Phase::computation);

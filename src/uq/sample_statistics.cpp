@@ -75,7 +75,9 @@ Proportion wilson_interval(std::size_t k, std::size_t n, double confidence) {
   const double p = double(k) / double(n), nn = double(n);
   const double centre = (p + z * z / (2 * nn)) / (1 + z * z / nn);
   const double half = z / (1 + z * z / nn) * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn));
-  return {k, n, p, std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 (k = n) the lower (upper) score bound is exactly 0 (1); the formula leaves round-off.
+  return {k, n, p, k == 0 ? 0.0 : std::max(0.0, centre - half),
+          k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 Proportion clopper_pearson_interval(std::size_t k, std::size_t n, double confidence) {

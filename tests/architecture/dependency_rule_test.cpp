@@ -23,7 +23,7 @@ const std::map<std::string, std::set<std::string>> kAllowedModules = {
     {"drivers", {"core", "io", "soil", "interface", "guidelines"}},
     {"pipeline", {"core", "io", "soil", "interface", "guidelines"}},
     {"calibration", {"core", "io", "interface", "drivers", "dem"}},
-    {"uq", {"core"}},
+    {"uq", {"core", "io"}},
     {"app",
      {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "calibration", "uq",
       "app", "dem"}},

@@ -1,0 +1,110 @@
+// The documents of a finished study: samples.csv and summary.json from the stored sample records.
+#include "app/uq_summary.hpp"
+
+#include <sstream>
+
+#include "app/uq_runner.hpp"
+#include "core/quantity.hpp"
+#include "io/json_number.hpp"
+#include "uq/sample_statistics.hpp"
+
+namespace aspi::app {
+
+std::string uq_samples_csv(const std::vector<std::string>& input_columns,
+                           const std::vector<nlohmann::json>& records) {
+  std::ostringstream o;
+  o << "sample,ok";
+  for (const auto& c : input_columns) o << ',' << c;
+  for (const auto& c : result_columns()) o << ',' << c;
+  o << '\n';
+  for (const nlohmann::json& r : records) {
+    const bool ok = r.value("ok", false);
+    o << r.at("sample").get<std::size_t>() << ',' << (ok ? 1 : 0);
+    for (const auto& c : input_columns) {
+      o << ',';
+      if (r.contains("inputs") && r["inputs"].contains(c))
+        o << core::format_number(r["inputs"][c].get<double>(), 10);
+    }
+    for (const auto& c : result_columns()) {
+      o << ',';
+      if (ok) o << core::format_number(r["results"][c].get<double>(), 10);
+    }
+    o << '\n';
+  }
+  return o.str();
+}
+
+namespace {
+
+nlohmann::json proportion_json(std::size_t k, std::size_t n, double confidence) {
+  nlohmann::json j;
+  const uq::Proportion w = uq::wilson_interval(k, n, confidence);
+  const uq::Proportion c = uq::clopper_pearson_interval(k, n, confidence);
+  j["count"] = k;
+  j["of"] = n;
+  io::put_number(j, "probability", w.estimate);
+  io::put_number(j, "wilson_low", w.low);
+  io::put_number(j, "wilson_high", w.high);
+  io::put_number(j, "clopper_pearson_low", c.low);
+  io::put_number(j, "clopper_pearson_high", c.high);
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json uq_summary(const uq::Study& study, std::size_t samples,
+                          const std::vector<nlohmann::json>& records) {
+  nlohmann::json s;
+  s["title"] = study.title;
+  s["study"] = study.file.string();
+  s["case"] = study.case_file.string();
+  s["method"] = uq::sampling_method_name(study.method);
+  s["seed"] = study.seed;
+  s["samples"] = samples;
+  io::put_number(s, "confidence", study.confidence);
+  std::vector<std::vector<double>> values(result_columns().size());
+  nlohmann::json failed = nlohmann::json::array();
+  for (const nlohmann::json& r : records) {
+    if (!r.value("ok", false)) {
+      failed.push_back({{"sample", r.at("sample")}, {"reason", r.value("reason", "")}});
+      continue;
+    }
+    for (std::size_t k = 0; k < values.size(); ++k)
+      values[k].push_back(r["results"][result_columns()[k]].get<double>());
+  }
+  const std::size_t n = values.front().size();
+  s["finished"] = n;
+  s["failed"] = failed.size();
+  s["failed_samples"] = failed;
+  if (n == 0) return s;
+  nlohmann::json q = nlohmann::json::object();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    nlohmann::json j;
+    io::put_number(j, "mean", uq::mean(values[k]));
+    io::put_number(j, "sd", uq::standard_deviation(values[k]));
+    io::put_number(j, "min", uq::quantile(values[k], 0.0));
+    io::put_number(j, "p05", uq::quantile(values[k], 0.05));
+    io::put_number(j, "p50", uq::quantile(values[k], 0.5));
+    io::put_number(j, "p95", uq::quantile(values[k], 0.95));
+    io::put_number(j, "p99", uq::quantile(values[k], 0.99));
+    io::put_number(j, "max", uq::quantile(values[k], 1.0));
+    q[result_columns()[k]] = j;
+  }
+  s["quantities"] = q;
+  nlohmann::json ex = nlohmann::json::array();
+  auto exceed = [&](const std::string& quantity, const std::vector<double>& x, double limit) {
+    std::size_t k = 0;
+    for (double v : x) k += v > limit;
+    nlohmann::json j = proportion_json(k, x.size(), study.confidence);
+    j["quantity"] = quantity;
+    io::put_number(j, "limit", limit);
+    ex.push_back(j);
+  };
+  for (double l : study.limits.tensile_strain) exceed("max_tensile_strain", values[0], l);
+  for (double l : study.limits.compressive_strain) exceed("max_compressive_strain", values[1], l);
+  exceed("max_utilisation", values[4], 1.0);
+  s["exceedance"] = ex;
+  return s;
+}
+
+}  // namespace aspi::app
