@@ -38,7 +38,8 @@ CLI::App* add_uq_command(CLI::App& app, UqOptions& options) {
   auto* quiet = uq->add_flag("--quiet,-q", options.quiet, "Print errors only");
   uq->add_flag("--verbose,-v", options.verbose, "Print each sample's result")->excludes(quiet);
   uq->footer(
-      "Example:\n  mpiexec -n 2 aspi uq cases/uq/landslide_1km_rough_interface.yaml --out "
+      "Example:\n  aspi uq cases/uq/block_pgd_verification.yaml --out runs/uq_block_pgd\n"
+      "  mpiexec -n 2 aspi uq cases/uq/landslide_1km_rough_interface.yaml --out "
       "runs/uq_landslide\n\n"
       "Each sample is one pipeline run on one MPI rank (sample i on rank i mod size). Finished\n"
       "samples are stored in DIR/samples/ as they end; running the same command again continues\n"
