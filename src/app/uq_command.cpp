@@ -86,7 +86,7 @@ int uq_command(const UqOptions& options) {
   try {
     plan.emplace(uq::read_study_file(options.study_file), std::size_t(options.samples));
     check_out_folder(options.out);
-    digest = study_digest(plan->study(), plan->samples());
+    digest = study_digest(plan->study(), plan->runs());
     const std::filesystem::path stamp = dir / "study.json";
     if (std::filesystem::exists(stamp)) {
       const nlohmann::json j = nlohmann::json::parse(read_file(stamp), nullptr, false);
@@ -105,12 +105,12 @@ int uq_command(const UqOptions& options) {
     MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
     MPI_Comm_size(PETSC_COMM_WORLD, &size);
     const io::RunDirectory directory(dir);
-    const std::size_t n = plan->samples();
+    const std::size_t n = plan->runs();
     if (rank == 0) {
       nlohmann::json stamp{
           {"digest", digest}, {"study", plan->study().file.string()}, {"samples", n}};
       directory.write_json("study.json", stamp);
-      core::log_info("study " + plan->study().title + ": " + std::to_string(n) + " samples (" +
+      core::log_info("study " + plan->study().title + ": " + std::to_string(n) + " runs (" +
                      uq::sampling_method_name(plan->study().method) + ", seed " +
                      std::to_string(plan->study().seed) + ") on " + std::to_string(size) + " rank" +
                      (size > 1 ? "s" : ""));
@@ -148,11 +148,12 @@ int uq_command(const UqOptions& options) {
       if (!r) throw core::ComputationError("uq", "sample " + std::to_string(i) + " has no record");
       records.push_back(*r);
     }
-    const nlohmann::json summary = uq_summary(plan->study(), n, records);
-    directory.write("samples.csv", uq_samples_csv(plan->columns(), records));
+    const nlohmann::json summary = uq_summary(*plan, records);
+    directory.write("samples.csv", uq_samples_csv(*plan, records));
     directory.write_json("summary.json", summary);
     const std::size_t finished = summary["finished"].get<std::size_t>();
-    core::log_info(std::to_string(finished) + " of " + std::to_string(n) + " samples finished, " +
+    core::log_info(std::to_string(finished) + " of " +
+                   std::to_string(summary["samples"].get<std::size_t>()) + " samples finished, " +
                    std::to_string(summary["failed"].get<std::size_t>()) + " failed");
     if (finished > 0) {
       const nlohmann::json& t = summary["quantities"]["max_tensile_strain"];
@@ -166,6 +167,14 @@ int uq_command(const UqOptions& options) {
                        core::format_number(e["wilson_low"], 3) + ", " +
                        core::format_number(e["wilson_high"], 3) + "]");
     }
+    if (summary.contains("sensitivity"))
+      for (const nlohmann::json& g : summary["sensitivity"]["indices"])
+        core::log_info(
+            "Sobol " + g["group"].get<std::string>() + ": first " +
+            core::format_number(g["first"], 3) + " [" + core::format_number(g["first_low"], 3) +
+            ", " + core::format_number(g["first_high"], 3) + "], total " +
+            core::format_number(g["total"], 3) + " [" + core::format_number(g["total_low"], 3) +
+            ", " + core::format_number(g["total_high"], 3) + "]");
     if (!options.quiet)
       std::printf("results: %s and %s\n", (dir / "samples.csv").string().c_str(),
                   (dir / "summary.json").string().c_str());

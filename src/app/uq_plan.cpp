@@ -197,8 +197,38 @@ UqPlan::UqPlan(uq::Study study, std::size_t samples)
     terms.push_back(fd.expansion->terms());
     fields_.push_back(std::move(fd));
   }
-  const std::size_t n = samples > 0 ? samples : study_.samples;
-  design_ = uq::SamplingDesign(study_.method, study_.seed, n, design_dimensions(study_, terms));
+  base_ = samples > 0 ? samples : study_.samples;
+  // With sensitivity the design holds A (rows 0..N-1) and B (rows N..2N-1).
+  const std::size_t rows = study_.sensitivity.enabled ? 2 * base_ : base_;
+  design_ = uq::SamplingDesign(study_.method, study_.seed, rows, design_dimensions(study_, terms));
+}
+
+std::size_t UqPlan::runs() const {
+  return study_.sensitivity.enabled ? base_ * (groups().size() + 2) : base_;
+}
+
+std::vector<std::string> UqPlan::groups() const {
+  std::vector<std::string> g;
+  for (const auto& in : study_.inputs) g.push_back(in.name);
+  for (const auto& it : study_.interfaces)
+    g.push_back("interface(" + it.parameters.front().name +
+                (it.parameters.size() > 1 ? ", ..." : "") + ")");
+  for (const auto& f : study_.fields) g.push_back(f.name);
+  return g;
+}
+
+std::pair<std::size_t, std::size_t> UqPlan::row_and_variant(std::size_t run) const {
+  if (!study_.sensitivity.enabled) return {run, 0};
+  const std::size_t stride = groups().size() + 2;
+  return {run / stride, run % stride};
+}
+
+std::size_t UqPlan::group_row(std::size_t run, std::size_t group) const {
+  const auto [r, v] = row_and_variant(run);
+  if (!study_.sensitivity.enabled) return r;
+  if (v == 0) return r;
+  if (v == 1) return r + base_;
+  return v - 2 == group ? r + base_ : r;
 }
 
 std::vector<std::string> UqPlan::columns() const {
@@ -219,7 +249,7 @@ std::vector<SampleValue> UqPlan::values(std::size_t i) const {
   if (n > 0) {
     Eigen::VectorXd y(static_cast<Eigen::Index>(n));
     for (std::size_t k = 0; k < n; ++k)
-      y(static_cast<Eigen::Index>(k)) = uq::normal_quantile(design_.uniform(i, k));
+      y(static_cast<Eigen::Index>(k)) = uq::normal_quantile(design_.uniform(group_row(i, k), k));
     const Eigen::VectorXd z = uq::GaussianCopula(study_.correlation).correlate(y);
     for (std::size_t k = 0; k < n; ++k) {
       const uq::ScalarInput& in = study_.inputs[k];
@@ -229,7 +259,7 @@ std::vector<SampleValue> UqPlan::values(std::size_t i) const {
   }
   for (std::size_t g = 0; g < interfaces_.size(); ++g) {
     const std::vector<double> x = interfaces_[g].normal->sample(
-        study_.seed, i, kInterfaceCoordinates + g * kInterfaceGroupStride);
+        study_.seed, group_row(i, n + g), kInterfaceCoordinates + g * kInterfaceGroupStride);
     for (std::size_t j = 0; j < x.size(); ++j) {
       const uq::InterfaceParameter& p = study_.interfaces[g].parameters[j];
       out.push_back({p.name + unit_suffix(p.unit), x[j], p.unit});
@@ -239,9 +269,10 @@ std::vector<SampleValue> UqPlan::values(std::size_t i) const {
     const Field& fd = fields_[f];
     const uq::FieldInput& in = study_.fields[f];
     Eigen::VectorXd xi(static_cast<Eigen::Index>(fd.expansion->terms()));
+    const std::size_t row = group_row(i, n + interfaces_.size() + f);
     for (std::size_t k = 0; k < fd.expansion->terms(); ++k)
       xi(static_cast<Eigen::Index>(k)) =
-          uq::normal_quantile(design_.uniform(i, fd.first_coordinate + k));
+          uq::normal_quantile(design_.uniform(row, fd.first_coordinate + k));
     const std::vector<double> g = fd.expansion->realise(xi);
     for (std::size_t s = 0; s < g.size(); ++s)
       out.push_back({in.name + "_" + std::to_string(s) + unit_suffix(in.unit),

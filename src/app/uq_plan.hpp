@@ -33,11 +33,20 @@ class UqPlan {
   /// study's count when > 0. Throws core::InputError at the study's key.
   UqPlan(uq::Study study, std::size_t samples);
 
-  std::size_t samples() const { return design_.samples(); }
+  /// Base samples N (the study's, or the override).
+  std::size_t samples() const { return base_; }
+  /// Pipeline runs: N, or N (k + 2) with sensitivity (run j: base row j / (k + 2), variant
+  /// j % (k + 2): 0 = A, 1 = B, 2 + g = A with group g from B).
+  std::size_t runs() const;
+  /// The input groups of the sensitivity analysis: each scalar input, each interface group
+  /// (named by its first parameter's name and "..."), each field.
+  std::vector<std::string> groups() const;
+  /// Base row and variant of run j (variant 0 without sensitivity).
+  std::pair<std::size_t, std::size_t> row_and_variant(std::size_t run) const;
   const uq::Study& study() const { return study_; }
   /// The input columns, in the order values() gives them.
   std::vector<std::string> columns() const;
-  /// The drawn inputs of sample i (may throw std::runtime_error for a truncation that holds no
+  /// The drawn inputs of run i (may throw std::runtime_error for a truncation that holds no
   /// probability).
   std::vector<SampleValue> values(std::size_t i) const;
   /// The case text of sample i with `values` written in; interface model files of the sample
@@ -63,6 +72,9 @@ class UqPlan {
   std::vector<Interface> interfaces_;
   std::vector<Field> fields_;
   uq::SamplingDesign design_;
+  std::size_t base_ = 0;
+  /// Design row of each group's values in run i (A: row r, B: row r + N).
+  std::size_t group_row(std::size_t run, std::size_t group) const;
 };
 
 /// Splits "soil_zones[0].axial.friction_angle" into keys and indices and returns that node of

@@ -1,25 +1,34 @@
 // The documents of a finished study: samples.csv and summary.json from the stored sample records.
 #include "app/uq_summary.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "app/uq_runner.hpp"
 #include "core/quantity.hpp"
 #include "io/json_number.hpp"
 #include "uq/sample_statistics.hpp"
+#include "uq/sobol_indices.hpp"
 
 namespace aspi::app {
 
-std::string uq_samples_csv(const std::vector<std::string>& input_columns,
-                           const std::vector<nlohmann::json>& records) {
+std::string uq_samples_csv(const UqPlan& plan, const std::vector<nlohmann::json>& records) {
+  const std::vector<std::string> input_columns = plan.columns();
+  const bool sobol = plan.study().sensitivity.enabled;
   std::ostringstream o;
   o << "sample,ok";
+  if (sobol) o << ",base_row,variant";
   for (const auto& c : input_columns) o << ',' << c;
   for (const auto& c : result_columns()) o << ',' << c;
   o << '\n';
   for (const nlohmann::json& r : records) {
     const bool ok = r.value("ok", false);
-    o << r.at("sample").get<std::size_t>() << ',' << (ok ? 1 : 0);
+    const std::size_t run = r.at("sample").get<std::size_t>();
+    o << run << ',' << (ok ? 1 : 0);
+    if (sobol) {
+      const auto [row, variant] = plan.row_and_variant(run);
+      o << ',' << row << ',' << variant;
+    }
     for (const auto& c : input_columns) {
       o << ',';
       if (r.contains("inputs") && r["inputs"].contains(c))
@@ -52,15 +61,80 @@ nlohmann::json proportion_json(std::size_t k, std::size_t n, double confidence) 
 
 }  // namespace
 
-nlohmann::json uq_summary(const uq::Study& study, std::size_t samples,
-                          const std::vector<nlohmann::json>& records) {
+namespace {
+
+double governing_strain(const nlohmann::json& r) {
+  return std::max(r["results"]["max_tensile_strain"].get<double>(),
+                  r["results"]["max_compressive_strain"].get<double>());
+}
+
+/// Sobol indices over the base rows whose runs all finished.
+nlohmann::json sensitivity_json(const UqPlan& plan, const std::vector<nlohmann::json>& records) {
+  const std::vector<std::string> groups = plan.groups();
+  const std::size_t k = groups.size(), stride = k + 2;
+  uq::SobolDesignOutputs o;
+  o.f_AB.resize(k);
+  std::size_t dropped = 0;
+  for (std::size_t r = 0; r < plan.samples(); ++r) {
+    bool ok = true;
+    for (std::size_t v = 0; v < stride; ++v) ok = ok && records[r * stride + v].value("ok", false);
+    if (!ok) {
+      ++dropped;
+      continue;
+    }
+    o.f_A.push_back(governing_strain(records[r * stride]));
+    o.f_B.push_back(governing_strain(records[r * stride + 1]));
+    for (std::size_t g = 0; g < k; ++g)
+      o.f_AB[g].push_back(governing_strain(records[r * stride + 2 + g]));
+  }
+  nlohmann::json j;
+  j["quantity"] = "governing_strain";
+  j["base_rows"] = o.f_A.size();
+  j["base_rows_dropped"] = dropped;
+  j["estimators"] = "first order: Saltelli et al. 2010; total: Jansen 1999";
+  const double level = plan.study().confidence;
+  io::put_number(j, "confidence", level);
+  try {
+    const std::vector<uq::SobolIndex> s =
+        uq::sobol_indices(o, plan.study().sensitivity.resamples, level, plan.study().seed);
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t g = 0; g < k; ++g) {
+      nlohmann::json e;
+      e["group"] = groups[g];
+      io::put_number(e, "first", s[g].first);
+      io::put_number(e, "first_low", s[g].first_low);
+      io::put_number(e, "first_high", s[g].first_high);
+      io::put_number(e, "total", s[g].total);
+      io::put_number(e, "total_low", s[g].total_low);
+      io::put_number(e, "total_high", s[g].total_high);
+      list.push_back(e);
+    }
+    j["indices"] = list;
+  } catch (const std::invalid_argument& e) {
+    j["indices"] = nlohmann::json::array();
+    j["note"] = e.what();
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json uq_summary(const UqPlan& plan, const std::vector<nlohmann::json>& all_records) {
+  const uq::Study& study = plan.study();
+  const std::size_t samples = plan.samples();
+  // Distributions over independent samples: with sensitivity, the A and B runs.
+  std::vector<nlohmann::json> records;
+  for (const nlohmann::json& r : all_records)
+    if (plan.row_and_variant(r.at("sample").get<std::size_t>()).second < 2) records.push_back(r);
   nlohmann::json s;
   s["title"] = study.title;
   s["study"] = study.file.string();
   s["case"] = study.case_file.string();
   s["method"] = uq::sampling_method_name(study.method);
   s["seed"] = study.seed;
-  s["samples"] = samples;
+  s["samples"] = records.size();
+  s["runs"] = all_records.size();
+  if (study.sensitivity.enabled) s["base_samples"] = samples;
   io::put_number(s, "confidence", study.confidence);
   std::vector<std::vector<double>> values(result_columns().size());
   nlohmann::json failed = nlohmann::json::array();
@@ -104,6 +178,7 @@ nlohmann::json uq_summary(const uq::Study& study, std::size_t samples,
   for (double l : study.limits.compressive_strain) exceed("max_compressive_strain", values[1], l);
   exceed("max_utilisation", values[4], 1.0);
   s["exceedance"] = ex;
+  if (study.sensitivity.enabled) s["sensitivity"] = sensitivity_json(plan, all_records);
   return s;
 }
 

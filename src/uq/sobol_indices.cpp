@@ -31,7 +31,7 @@ Estimate estimate(const SobolDesignOutputs& o, const std::vector<std::size_t>& r
   for (const auto& f_AB : o.f_AB) {
     double s = 0.0, t = 0.0;
     for (std::size_t r : rows) {
-      s += o.f_B[r] * (f_AB[r] - o.f_A[r]);
+      s += (o.f_B[r] - mean) * (f_AB[r] - o.f_A[r]);
       t += (o.f_A[r] - f_AB[r]) * (o.f_A[r] - f_AB[r]);
     }
     e.first.push_back(var > 0.0 ? s / n / var : std::nan(""));

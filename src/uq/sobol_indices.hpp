@@ -20,7 +20,9 @@ struct SobolDesignOutputs {
   std::vector<std::vector<double>> f_AB;  ///< one vector of N per input
 };
 
-/// S_i = (1/N) sum f_B (f_ABi - f_A) / V (Saltelli et al. 2010, table 2 (b)) and
+/// S_i = (1/N) sum (f_B - f_0) (f_ABi - f_A) / V (Saltelli et al. 2010, table 2 (b), on outputs
+/// centred by their pooled mean f_0: the same expectation, V_i, with a far smaller variance when
+/// the mean is large against the spread) and
 /// S_Ti = (1/2N) sum (f_A - f_ABi)^2 / V (Jansen 1999; Saltelli et al. 2010, table 2 (f)), with V
 /// the variance of f_A and f_B pooled. Intervals: `resamples` bootstrap resamples of the N rows
 /// (Efron & Tibshirani 1993, percentile method) at `confidence`, from counters of `seed`.

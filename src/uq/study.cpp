@@ -189,7 +189,7 @@ FieldInput read_field(const io::InputNode& n) {
 
 Study read_study(const io::InputNode& root) {
   root.expect_keys({"kind", "title", "case", "sampling", "inputs", "correlations",
-                    "interface_parameters", "fields", "limits", "confidence"});
+                    "interface_parameters", "fields", "limits", "confidence", "sensitivity"});
   if (root.choice("kind", {"uq_study"}) != "uq_study") root.fail("kind", "expected uq_study");
   Study s;
   s.file = root.file();
@@ -259,6 +259,18 @@ Study read_study(const io::InputNode& root) {
     };
     s.limits.tensile_strain = read_list("tensile_strain");
     s.limits.compressive_strain = read_list("compressive_strain");
+  }
+  if (root.has("sensitivity")) {
+    const io::InputNode n = root.at("sensitivity");
+    n.expect_keys({"resamples"});
+    s.sensitivity.enabled = true;
+    const int resamples = n.integer_or("resamples", 200);
+    if (resamples < 10) n.fail("resamples", "at least 10 bootstrap resamples");
+    s.sensitivity.resamples = std::size_t(resamples);
+    if (s.method != SamplingMethod::monte_carlo)
+      sampling.fail("method",
+                    "Sobol indices (sensitivity) need method: monte_carlo: the "
+                    "pick-freeze design takes two independent sample matrices");
   }
   if (s.inputs.empty() && s.interfaces.empty() && s.fields.empty())
     root.fail("inputs", "a study needs at least one uncertain input, interface group or field");

@@ -70,6 +70,14 @@ struct StudyLimits {
   std::vector<double> compressive_strain;  ///< limits on the largest compressive strain (> 0)
 };
 
+/// Sobol indices of the governing strain by the pick-freeze design (Saltelli et al. 2010): with
+/// N = `samples` base rows and k input groups (each scalar input, each interface group, each
+/// field), the study runs N (k + 2) pipelines: A, B and, per group, A with that group from B.
+struct StudySensitivity {
+  bool enabled = false;
+  std::size_t resamples = 200;  ///< bootstrap resamples of the index intervals
+};
+
 struct Study {
   std::filesystem::path file;
   std::string text;  ///< the study's text as read
@@ -84,6 +92,7 @@ struct Study {
   std::vector<InterfaceGroup> interfaces;
   std::vector<FieldInput> fields;
   StudyLimits limits;
+  StudySensitivity sensitivity;
 };
 
 /// Reads a study. Errors are core::InputError at the key: unknown keys, units, distributions

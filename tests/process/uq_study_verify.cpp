@@ -144,6 +144,75 @@ TEST(UqStudy, BlockPgdExceedanceMatchesOrourkeNordbergQuadrature) {
   fs::remove_all(dir);
 }
 
+/// Saltelli (2010, centred outputs) and Jansen (1999) estimators, restated for the comparison.
+std::pair<double, double> first_and_total(const std::vector<double>& fA,
+                                          const std::vector<double>& fB,
+                                          const std::vector<double>& fAB) {
+  const double n = double(fA.size());
+  double m = 0;
+  for (std::size_t r = 0; r < fA.size(); ++r) m += (fA[r] + fB[r]) / (2 * n);
+  double V = 0, s = 0, t = 0;
+  for (std::size_t r = 0; r < fA.size(); ++r) {
+    V += ((fA[r] - m) * (fA[r] - m) + (fB[r] - m) * (fB[r] - m)) / (2 * n - 1);
+    s += (fB[r] - m) * (fAB[r] - fA[r]) / n;
+    t += (fA[r] - fAB[r]) * (fA[r] - fAB[r]) / (2 * n);
+  }
+  return {s / V, t / V};
+}
+
+TEST(UqStudy, SobolIndicesOfTheBlockPgdMatchTheClosedFormOnTheSameDesign) {
+  // The pick-freeze design of 128 base rows (512 runs) on 2 m elements: the indices of aspi's
+  // governing strain against those of the closed form evaluated at the same drawn inputs. They
+  // differ by the strain's mesh error alone (about 1 % at 2 m, which moves the indices by about
+  // 0.02); the estimators themselves are verified on Ishigami (tests/uq).
+  const fs::path dir = fresh_dir("sobol");
+  std::string c = read_text(ASPI_SOURCE_DIR "/cases/uq/block_pgd_case.yaml");
+  const std::string mesh = "element_size: 1 m";
+  c.replace(c.find(mesh), mesh.size(), "element_size: 2 m");
+  std::ofstream(dir / "case.yaml") << c;
+  std::ofstream(dir / "study.yaml")
+      << "kind: uq_study\ncase: case.yaml\n"
+         "sampling: {method: monte_carlo, samples: 128, seed: 3}\n"
+         "inputs:\n"
+         "  - {name: cover, target: 'soil_zones[0].cover', unit: m, distribution: lognormal,\n"
+         "     mean: 1.2 m, sd: 0.3 m}\n"
+         "  - {name: movement, target: loads.ground_movement.displacement, unit: m,\n"
+         "     distribution: normal, mean: 0.08 m, sd: 0.03 m}\n"
+         "sensitivity: {resamples: 200}\n";
+  ASSERT_EQ(run(kMpirun + kAspi + " uq " + (dir / "study.yaml").string() + " --out " +
+                (dir / "out").string() + " -q"),
+            0);
+  const auto rows = read_csv(dir / "out" / "samples.csv");
+  ASSERT_EQ(rows.size(), 128u * 4u);
+  std::vector<double> fA, fB, fAB[2];
+  for (std::size_t r = 0; r < 128; ++r)
+    for (std::size_t v = 0; v < 4; ++v) {
+      const auto& row = rows[r * 4 + v];
+      ASSERT_EQ(std::stoul(row.at("base_row")), r);
+      ASSERT_EQ(std::stoul(row.at("variant")), v);
+      const double f = block_strain(std::stod(row.at("cover_m")), std::stod(row.at("movement_m")));
+      (v == 0 ? fA : v == 1 ? fB : fAB[v - 2]).push_back(f);
+    }
+  // The design: variant 2 is A with the cover from B, variant 3 A with the movement from B.
+  EXPECT_EQ(rows[2].at("cover_m"), rows[1].at("cover_m"));
+  EXPECT_EQ(rows[2].at("movement_m"), rows[0].at("movement_m"));
+  EXPECT_EQ(rows[3].at("movement_m"), rows[1].at("movement_m"));
+  const nlohmann::json s = nlohmann::json::parse(read_text(dir / "out" / "summary.json"));
+  const auto& indices = s["sensitivity"]["indices"];
+  ASSERT_EQ(indices.size(), 2u);
+  for (std::size_t g = 0; g < 2; ++g) {
+    const auto [first, total] = first_and_total(fA, fB, fAB[g]);
+    EXPECT_NEAR(indices[g]["first"].get<double>(), first, 0.05) << indices[g].dump();
+    EXPECT_NEAR(indices[g]["total"].get<double>(), total, 0.05) << indices[g].dump();
+    EXPECT_LE(indices[g]["first_low"].get<double>(), indices[g]["first"].get<double>());
+    EXPECT_GE(indices[g]["total_high"].get<double>(), indices[g]["total"].get<double>());
+    std::printf("%s: first %.3f (closed form %.3f), total %.3f (%.3f)\n",
+                indices[g]["group"].get<std::string>().c_str(), indices[g]["first"].get<double>(),
+                first, indices[g]["total"].get<double>(), total);
+  }
+  fs::remove_all(dir);
+}
+
 /// A small Latin-hypercube study of the block case on coarse elements (seconds).
 fs::path write_small_study(const fs::path& dir, const std::string& correlation = "0.3") {
   std::string c = read_text(ASPI_SOURCE_DIR "/cases/uq/block_pgd_case.yaml");
