@@ -84,6 +84,11 @@ TEST(Study, BadInputIsAnErrorAtItsKey) {
             std::string::npos);
   EXPECT_NE(error_of(with(kStudy, "between: [cover, phi]", "between: [cover, psi]")).find("psi"),
             std::string::npos);
+  // The pick-freeze design needs two independent Monte Carlo matrices.
+  EXPECT_NE(error_of(kStudy + "sensitivity: {resamples: 50}\n").find("sampling.method"),
+            std::string::npos);
+  EXPECT_TRUE(read(with(kStudy, "latin_hypercube", "monte_carlo") + "sensitivity: {}\n")
+                  .sensitivity.enabled);
 }
 
 }  // namespace
