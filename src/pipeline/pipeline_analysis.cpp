@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -91,12 +92,25 @@ void PipelineAnalysis::run() {
       // Not converged: back to the last converged state, half the increment.
       petsc_check(VecCopy(X_last_, X_), "VecCopy");
       revert_springs();
+      const double dl_failed = at.dl;
       at.dl *= 0.5;
-      if (at.dl < dlambda_min_ || ++cuts > max_cuts_)
+      ++cuts;
+      if (at.dl < dlambda_min_ || cuts > max_cuts_) {
+        // Which criterion stopped it, and what Newton said on the last try.
+        std::ostringstream why;
+        why.precision(3);
+        why << "the increment from load factor " << at.lambda << " by " << dl_failed
+            << " did not converge (" << last_failure_ << "); after " << cuts
+            << (cuts == 1 ? " cut" : " cuts")
+            << (at.dl < dlambda_min_ ? " the next increment would be below -aspi_dlambda_min = "
+                                     : " the most step cuts, -aspi_max_cuts = ");
+        if (at.dl < dlambda_min_)
+          why << dlambda_min_;
+        else
+          why << max_cuts_;
         throw core::ComputationError(
-            "pipeline stage '" + stage.name + "' at load factor " + std::to_string(at.lambda),
-            "no convergence after " + std::to_string(cuts) + " step cuts (increment " +
-                std::to_string(at.dl) + ")");
+            "pipeline stage '" + stage.name + "' step " + std::to_string(at.step + 1), why.str());
+      }
     }  // while (lambda < 1)
     if (setup_.keep_stage_profiles) stage_profiles_.push_back(profile_);
     at = LoopState{at.stage + 1};
@@ -438,11 +452,18 @@ int PipelineAnalysis::solve_step(int stage, double lambda) {
   PetscInt iterations = 0;
   petsc_check(SNESGetConvergedReason(snes_, &reason), "SNESGetConvergedReason");
   petsc_check(SNESGetIterationNumber(snes_, &iterations), "SNESGetIterationNumber");
-  if (reason <= 0) return -1;
+  if (reason <= 0) {
+    last_failure_ = std::string("Newton: ") + SNESConvergedReasons[reason] + " after " +
+                    std::to_string(iterations) + " iterations";
+    return -1;
+  }
   // Make sure the spring trial states belong to the converged iterate before they are committed
   // (a no-op when the last residual was evaluated there, the usual case).
   petsc_check(assemble(X_, F_, nullptr), "assemble");
-  if (!trial_valid_) return -1;
+  if (!trial_valid_) {
+    last_failure_ = "a soil spring refused the converged state";
+    return -1;
+  }
   return static_cast<int>(iterations);
 }
 

@@ -244,7 +244,8 @@ class PipelineAnalysis {
   SNES snes_ = nullptr;
   OrderedNewton ordered_newton_;  // context of the line search and convergence test
   Vec X_ = nullptr, X_last_ = nullptr, F_ = nullptr, S_ = nullptr;
-  Vec X_prev_ = nullptr;  // the converged state before X_last_'s (the predictor's secant)
+  Vec X_prev_ = nullptr;      // the converged state before X_last_'s (the predictor's secant)
+  std::string last_failure_;  // why the last increment failed to converge (for the diagnosis)
   PetscBool extrapolate_ = PETSC_TRUE;  // -aspi_extrapolate: secant predictor within a stage
   Mat J_ = nullptr;
   Mat K_elements_ = nullptr;  // the elastic linear pipe's element stiffness, assembled once

@@ -129,6 +129,34 @@ TEST(PipelineAnalysis, FailsWithAComputationErrorBelowTheSmallestStep) {
   EXPECT_THROW(a.run(), aspi::core::ComputationError);
 }
 
+// The diagnosis of a failed increment says where (stage, step, load factor), which criterion
+// stopped the cuts and why the last try failed.
+TEST(PipelineAnalysis, DiagnosesAFailedIncrement) {
+  auto message = [](const PipelineSetup& s) {
+    try {
+      PipelineAnalysis a(s);
+      a.run();
+    } catch (const aspi::core::ComputationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto limited = [](double max_increment) {
+    return thermal(
+        [max_increment](double) { return std::make_unique<StepLimitedSpring>(5e6, max_increment); },
+        1);
+  };
+  const std::string smallest = message(limited(1e-9));
+  EXPECT_NE(smallest.find("stage 'heat' step 1"), std::string::npos) << smallest;
+  EXPECT_NE(smallest.find("from load factor 0"), std::string::npos) << smallest;
+  EXPECT_NE(smallest.find("below -aspi_dlambda_min"), std::string::npos) << smallest;
+  EXPECT_NE(smallest.find("Newton: DIVERGED_"), std::string::npos) << smallest;
+  // The end moves 11.5 mm and the spring takes 1 mm per trial: one cut is not enough.
+  const std::string most = message(with_option(limited(1e-3), "onecut_", "aspi_max_cuts", "1"));
+  EXPECT_NE(most.find("after 2 cuts the most step cuts, -aspi_max_cuts = 1"), std::string::npos)
+      << most;
+}
+
 TEST(PipelineAnalysis, InterfaceSectionAsAxialLawCommitsOnlyConvergedStates) {
   PipelineSetup s;
   s.length = 30.0;
