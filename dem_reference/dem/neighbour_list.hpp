@@ -1,4 +1,4 @@
-// Verlet pair list built from a cell list (periodic axes included) with per-pair contact history.
+// Verlet pair list from a multi-level cell list (one grid per radius class) with contact history.
 #pragma once
 
 #include <functional>
