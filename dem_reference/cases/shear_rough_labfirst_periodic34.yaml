@@ -11,7 +11,7 @@ specimen:
   d_min: 1 mm
   d_max: 2 mm
   # I_D 85 % (the thesis) on the thesis' simulated porosity range 0.373-0.499 (by void ratio:
-  # e = 0.996 - 0.85 (0.996 - 0.595) = 0.655); the radius-expansion target (0.38 before issue 4).
+  # e = 0.996 - 0.85 (0.996 - 0.595) = 0.655); the radius-expansion target (0.38 before the strength study).
   porosity: 0.396
   boundary: periodic
 soil:
@@ -25,7 +25,7 @@ interface:
   sphere_diameter: 4.5 mm
   roughness: 1.01
   # The thesis' pipe clump: 1.2 degree circumferential spacing (51 mm x 0.0209 = 1.07 mm), i.e.
-  # rows across the shear direction (a square grid before issue 4).
+  # rows across the shear direction (a square grid before the strength study).
   across_spacing: 1.07 mm
   material:
     kn_over_r: 300 MPa
