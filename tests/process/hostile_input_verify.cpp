@@ -171,10 +171,17 @@ TEST_F(Hostile, ADemRunStopsCleanlyOnSigtermAndResumes) {
   const fs::path file = dir_ / "dem.yaml";
   spit(file, dem_case());
   const std::string out = (dir_ / "dem").string();
-  // SIGTERM after one second (the run takes several): exit 128 + 15, a checkpoint, the advice.
-  const int code = sh("timeout --preserve-status -s TERM 1 " + kDem + " run " + file.string() +
-                      " --out " + out + " -j 1");
-  if (code == 0) GTEST_SKIP() << "the run finished within a second; nothing to interrupt";
+  // SIGTERM during the shear (the run takes several seconds): exit 128 + 15, a checkpoint, the
+  // advice. A signal that comes while the sample is still being made (a loaded machine) leaves
+  // nothing to continue from: then the signal is sent later, up to 16 s.
+  int code = 0;
+  for (const int seconds : {1, 2, 4, 8, 16}) {
+    fs::remove_all(out);
+    code = sh("timeout --preserve-status -s TERM " + std::to_string(seconds) + " " + kDem +
+              " run " + file.string() + " --out " + out + " -j 1");
+    if (code == 0) GTEST_SKIP() << "the run finished within " << seconds << " s; no interrupt";
+    if (code == 128 + 15 && fs::exists(out + "/checkpoint.bin")) break;
+  }
   ASSERT_EQ(code, 128 + 15) << log();
   EXPECT_NE(log().find("--resume"), std::string::npos) << log();
   ASSERT_TRUE(fs::exists(out + "/checkpoint.bin"));
