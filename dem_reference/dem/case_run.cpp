@@ -18,7 +18,7 @@
 
 #include "dem/case_output.hpp"
 #include "dem/case_reader.hpp"
-#include "dem/checksum.hpp"
+#include "dem/checkpoint_file.hpp"
 #include "dem/packing.hpp"
 #include "dem/pullout_case.hpp"
 #include "dem/quantity.hpp"
@@ -257,32 +257,6 @@ std::string output_directory_problem(const std::string& out) {
   return "";
 }
 
-// A checkpoint file is the engine's state, the history rows and the consolidation porosity,
-// then this trailer: 8 bytes "ADEMSUM1" and the FNV-1a 64 of every byte before the trailer.
-constexpr char kTrailerTag[8] = {'A', 'D', 'E', 'M', 'S', 'U', 'M', '1'};
-
-/// The content of a checkpoint file with its trailer checked and removed; CaseError naming the
-/// file when it is missing its trailer (an older aspi-dem, or cut short) or does not match it.
-std::string read_checked_checkpoint(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CaseError("--resume: no checkpoint " + file.string());
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t trailer = sizeof kTrailerTag + sizeof(std::uint64_t);
-  if (bytes.size() < trailer ||
-      std::memcmp(bytes.data() + bytes.size() - trailer, kTrailerTag, sizeof kTrailerTag) != 0)
-    throw CaseError("checkpoint " + file.string() +
-                    ": no checksum at its end (cut short, or written by an older aspi-dem); run "
-                    "again without --resume");
-  std::uint64_t stored = 0;
-  std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
-  bytes.resize(bytes.size() - trailer);
-  if (fnv1a64(bytes.data(), bytes.size()) != stored)
-    throw CaseError("checkpoint " + file.string() +
-                    ": damaged (its checksum does not match its content); run again without "
-                    "--resume");
-  return bytes;
-}
-
 }  // namespace
 
 CaseSpec read_case(const std::string& path, std::uintmax_t input_limit) {
@@ -468,19 +442,12 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
       std::istringstream in;
       try {
         in.str(read_checked_checkpoint(ckpt));
-      } catch (const CaseError& e) {
+      } catch (const std::invalid_argument& e) {
         std::cerr << "aspi-dem run: " << e.what() << "\n";
         return 2;
       }
       ds.load(in);
-      std::uint64_t n = 0;
-      in.read(reinterpret_cast<char*>(&n), sizeof n);
-      if (!in || n > (1ULL << 30)) throw std::runtime_error("checkpoint: corrupt history");
-      rows.resize(n);
-      in.read(reinterpret_cast<char*>(rows.data()),
-              static_cast<std::streamsize>(n * sizeof(ShearRecord)));
-      in.read(reinterpret_cast<char*>(&porosity_0), sizeof porosity_0);
-      if (!in) throw std::runtime_error("checkpoint: truncated history");
+      get_history(in, rows, porosity_0);
       ds.sim().settings.threads = c.threads;
       if (ds.phase() != DirectShear::Phase::shear && fs::exists(out / "summary.json")) {
         // Finished before: its outputs stand as they are (rewriting them would time no steps).
@@ -506,22 +473,8 @@ int run_case(const std::string& case_path, const std::string& out_dir, bool resu
     auto checkpoint = [&]() {
       std::ostringstream body;
       ds.save(body);
-      const std::uint64_t n = rows.size();
-      body.write(reinterpret_cast<const char*>(&n), sizeof n);
-      body.write(reinterpret_cast<const char*>(rows.data()),
-                 static_cast<std::streamsize>(n * sizeof(ShearRecord)));
-      body.write(reinterpret_cast<const char*>(&porosity_0), sizeof porosity_0);
-      const std::string bytes = body.str();
-      const std::uint64_t sum = fnv1a64(bytes.data(), bytes.size());
-      const fs::path tmp = ckpt.string() + ".tmp";
-      {
-        std::ofstream f(tmp, std::ios::binary);
-        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        f.write(kTrailerTag, sizeof kTrailerTag);
-        f.write(reinterpret_cast<const char*>(&sum), sizeof sum);
-        if (!f) throw std::runtime_error("cannot write " + tmp.string());
-      }
-      fs::rename(tmp, ckpt);
+      put_history(body, rows, porosity_0);
+      write_checked_checkpoint(ckpt, body.str());
       written.insert("checkpoint.bin");
     };
     auto snapshot = [&]() {

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "dem/case_output.hpp"
+#include "dem/checkpoint_file.hpp"
+#include "dem/stop_signals.hpp"
 
 namespace aspi::dem {
 
@@ -151,26 +153,22 @@ int run_pullout(const CaseSpec& c, const std::string& case_path, const std::stri
   const PulloutSpec& s = c.pullout;
   std::vector<PulloutRecord> rows;
   PulloutRunState st;
+  const StopSignals signals;  // SIGINT, SIGTERM: checkpoint at the next chunk, then exit
   try {
     fs::create_directories(out / "snapshots");
     Pullout po(s);
     po.sim().settings.threads = c.threads;
     const auto t_start = std::chrono::steady_clock::now();
     if (resume) {
-      std::ifstream in(ckpt, std::ios::binary);
-      if (!in) {
-        std::cerr << "aspi-dem run: --resume: no checkpoint " << ckpt << "\n";
+      std::istringstream in;
+      try {
+        in.str(read_checked_checkpoint(ckpt));
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "aspi-dem run: " << e.what() << "\n";
         return 2;
       }
       po.load(in);
-      std::uint64_t n = 0;
-      in.read(reinterpret_cast<char*>(&n), sizeof n);
-      if (!in || n > (1ULL << 30)) throw std::runtime_error("checkpoint: corrupt history");
-      rows.resize(n);
-      in.read(reinterpret_cast<char*>(rows.data()),
-              static_cast<std::streamsize>(n * sizeof(PulloutRecord)));
-      in.read(reinterpret_cast<char*>(&st), sizeof st);
-      if (!in) throw std::runtime_error("checkpoint: truncated history");
+      get_history(in, rows, st);
       po.sim().settings.threads = c.threads;
     } else {
       po.prepare();
@@ -185,18 +183,10 @@ int run_pullout(const CaseSpec& c, const std::string& case_path, const std::stri
     }
     const Simulation& sim = po.sim();
     auto checkpoint = [&]() {
-      const fs::path tmp = ckpt.string() + ".tmp";
-      {
-        std::ofstream f(tmp, std::ios::binary);
-        po.save(f);
-        const std::uint64_t n = rows.size();
-        f.write(reinterpret_cast<const char*>(&n), sizeof n);
-        f.write(reinterpret_cast<const char*>(rows.data()),
-                static_cast<std::streamsize>(n * sizeof(PulloutRecord)));
-        f.write(reinterpret_cast<const char*>(&st), sizeof st);
-        if (!f) throw std::runtime_error("cannot write " + tmp.string());
-      }
-      fs::rename(tmp, ckpt);
+      std::ostringstream body;
+      po.save(body);
+      put_history(body, rows, st);
+      write_checked_checkpoint(ckpt, body.str());
     };
     if (!resume) write_snapshot(out, sim);
     const long particles = static_cast<long>(sim.particles.size());
@@ -248,6 +238,15 @@ int run_pullout(const CaseSpec& c, const std::string& case_path, const std::stri
         st.setup_seconds = setup_0;
         checkpoint();
         last_ckpt = sim.steps();
+      }
+      if (const int sig = StopSignals::signal_number()) {
+        st.setup_seconds = setup_0;
+        checkpoint();
+        std::cerr << "aspi-dem run: pullout: interrupted by signal " << sig << " at step "
+                  << sim.steps() << ", checkpointed to " << ckpt.string()
+                  << "; continue with `aspi-dem run " << case_path << " --out " << out_dir
+                  << " --resume`\n";
+        return 128 + sig;
       }
       const auto now = std::chrono::steady_clock::now();
       if (po.phase() != before) {
