@@ -7,8 +7,8 @@
 
 #include "dem/case_reader.hpp"
 #include "dem/direct_shear.hpp"
-#include "dem/pullout.hpp"
 #include "dem/input_file.hpp"
+#include "dem/pullout.hpp"
 #include "dem/triaxial.hpp"
 
 namespace aspi::dem {

@@ -66,7 +66,8 @@ int run_cli(int argc, char** argv) {
         return value.empty() ? std::string("is empty (an unset shell variable?)") : std::string();
       },
       "", "non-empty");
-  for (CLI::App* command : {run, report, calibrate, uq}) command->get_option("--out")->check(non_empty);
+  for (CLI::App* command : {run, report, calibrate, uq})
+    command->get_option("--out")->check(non_empty);
   validate->get_option("--json")->check(non_empty);
   try {
     app.parse(argc, argv);

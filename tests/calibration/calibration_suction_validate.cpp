@@ -173,8 +173,12 @@ TEST(CalibrationPendularDem, CommittedModelIsTheFit) {
       drivers::read_interface_model(io::InputNode::load_file(p.spec.model_out));
   const interface::CnsInterfaceParameters& a = model.parameters;
   const interface::CnsInterfaceParameters& b = p.result.fitted.parameters;
-  for (const auto& [x, y] : {std::pair{a.kappa_int, b.kappa_int}, {a.de_Gamma_s, b.de_Gamma_s},
-                             {a.c_s, b.c_s}, {a.h_b, b.h_b}, {a.t_b, b.t_b}, {a.swrc.a, b.swrc.a},
+  for (const auto& [x, y] : {std::pair{a.kappa_int, b.kappa_int},
+                             {a.de_Gamma_s, b.de_Gamma_s},
+                             {a.c_s, b.c_s},
+                             {a.h_b, b.h_b},
+                             {a.t_b, b.t_b},
+                             {a.swrc.a, b.swrc.a},
                              {a.swrc.n, b.swrc.n}})
     EXPECT_NEAR(x, y, 1e-5 * std::abs(y));
   const calibration::DemTestStore store(p.spec.store, "test");

@@ -38,10 +38,11 @@ double q_at_three_percent(double f_s, double gamma) {
   while (t.advance(1000) == Triaxial::Phase::compression) {
   }
   const TriaxialRecord r = t.record();
-  std::printf("f_s %4.1f gamma_t %.3f N/m: %zu particles, q %.2f kPa at %.4f, S_r %.3g, capillary "
-              "stress %.2f kPa\n",
-              f_s, gamma, t.sim().particles.size(), r.q * 1e-3, r.axial_strain, r.saturation,
-              r.capillary_mean * 1e-3);
+  std::printf(
+      "f_s %4.1f gamma_t %.3f N/m: %zu particles, q %.2f kPa at %.4f, S_r %.3g, capillary "
+      "stress %.2f kPa\n",
+      f_s, gamma, t.sim().particles.size(), r.q * 1e-3, r.axial_strain, r.saturation,
+      r.capillary_mean * 1e-3);
   return r.q;
 }
 
