@@ -103,9 +103,10 @@ std::vector<std::string> comments(const std::string& text, Syntax syntax) {
 
 bool text_file(const std::string& text) { return text.find('\0') == std::string::npos; }
 
-/// Source, build, case, model, script and document files of the repository. Stored DEM results
-/// (dem_reference/results/) are records of past runs, kept byte for byte, and are not scanned.
-std::vector<fs::path> repository_files() {
+/// Source, build, case, model, script and document files of the repository; the stored DEM
+/// results (dem_reference/results/, records of past runs with the names their folders were given
+/// then) only where `with_results`.
+std::vector<fs::path> repository_files(bool with_results) {
   std::vector<fs::path> files;
   for (const char* top : {"README.md", "CMakeLists.txt", "CMakePresets.json"})
     files.push_back(kRoot / top);
@@ -114,7 +115,8 @@ std::vector<fs::path> repository_files() {
     if (!fs::exists(kRoot / dir)) continue;
     for (auto it = fs::recursive_directory_iterator(kRoot / dir);
          it != fs::recursive_directory_iterator(); ++it) {
-      if (it->is_directory() && it->path() == kRoot / "dem_reference" / "results") {
+      if (!with_results && it->is_directory() &&
+          it->path() == kRoot / "dem_reference" / "results") {
         it.disable_recursion_pending();
         continue;
       }
@@ -128,7 +130,7 @@ std::vector<fs::path> repository_files() {
 TEST(RepositoryText, NamesNoFileOutsideTheRepository) {
   std::vector<std::string> found;
   std::size_t scanned = 0;
-  for (const fs::path& file : repository_files()) {
+  for (const fs::path& file : repository_files(true)) {
     const std::string text = read_text(file);
     if (!text_file(text)) continue;
     ++scanned;
@@ -152,7 +154,7 @@ TEST(RepositoryText, NamesNoFileOutsideTheRepository) {
 
 TEST(RepositoryText, NoCommentNamesAnIssueOrASession) {
   std::vector<std::string> found;
-  for (const fs::path& file : repository_files()) {
+  for (const fs::path& file : repository_files(false)) {
     const std::string text = read_text(file);
     if (!text_file(text)) continue;
     const std::vector<std::string> c = comments(text, syntax_of(file));

@@ -1,5 +1,5 @@
 # Lab-first full-size rough interface direct shear (60 x 60 x 20 mm, f_s = 4): shear_rough_full.yaml
-# with rolling strength 0.5 (soil and pipe) and pipe friction 17 deg instead of science.md's 0.8
+# with rolling strength 0.5 (soil and pipe) and pipe friction 17 deg instead of the thesis's 0.8
 # and 20 deg, the set that reproduces the lab angles (issue 4 strength study, session 7).
 kind: direct_shear
 title: lab-first full-size rough interface (R_n 1.01), rolling strength 0.5, CNL 50 kPa, 6 mm at 10 mm/s
@@ -11,7 +11,7 @@ specimen:
   height: 20 mm
   d_min: 1 mm
   d_max: 2 mm
-  # I_D 85 % (science.md) on the thesis' simulated porosity range 0.373-0.499 (by void ratio:
+  # I_D 85 % (the thesis) on the thesis' simulated porosity range 0.373-0.499 (by void ratio:
   # e = 0.996 - 0.85 (0.996 - 0.595) = 0.655); the radius-expansion target (0.38 before issue 4).
   porosity: 0.396
 soil:

@@ -1,4 +1,4 @@
-# Full-size calibrated interface direct shear (science.md section 6: 60 x 60 x 20 mm, f_s = 4), rough surface.
+# Full-size calibrated interface direct shear (the thesis's Chapter 7: 60 x 60 x 20 mm, f_s = 4), rough surface.
 kind: direct_shear
 title: calibrated full-size rough interface (R_n 1.01), CNL 50 kPa
 seed: 1
@@ -9,7 +9,7 @@ specimen:
   height: 20 mm
   d_min: 1 mm
   d_max: 2 mm
-  # I_D 85 % (science.md) on the thesis' simulated porosity range 0.373-0.499 (by void ratio:
+  # I_D 85 % (the thesis) on the thesis' simulated porosity range 0.373-0.499 (by void ratio:
   # e = 0.996 - 0.85 (0.996 - 0.595) = 0.655); the radius-expansion target (0.38 before issue 4).
   porosity: 0.396
 soil:

@@ -1,4 +1,4 @@
-# Issue 4 strength study: medium rough-interface box (30 x 30 x 10 mm), science.md micro-parameters.
+# Issue 4 strength study: medium rough-interface box (30 x 30 x 10 mm), Table 7.2 micro-parameters.
 # Variants are made from this file by dem_reference/scripts/strength-study (see
 # dem_reference/results/issue4_strength_study/README.md for the table of results).
 kind: direct_shear

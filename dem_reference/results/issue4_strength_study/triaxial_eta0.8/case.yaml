@@ -1,4 +1,4 @@
-# Capillary scaling-law check, reduced (science.md section 6): prototype f_s = 1 (0.01-0.02 mm), dry, 34 kPa.
+# Capillary scaling-law check, reduced (the thesis's Chapter 7): prototype f_s = 1 (0.01-0.02 mm), dry, 34 kPa.
 kind: triaxial
 title: prototype f_s = 1 (0.01-0.02 mm), dry, 34 kPa
 seed: 1
