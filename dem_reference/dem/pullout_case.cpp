@@ -340,10 +340,13 @@ int run_pullout(const CaseSpec& c, const std::string& case_path, const std::stri
       << "  \"threads\": " << c.threads << ",\n"
       << "  \"wall_time_setup_s\": " << st.setup_seconds << ",\n"
       << "  \"wall_time_pull_s\": " << st.pull_seconds << ",\n"
-      << "  \"particle_steps_per_second\": "
-      << (st.pull_seconds > 0.0 ? particles * static_cast<double>(st.pull_steps) / st.pull_seconds
-                                : 0.0)
-      << "\n}\n";
+      << "  \"particle_steps_per_second\": ";
+    // No pull step timed (the totals travel in the checkpoint): no rate, null as for direct shear.
+    if (st.pull_steps > 0 && st.pull_seconds > 0.0)
+      j << particles * static_cast<double>(st.pull_steps) / st.pull_seconds;
+    else
+      j << "null";
+    j << "\n}\n";
     write_atomic(out / "summary.json", j.str());
     write_pvd(out);
   } catch (const std::invalid_argument& e) {
