@@ -14,6 +14,8 @@
 #include <iterator>
 #include <string>
 
+#include "process/hot_pipeline_case.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,30 +23,10 @@ namespace fs = std::filesystem;
 const std::string kAspi = ASPI_BINARY_DIR "/aspi";
 const std::string kDem = ASPI_BINARY_DIR "/aspi-dem";
 
-/// A 400 m hot pipe through three cycles on path-dependent springs (26 increments).
-const char* kPipeline = R"(kind: pipeline
-title: hostile input check, 400 m hot pipeline, 3 cycles
-pipe: {diameter: 323.9 mm, wall_thickness: 9.5 mm, youngs_modulus: 207 GPa,
-       poisson_ratio: 0.3, thermal_expansion: 11.7e-6 1/K, density: 7850 kg/m^3}
-length: 400 m
-element_size: 2 m
-soil_zones:
-  - from: 0 m
-    cover: 1.2 m
-    unit_weight: 18 kN/m^3
-    friction_angle: 36 deg
-    axial: {law: tz_simple1, type: 2, coating: fusion_bonded_epoxy, z50: 1.5 mm}
-    lateral: {law: ala_hyperbolic}
-    vertical: {law: ala_hyperbolic}
-loads:
-  stages:
-    - {name: pressurise, pressure: 10 MPa, steps: 2}
-  history:
-    cycles: {count: 3, temperature_low: 0 K, temperature_high: 60 K, steps_heat: 4,
-             steps_cool: 4}
-)";
+const std::string kPipeline =
+    aspi::test::hot_pipeline_case("hostile input check, 400 m hot pipeline, 3 cycles");
 
-int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+using aspi::test::exit_code;
 
 std::string slurp(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
