@@ -2,6 +2,9 @@
 # a 300 m block sliding along its axis, ALA bilinear axial springs with a 0.1 mm slip
 # displacement, close to the rigid-plastic friction of O'Rourke & Nordberg (1992). With K0
 # given, T_u = pi D H gamma (1 + K0)/2 tan(f phi) (ALA 2001) is proportional to the cover H.
+# 2 m elements: a sample in about 50 Newton iterations on 320 elements; the element strain lies
+# about 0.6 h t_u/EA below the peak at the block's edge where the movement governs (-1 % at
+# 40 mm), exact where the block length governs.
 kind: pipeline
 title: 640 m pipe across a 300 m longitudinal block, near rigid-plastic axial friction
 pipe:
@@ -12,7 +15,7 @@ pipe:
   thermal_expansion: 11.7e-6 1/K
   density: 7850 kg/m^3
 length: 640 m
-element_size: 1 m
+element_size: 2 m
 ends:
   start: free
   end: free

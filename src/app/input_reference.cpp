@@ -7,6 +7,7 @@
 #include "calibration/calibration_spec_schema.hpp"
 #include "drivers/case_file_schema.hpp"
 #include "drivers/model_file_schema.hpp"
+#include "uq/study_schema.hpp"
 
 namespace aspi::app {
 
@@ -27,9 +28,9 @@ std::pair<std::size_t, std::size_t> block_of(const std::string& document) {
 }  // namespace
 
 std::vector<const io::InputSchema*> input_schemas() {
-  return {&drivers::element_case_schema(), &drivers::soil_model_schema(),
-          &drivers::interface_model_schema(), &pipeline_case_schema(),
-          &calibration::calibration_spec_schema()};
+  return {&drivers::element_case_schema(),         &drivers::soil_model_schema(),
+          &drivers::interface_model_schema(),      &pipeline_case_schema(),
+          &calibration::calibration_spec_schema(), &uq::uq_study_schema()};
 }
 
 std::string input_reference_markdown(const std::vector<std::string>& ids) {

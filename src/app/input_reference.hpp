@@ -10,7 +10,7 @@
 namespace aspi::app {
 
 /// Every kind of input file aspi reads, in the reference's order: element-test cases, soil and
-/// interface models, pipeline cases, calibration specs.
+/// interface models, pipeline cases, calibration specs, probabilistic studies.
 std::vector<const io::InputSchema*> input_schemas();
 
 /// The schemas `ids` (all when empty) as Markdown, separated by blank lines: what `aspi keys`

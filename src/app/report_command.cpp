@@ -10,6 +10,7 @@
 #include "app/report_element.hpp"
 #include "app/report_html.hpp"
 #include "app/report_pipeline.hpp"
+#include "app/report_uq.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
@@ -51,7 +52,8 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& options) {
       "report", "Write RUN_DIR/report.html: inputs, main numbers and plots of a finished run");
   report
       ->add_option("run_dir", options.run_dir,
-                   "Run directory written by `aspi run --out` or `aspi calibrate --out`")
+                   "Run directory written by `aspi run --out`, `aspi calibrate --out` or "
+                   "`aspi uq --out`")
       ->required();
   report->add_option("--out,-o", options.out, "Report file (default RUN_DIR/report.html)");
   auto* quiet = report->add_flag("--quiet,-q", options.quiet, "Print errors only");
@@ -104,8 +106,10 @@ std::filesystem::path write_report(const std::filesystem::path& run_dir,
   std::error_code ec;
   const bool calibration =
       is_calibration_directory(run_dir) && !std::filesystem::exists(run_dir / "summary.json", ec);
-  const std::string page =
-      calibration ? calibration_report_html(run_dir) : report_html(read_run_data(run_dir));
+  // A study directory (aspi uq --out) has summary.json and samples.csv, no history.csv.
+  const std::string page = calibration                ? calibration_report_html(run_dir)
+                           : is_uq_directory(run_dir) ? uq_report_html(run_dir)
+                                                      : report_html(read_run_data(run_dir));
   const std::filesystem::path target =
       file.empty() ? run_dir / "report.html" : std::filesystem::absolute(file);
   io::RunDirectory(target.parent_path()).write(target.filename().string(), page);

@@ -1,6 +1,7 @@
 // `aspi uq STUDY.yaml --out DIR`: sample a pipeline case's uncertain inputs over MPI ranks.
 #include "app/uq_command.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "app/error_report.hpp"
 #include "app/petsc_session.hpp"
+#include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "app/uq_plan.hpp"
 #include "app/uq_runner.hpp"
@@ -35,15 +37,23 @@ CLI::App* add_uq_command(CLI::App& app, UqOptions& options) {
       ->required();
   uq->add_option("--samples,-n", options.samples, "Number of samples (overrides the study's)")
       ->check(CLI::PositiveNumber);
+  uq->add_option("--ranks-per-sample,-k", options.ranks_per_sample,
+                 "MPI ranks that solve one sample together (a long line); must divide the "
+                 "number of ranks")
+      ->check(CLI::PositiveNumber);
+  uq->add_flag("--report", options.report, "Also write DIR/report.html (see `aspi report`)");
   auto* quiet = uq->add_flag("--quiet,-q", options.quiet, "Print errors only");
   uq->add_flag("--verbose,-v", options.verbose, "Print each sample's result")->excludes(quiet);
   uq->footer(
       "Example:\n  aspi uq cases/uq/block_pgd_verification.yaml --out runs/uq_block_pgd\n"
       "  mpiexec -n 2 aspi uq cases/uq/landslide_1km_rough_interface.yaml --out "
-      "runs/uq_landslide\n\n"
-      "Each sample is one pipeline run on one MPI rank (sample i on rank i mod size). Finished\n"
+      "runs/uq_landslide --report\n"
+      "  mpiexec -n 4 aspi uq STUDY --out DIR --ranks-per-sample 2   (two groups of two)\n\n"
+      "Each sample is one pipeline run on one MPI rank (sample i on rank i mod size), or with\n"
+      "--ranks-per-sample K on a group of K ranks (sample i on group i mod (size / K)). Finished\n"
       "samples are stored in DIR/samples/ as they end; running the same command again continues\n"
-      "where a stopped study ended. Writes DIR/samples.csv and DIR/summary.json (docs/uq.md).\n"
+      "where a stopped study ended. Writes DIR/samples.csv and DIR/summary.json (docs/uq.md),\n"
+      "DIR/timing.json (where the time went) and, with --report, DIR/report.html.\n"
       "Exit codes: 0 ok, 1 every sample failed, 2 bad input.");
   return uq;
 }
@@ -74,9 +84,45 @@ std::optional<nlohmann::json> stored_record(const std::filesystem::path& dir, st
   }
 }
 
+/// Where the study's time went (docs/uq.md, "Speed"): this invocation's wall time and ranks,
+/// and per finished sample (its stored record, so a resumed study counts every sample) the
+/// mean of its case building, solver setup and solve times and its Newton iterations.
+nlohmann::json timing_json(const std::vector<nlohmann::json>& records, int ranks,
+                           int ranks_per_sample, std::size_t ran_on_rank_0, double petsc_s,
+                           double wall_s) {
+  double n = 0, wall = 0, case_s = 0, setup_s = 0, solve_s = 0, iterations = 0, cuts = 0;
+  for (const nlohmann::json& r : records) {
+    if (!r.value("ok", false) || !r.contains("timing")) continue;
+    const nlohmann::json& t = r["timing"];
+    n += 1;
+    wall += r.value("wall_s", 0.0);
+    case_s += t.value("case_s", 0.0);
+    setup_s += t.value("setup_s", 0.0);
+    solve_s += t.value("solve_s", 0.0);
+    iterations += t.value("newton_iterations", 0.0);
+    cuts += t.value("step_cuts", 0.0);
+  }
+  auto mean = [n](double x) { return n > 0 ? x / n : 0.0; };
+  return {{"ranks", ranks},
+          {"ranks_per_sample", ranks_per_sample},
+          {"wall_s", wall_s},
+          {"petsc_initialise_s", petsc_s},
+          {"samples_run_by_rank_0", ran_on_rank_0},
+          {"samples_timed", std::size_t(n)},
+          {"sample_wall_s_total", wall},
+          {"per_sample",
+           {{"wall_s", mean(wall)},
+            {"case_s", mean(case_s)},
+            {"setup_s", mean(setup_s)},
+            {"solve_s", mean(solve_s)},
+            {"newton_iterations", mean(iterations)},
+            {"step_cuts", mean(cuts)}}}};
+}
+
 }  // namespace
 
 int uq_command(const UqOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
   core::set_log_level(options.quiet     ? core::LogLevel::quiet
                       : options.verbose ? core::LogLevel::verbose
                                         : core::LogLevel::normal);
@@ -100,10 +146,17 @@ int uq_command(const UqOptions& options) {
     return report_failure(std::current_exception(), Phase::input);
   }
   try {
+    const auto before_petsc = std::chrono::steady_clock::now();
     PetscSession petsc;
+    const double petsc_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - before_petsc).count();
     int rank = 0, size = 1;
     MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
     MPI_Comm_size(PETSC_COMM_WORLD, &size);
+    if (size % options.ranks_per_sample != 0)  // before anything is written
+      throw core::InputError({}, "--ranks-per-sample",
+                             std::to_string(options.ranks_per_sample) + " does not divide the " +
+                                 std::to_string(size) + " ranks of the run");
     const io::RunDirectory directory(dir);
     const std::size_t n = plan->runs();
     if (rank == 0) {
@@ -113,19 +166,33 @@ int uq_command(const UqOptions& options) {
       core::log_info("study " + plan->study().title + ": " + std::to_string(n) + " runs (" +
                      uq::sampling_method_name(plan->study().method) + ", seed " +
                      std::to_string(plan->study().seed) + ") on " + std::to_string(size) + " rank" +
-                     (size > 1 ? "s" : ""));
+                     (size > 1 ? "s" : "") +
+                     (options.ranks_per_sample > 1
+                          ? " in groups of " + std::to_string(options.ranks_per_sample)
+                          : std::string()));
     }
     MPI_Barrier(PETSC_COMM_WORLD);
+    // Groups of K consecutive ranks, each on its own communicator; the group's rank 0 decides
+    // what is stored already and writes the records.
+    const int k = options.ranks_per_sample;
+    const int group = rank / k, groups = size / k;
+    MPI_Comm comm = MPI_COMM_SELF;
+    if (k > 1) MPI_Comm_split(PETSC_COMM_WORLD, group, rank, &comm);
+    int group_rank = 0;
+    MPI_Comm_rank(comm, &group_rank);
     const std::filesystem::path work = dir / "work" / ("rank_" + std::to_string(rank));
     std::size_t ran = 0, reused = 0;
-    for (std::size_t i = std::size_t(rank); i < n; i += std::size_t(size)) {
-      if (stored_record(dir, i)) {
+    for (std::size_t i = std::size_t(group); i < n; i += std::size_t(groups)) {
+      int stored = group_rank == 0 && stored_record(dir, i) ? 1 : 0;
+      if (k > 1) MPI_Bcast(&stored, 1, MPI_INT, 0, comm);
+      if (stored) {
         ++reused;
         continue;
       }
-      const nlohmann::json record = run_sample(*plan, i, work);
-      directory.write(sample_record_name(i), record.dump(1) + "\n");
+      const nlohmann::json record = run_sample(*plan, i, work, comm);
       ++ran;
+      if (group_rank != 0) continue;
+      directory.write(sample_record_name(i), record.dump(1) + "\n");
       if (record.value("ok", false))
         core::log_verbose("sample " + std::to_string(i) + ": tensile strain " +
                           core::format_number(record["results"]["max_tensile_strain"], 4) +
@@ -137,6 +204,7 @@ int uq_command(const UqOptions& options) {
     if (reused > 0)
       core::log_verbose("rank " + std::to_string(rank) + ": " + std::to_string(reused) +
                         " samples were stored already, " + std::to_string(ran) + " run");
+    if (k > 1) MPI_Comm_free(&comm);
     std::error_code ec;
     std::filesystem::remove_all(work, ec);
     MPI_Barrier(PETSC_COMM_WORLD);
@@ -151,6 +219,11 @@ int uq_command(const UqOptions& options) {
     const nlohmann::json summary = uq_summary(*plan, records);
     directory.write("samples.csv", uq_samples_csv(*plan, records));
     directory.write_json("summary.json", summary);
+    directory.write_json(
+        "timing.json",
+        timing_json(
+            records, size, options.ranks_per_sample, ran, petsc_s,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()));
     const std::size_t finished = summary["finished"].get<std::size_t>();
     core::log_info(std::to_string(finished) + " of " +
                    std::to_string(summary["samples"].get<std::size_t>()) + " samples finished, " +
@@ -175,9 +248,18 @@ int uq_command(const UqOptions& options) {
             ", " + core::format_number(g["first_high"], 3) + "], total " +
             core::format_number(g["total"], 3) + " [" + core::format_number(g["total_low"], 3) +
             ", " + core::format_number(g["total_high"], 3) + "]");
+    std::string report_file;
+    if (options.report) {
+      try {
+        report_file = write_report(dir).string();
+      } catch (...) {
+        return report_failure(std::current_exception(), Phase::output);
+      }
+    }
     if (!options.quiet)
       std::printf("results: %s and %s\n", (dir / "samples.csv").string().c_str(),
                   (dir / "summary.json").string().c_str());
+    if (!options.quiet && !report_file.empty()) std::printf("report: %s\n", report_file.c_str());
     return finished > 0 ? core::kExitOk : core::kExitComputation;
   } catch (...) {
     return report_failure(std::current_exception(), Phase::computation);

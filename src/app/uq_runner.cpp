@@ -1,4 +1,4 @@
-// Runs a study's samples over MPI ranks (one pipeline per sample and rank), stored as they end.
+// Runs one sample of a study: its case built, solved on one rank or a group, its summary kept.
 #include "app/uq_runner.hpp"
 
 #include <algorithm>
@@ -49,8 +49,8 @@ SampleResult results_of(const nlohmann::json& s) {
 
 }  // namespace
 
-nlohmann::json run_sample(const UqPlan& plan, std::size_t i,
-                          const std::filesystem::path& work_dir) {
+nlohmann::json run_sample(const UqPlan& plan, std::size_t i, const std::filesystem::path& work_dir,
+                          MPI_Comm comm) {
   nlohmann::json record;
   record["sample"] = i;
   std::vector<std::filesystem::path> written;
@@ -69,27 +69,40 @@ nlohmann::json run_sample(const UqPlan& plan, std::size_t i,
       throw std::runtime_error(std::string("the sample's case is rejected: ") + e.message() +
                                " (key " + e.key() + ")");
     }
-    pipeline::PipelineAnalysis analysis(c->setup, PETSC_COMM_SELF);
+    const auto built = std::chrono::steady_clock::now();
+    pipeline::PipelineAnalysis analysis(c->setup, comm);
     PipelineOutputs outputs(*c, std::nullopt);
     analysis.set_observer([&outputs](const pipeline::StepRecord& r, const pipeline::Profile& p) {
       outputs.observe(r, p);
     });
+    const auto set_up = std::chrono::steady_clock::now();
     analysis.run();
     outputs.finish();
+    const auto solved = std::chrono::steady_clock::now();
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const nlohmann::json s = outputs.summary(analysis.history(), wall_s);
-    const SampleResult r = results_of(s);
-    nlohmann::json res;
-    const auto cols = result_columns();
-    const auto vals = result_values(r);
-    for (std::size_t k = 0; k < cols.size(); ++k) {
-      if (!std::isfinite(vals[k])) throw core::ComputationError("", cols[k] + " is not finite");
-      res[cols[k]] = vals[k];
-    }
-    record["results"] = res;
     record["ok"] = true;
-    record["wall_s"] = wall_s;
+    if (analysis.rank() == 0) {  // the group's rank 0 holds the gathered results
+      const nlohmann::json s = outputs.summary(analysis.history(), wall_s);
+      const SampleResult r = results_of(s);
+      nlohmann::json res;
+      const auto cols = result_columns();
+      const auto vals = result_values(r);
+      for (std::size_t k = 0; k < cols.size(); ++k) {
+        if (!std::isfinite(vals[k])) throw core::ComputationError("", cols[k] + " is not finite");
+        res[cols[k]] = vals[k];
+      }
+      record["results"] = res;
+      record["wall_s"] = wall_s;
+      // Where the sample's time went (docs/uq.md, "Speed"): reading and building its case,
+      // the solver's setup (mesh, matrix, SNES), the load steps.
+      auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+      record["timing"] = {{"case_s", seconds(start, built)},
+                          {"setup_s", seconds(built, set_up)},
+                          {"solve_s", seconds(set_up, solved)},
+                          {"newton_iterations", s.at("newton_iterations")},
+                          {"step_cuts", s.at("step_cuts")}};
+    }
   } catch (const std::exception& e) {
     record["ok"] = false;
     record["reason"] = e.what();

@@ -1,6 +1,7 @@
-// Runs a study's samples over MPI ranks (one pipeline per sample and rank), stored as they end.
+// Runs one sample of a study: its case built, solved on one rank or a group, its summary kept.
 #pragma once
 
+#include <petscsys.h>  // MPI_Comm (PETSc includes mpi.h without its C++ bindings)
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -24,10 +25,13 @@ struct SampleResult {
 const std::vector<std::string>& result_columns();
 std::vector<double> result_values(const SampleResult& r);
 
-/// Runs sample i (its case built by the plan, solved on PETSC_COMM_SELF) and returns its
-/// record: {"sample", "inputs": {column: value in its unit}, "ok", "results"} or, when its case
-/// is rejected or the solve fails, {"ok": false, "reason"}. Never throws for a sample's failure.
-nlohmann::json run_sample(const UqPlan& plan, std::size_t i, const std::filesystem::path& work_dir);
+/// Runs sample i (its case built by the plan, solved on `comm`: PETSC_COMM_SELF, or a group of
+/// ranks for a long line) and returns its record: {"sample", "inputs": {column: value in its
+/// unit}, "ok", "results"} or, when its case is rejected or the solve fails, {"ok": false,
+/// "reason"}. Collective on `comm`; the record is complete on the group's rank 0 only. Never
+/// throws for a sample's failure.
+nlohmann::json run_sample(const UqPlan& plan, std::size_t i, const std::filesystem::path& work_dir,
+                          MPI_Comm comm = MPI_COMM_SELF);
 
 /// The file of sample i's record under DIR.
 std::string sample_record_name(std::size_t i);

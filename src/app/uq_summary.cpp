@@ -127,6 +127,7 @@ nlohmann::json uq_summary(const UqPlan& plan, const std::vector<nlohmann::json>&
   for (const nlohmann::json& r : all_records)
     if (plan.row_and_variant(r.at("sample").get<std::size_t>()).second < 2) records.push_back(r);
   nlohmann::json s;
+  s["kind"] = "uq_study";  // what `aspi report` recognises the directory by
   s["title"] = study.title;
   s["study"] = study.file.string();
   s["case"] = study.case_file.string();

@@ -10,6 +10,7 @@
 
 #include "core/quantity.hpp"
 #include "uq/gaussian_copula.hpp"
+#include "uq/study_schema.hpp"
 
 namespace aspi::uq {
 
@@ -38,18 +39,15 @@ std::string unit_of(const io::InputNode& n) {
   return unit;
 }
 
-/// A marginal from `distribution:` and its parameters, in the dimension of `unit`.
+/// A marginal from `distribution:` and its parameters, in the dimension of `unit`; the keys of
+/// `n` are those `section` accepts for that distribution.
 Marginal read_marginal(const io::InputNode& n, const std::string& unit,
-                       const std::vector<std::string>& other_keys) {
+                       const io::InputSection& section) {
   const core::Dimension d = dimension_of_unit(unit);
-  const std::string kind =
-      n.choice("distribution", {"normal", "lognormal", "uniform", "truncated_normal"});
-  std::vector<std::string> keys = other_keys;
-  keys.push_back("distribution");
+  const std::string kind = section.choice(n, "distribution");
+  section.expect_keys(n, kind);
   try {
     if (kind == "normal" || kind == "lognormal") {
-      keys.insert(keys.end(), {"mean", "sd"});
-      n.expect_keys(keys);
       const double mean = n.quantity("mean", d);
       const double sd = n.quantity("sd", d);
       if (!(sd > 0.0)) n.fail("sd", "a standard deviation must be > 0");
@@ -57,14 +55,10 @@ Marginal read_marginal(const io::InputNode& n, const std::string& unit,
       return kind == "normal" ? Marginal::normal(mean, sd) : Marginal::lognormal(mean, sd);
     }
     if (kind == "uniform") {
-      keys.insert(keys.end(), {"lower", "upper"});
-      n.expect_keys(keys);
       const double lo = n.quantity("lower", d), hi = n.quantity("upper", d);
       if (!(lo < hi)) n.fail("upper", "must be greater than lower");
       return Marginal::uniform(lo, hi);
     }
-    keys.insert(keys.end(), {"mu", "sigma", "lower", "upper"});
-    n.expect_keys(keys);
     const double mu = n.quantity("mu", d), sigma = n.quantity("sigma", d);
     const double lo = n.quantity_or("lower", d, -kInf), hi = n.quantity_or("upper", d, kInf);
     if (!(sigma > 0.0)) n.fail("sigma", "a standard deviation must be > 0");
@@ -82,7 +76,7 @@ std::vector<ScalarInput> read_inputs(const io::InputNode& list) {
     const io::InputNode n = list[i];
     const std::string unit = unit_of(n);
     ScalarInput s{n.text("name"), n.text("target"), unit,
-                  read_marginal(n, unit, {"name", "target", "unit"}), n.location()};
+                  read_marginal(n, unit, uq_study_schema().section("inputs[]")), n.location()};
     for (const ScalarInput& o : out)
       if (o.name == s.name) n.fail("name", "input '" + s.name + "' is named twice");
     out.push_back(std::move(s));
@@ -130,7 +124,7 @@ std::vector<int> read_zones(const io::InputNode& n) {
 }
 
 InterfaceGroup read_interface(const io::InputNode& n) {
-  n.expect_keys({"zones", "parameters", "correlation"});
+  uq_study_schema().section("interface_parameters[]").expect_keys(n);
   InterfaceGroup g;
   g.location = n.location();
   g.zones = read_zones(n);
@@ -139,7 +133,7 @@ InterfaceGroup read_interface(const io::InputNode& n) {
     n.fail("parameters", "expected a list of model constants");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const io::InputNode p = list[i];
-    p.expect_keys({"name", "key", "unit", "sd", "lower", "upper"});
+    uq_study_schema().section("interface_parameters[].parameters[]").expect_keys(p);
     InterfaceParameter q;
     q.name = p.text("name");
     q.key = p.text("key");
@@ -171,14 +165,12 @@ FieldInput read_field(const io::InputNode& n) {
   f.key = n.text("key");
   f.unit = unit_of(n);
   f.location = n.location();
-  f.marginal = read_marginal(n, f.unit,
-                             {"name", "zone", "key", "unit", "covariance", "correlation_length",
-                              "segment_length", "energy"});
+  f.marginal = read_marginal(n, f.unit, uq_study_schema().section("fields[]"));
   const int zone = n.integer("zone");
   if (zone < 0) n.fail("zone", "a zone index is an integer >= 0");
   f.zone = zone;
   f.covariance =
-      field_covariance_from_name(n.choice("covariance", {"exponential", "squared_exponential"}));
+      field_covariance_from_name(uq_study_schema().section("fields[]").choice(n, "covariance"));
   f.correlation_length = n.quantity_in("correlation_length", dim::length, 0.0, 1e6, false);
   f.segment_length = n.quantity_in("segment_length", dim::length, 0.0, 1e6, false);
   f.energy = n.has("energy") ? n.number_in("energy", 0.5, 1.0, true, true) : 0.99;
@@ -188,17 +180,16 @@ FieldInput read_field(const io::InputNode& n) {
 }  // namespace
 
 Study read_study(const io::InputNode& root) {
-  root.expect_keys({"kind", "title", "case", "sampling", "inputs", "correlations",
-                    "interface_parameters", "fields", "limits", "confidence", "sensitivity"});
-  if (root.choice("kind", {"uq_study"}) != "uq_study") root.fail("kind", "expected uq_study");
+  const io::InputSchema& schema = uq_study_schema();
+  schema.section("").expect_keys(root);
+  if (schema.section("").choice(root, "kind") != "uq_study") root.fail("kind", "expected uq_study");
   Study s;
   s.file = root.file();
   s.title = root.text_or("title", s.file.stem().string());
   s.case_file = root.path("case");
   const io::InputNode sampling = root.at("sampling");
-  sampling.expect_keys({"method", "samples", "seed"});
-  s.method =
-      sampling_method_from_name(sampling.choice("method", {"monte_carlo", "latin_hypercube"}));
+  schema.section("sampling").expect_keys(sampling);
+  s.method = sampling_method_from_name(schema.section("sampling").choice(sampling, "method"));
   const int samples = sampling.integer("samples");
   if (samples < 1) sampling.fail("samples", "must be >= 1");
   s.samples = std::size_t(samples);
@@ -216,7 +207,7 @@ Study read_study(const io::InputNode& root) {
     for (std::size_t i = 0; i < s.inputs.size(); ++i) index[s.inputs[i].name] = Eigen::Index(i);
     for (std::size_t k = 0; k < list.size(); ++k) {
       const io::InputNode c = list[k];
-      c.expect_keys({"between", "value"});
+      schema.section("correlations[]").expect_keys(c);
       const io::InputNode pair = c.at("between");
       if (!pair.is_sequence() || pair.size() != 2)
         c.fail("between", "expected two input names, e.g. [cover, movement]");
@@ -244,7 +235,7 @@ Study read_study(const io::InputNode& root) {
   }
   if (root.has("limits")) {
     const io::InputNode l = root.at("limits");
-    l.expect_keys({"tensile_strain", "compressive_strain"});
+    schema.section("limits").expect_keys(l);
     auto read_list = [&l](const std::string& key) {
       std::vector<double> v;
       if (!l.has(key)) return v;
@@ -262,7 +253,7 @@ Study read_study(const io::InputNode& root) {
   }
   if (root.has("sensitivity")) {
     const io::InputNode n = root.at("sensitivity");
-    n.expect_keys({"resamples"});
+    schema.section("sensitivity").expect_keys(n);
     s.sensitivity.enabled = true;
     const int resamples = n.integer_or("resamples", 200);
     if (resamples < 10) n.fail("resamples", "at least 10 bootstrap resamples");

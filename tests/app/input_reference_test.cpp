@@ -15,6 +15,7 @@
 #include "drivers/case_file.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
+#include "uq/study.hpp"
 
 namespace aspi::app {
 namespace {
@@ -64,7 +65,8 @@ TEST(InputReference, BlockRoundTripsAndNeedsMarkers) {
 TEST(InputReference, KindsSelectSchemas) {
   std::set<std::string> ids;
   for (const io::InputSchema* s : input_schemas()) EXPECT_TRUE(ids.insert(s->id()).second);
-  EXPECT_EQ(ids, (std::set<std::string>{"case", "soil", "interface", "pipeline", "calibration"}));
+  EXPECT_EQ(ids, (std::set<std::string>{"case", "soil", "interface", "pipeline", "calibration",
+                                        "uq_study"}));
   const std::string pipeline = input_reference_markdown({"pipeline"});
   EXPECT_EQ(pipeline.rfind("### Pipeline cases", 0), 0u);
   EXPECT_NE(pipeline.find("`soil_zones[].axial.z50`"), std::string::npos);
@@ -158,6 +160,34 @@ const char* const kGroundStage = R"(  stages:
     - {name: move, ground_factor: 1, steps: 2}
 )";
 
+/// A study with every marginal and the optional keys (read, not run).
+const char* const kStudyVariants = R"(kind: uq_study
+title: schema coverage
+case: block_pgd_case.yaml
+sampling: {method: monte_carlo, samples: 4, seed: 2}
+confidence: 0.9
+inputs:
+  - {name: a, target: 'soil_zones[0].cover', unit: m, distribution: normal, mean: 1 m, sd: 0.1 m}
+  - {name: b, target: 'soil_zones[0].unit_weight', unit: kN/m^3, distribution: uniform,
+     lower: 17 kN/m^3, upper: 19 kN/m^3}
+  - {name: c, target: 'soil_zones[0].friction_angle', unit: deg, distribution: truncated_normal,
+     mu: 36 deg, sigma: 1 deg, lower: 30 deg, upper: 40 deg}
+correlations:
+  - {between: [a, b], value: 0.2}
+interface_parameters:
+  - zones: [0]
+    parameters:
+      - {name: d, key: friction.delta_cs, unit: deg, sd: 0.2 deg, lower: 30 deg, upper: 40 deg}
+      - {name: e, key: cns_model.A_d, sd: 0.01}
+    correlation: [[1, 0.3], [0.3, 1]]
+fields:
+  - {name: f, zone: 0, key: cover, unit: m, distribution: lognormal, mean: 1.2 m, sd: 0.1 m,
+     covariance: squared_exponential, correlation_length: 50 m, segment_length: 25 m,
+     energy: 0.95}
+limits: {tensile_strain: [0.002], compressive_strain: [0.003]}
+sensitivity: {resamples: 50}
+)";
+
 TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
   for (const io::InputSchema* s : input_schemas())
     for (const io::InputSection& sec : s->sections()) sec.reset_usage();
@@ -189,6 +219,12 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
       io::InputNode::from_string(pipeline_case(bilinear, "length: 60 m\n", kTableHistory), cases));
   read_pipeline_case(
       io::InputNode::from_string(pipeline_case(ramberg, kOtherRoot, kGroundStage), cases));
+
+  for (const fs::path& f : yaml_files(kSource / "cases/uq"))
+    if (io::InputNode::load_file(f).text("kind") == "uq_study") uq::read_study_file(f);
+  // The marginals and keys the shipped studies leave out.
+  uq::read_study(
+      io::InputNode::from_string(kStudyVariants, (kSource / "cases/uq/x.yaml").string()));
 
   // dem.numerics, which the stored specs leave at its defaults.
   const fs::path spec = fs::temp_directory_path() / "aspi_schema_coverage_spec.yaml";

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "process/summary_compare.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -112,22 +114,27 @@ TEST(UqStudy, BlockPgdExceedanceMatchesOrourkeNordbergQuadrature) {
       0);
   const nlohmann::json s = nlohmann::json::parse(read_text(dir / "out" / "summary.json"));
   EXPECT_EQ(s["failed"].get<int>(), 0);
-  // Per sample: the pipeline strain against the closed form, within 2 %. The 1 m elements
-  // resolve the movement-controlled strain from below (-0.7 % at |delta| = 34 mm, -1.5 % at
-  // 10 mm; the slip length shrinks with the movement, so below 10 mm it is not compared); where
-  // the block length governs the two agree but near the crossing of the two branches (0.35 %).
+  // Per sample: the pipeline strain against the closed form, within 2 %. The 2 m elements
+  // resolve the movement-controlled strain from below (-1.0 % at |delta| = 40 mm, -1.6 % at
+  // 20 mm, -2.3 % at 10 mm: the element strain lies about 0.6 h t_u/EA under the peak at the
+  // block's edge; the slip length shrinks with the movement, so below 20 mm it is not compared);
+  // where the block length governs the two agree but near the crossing of the two branches.
   int movement_controlled = 0, length_controlled = 0;
   for (const auto& row : read_csv(dir / "out" / "samples.csv")) {
     const double H = std::stod(row.at("cover_m")), delta = std::stod(row.at("movement_m"));
     const double eps = std::stod(row.at("max_tensile_strain"));
     const bool by_movement = std::sqrt(std::abs(delta) * EA() / t_u(H)) < kBlock / 2;
     (by_movement ? movement_controlled : length_controlled)++;
-    if (std::abs(delta) > 0.01)
+    if (std::abs(delta) > 0.02)
       EXPECT_NEAR(eps / block_strain(H, delta), 1.0, 0.02) << "H " << H << " delta " << delta;
   }
-  EXPECT_GT(movement_controlled, 100);  // both branches of the closed form are exercised
-  EXPECT_GT(length_controlled, 100);
-  // The probability of exceedance: the quadrature's inside aspi's 95 % Monte Carlo interval.
+  EXPECT_EQ(movement_controlled + length_controlled, 2000);
+  EXPECT_GT(movement_controlled, 200);  // both branches of the closed form are exercised
+  EXPECT_GT(length_controlled, 200);
+  // The probability of exceedance: the quadrature's inside aspi's 95 % Monte Carlo interval at
+  // 2,000 samples. The mesh's strain deficit in the movement branch moves the probability by
+  // -0.007 at 5e-4 and -0.004 at 6e-4 (the quadrature with that deficit), a third of the
+  // intervals' half-widths (0.021, 0.013).
   int checked = 0;
   for (const auto& e : s["exceedance"]) {
     if (e["quantity"] == "max_utilisation") continue;
@@ -161,14 +168,12 @@ std::pair<double, double> first_and_total(const std::vector<double>& fA,
 }
 
 TEST(UqStudy, SobolIndicesOfTheBlockPgdMatchTheClosedFormOnTheSameDesign) {
-  // The pick-freeze design of 128 base rows (512 runs) on 2 m elements: the indices of aspi's
-  // governing strain against those of the closed form evaluated at the same drawn inputs. They
-  // differ by the strain's mesh error alone (about 1 % at 2 m, which moves the indices by about
-  // 0.02); the estimators themselves are verified on Ishigami (tests/uq).
+  // The pick-freeze design of 128 base rows (512 runs) on the case's 2 m elements: the indices of
+  // aspi's governing strain against those of the closed form evaluated at the same drawn inputs.
+  // They differ by the strain's mesh error alone (about 1 % at 2 m, which moves the indices by
+  // about 0.02); the estimators themselves are verified on Ishigami (tests/uq).
   const fs::path dir = fresh_dir("sobol");
   std::string c = read_text(ASPI_SOURCE_DIR "/cases/uq/block_pgd_case.yaml");
-  const std::string mesh = "element_size: 1 m";
-  c.replace(c.find(mesh), mesh.size(), "element_size: 2 m");
   std::ofstream(dir / "case.yaml") << c;
   std::ofstream(dir / "study.yaml")
       << "kind: uq_study\ncase: case.yaml\n"
@@ -216,7 +221,7 @@ TEST(UqStudy, SobolIndicesOfTheBlockPgdMatchTheClosedFormOnTheSameDesign) {
 /// A small Latin-hypercube study of the block case on coarse elements (seconds).
 fs::path write_small_study(const fs::path& dir, const std::string& correlation = "0.3") {
   std::string c = read_text(ASPI_SOURCE_DIR "/cases/uq/block_pgd_case.yaml");
-  const std::string mesh = "element_size: 1 m";
+  const std::string mesh = "element_size: 2 m";
   c.replace(c.find(mesh), mesh.size(), "element_size: 10 m");
   std::ofstream(dir / "case.yaml") << c;
   std::ofstream(dir / "study.yaml")
@@ -235,7 +240,7 @@ fs::path write_small_study(const fs::path& dir, const std::string& correlation =
   return dir / "study.yaml";
 }
 
-TEST(UqStudy, OneAndTwoRanksGiveTheSameSamplesAndAStoppedStudyContinues) {
+TEST(UqStudy, OneRankTwoRanksAndAGroupOfTwoGiveTheSameSamplesAndAStoppedStudyContinues) {
   const fs::path dir = fresh_dir("ranks");
   const fs::path study = write_small_study(dir);
   ASSERT_EQ(run(kAspi + " uq " + study.string() + " --out " + (dir / "one").string() + " -q"), 0);
@@ -246,6 +251,33 @@ TEST(UqStudy, OneAndTwoRanksGiveTheSameSamplesAndAStoppedStudyContinues) {
   EXPECT_EQ(read_csv(dir / "one" / "samples.csv").size(), 9u);
   EXPECT_EQ(csv, read_text(dir / "two" / "samples.csv"));
   EXPECT_EQ(read_text(dir / "one" / "summary.json"), read_text(dir / "two" / "summary.json"));
+  // One group of two ranks solving each sample together (a PETSc sub-communicator): the same
+  // inputs exactly, the same results to round-off of the parallel assembly.
+  ASSERT_EQ(run(kMpirun + kAspi + " uq " + study.string() + " --out " + (dir / "group").string() +
+                " --ranks-per-sample 2 -q"),
+            0);
+  const auto one_rows = read_csv(dir / "one" / "samples.csv");
+  const auto group_rows = read_csv(dir / "group" / "samples.csv");
+  ASSERT_EQ(group_rows.size(), one_rows.size());
+  for (std::size_t r = 0; r < one_rows.size(); ++r)
+    for (const auto& [column, text] : one_rows[r]) {
+      if (column.rfind("max_", 0) != 0) {
+        EXPECT_EQ(group_rows[r].at(column), text) << "row " << r << " " << column;
+        continue;
+      }
+      const double a = std::stod(text), b = std::stod(group_rows[r].at(column));
+      EXPECT_LE(std::abs(a - b), 1e-8 * std::abs(a) + 1e-300) << "row " << r << " " << column;
+    }
+  int compared = 0;
+  aspi::test::expect_same_summary(nlohmann::json::parse(read_text(dir / "one" / "summary.json")),
+                                  nlohmann::json::parse(read_text(dir / "group" / "summary.json")),
+                                  "summary", compared);
+  EXPECT_GT(compared, 30);
+  // A group size that does not divide the ranks is bad input: exit 2, nothing written.
+  EXPECT_EQ(run(kAspi + " uq " + study.string() + " --out " + (dir / "bad").string() +
+                " --ranks-per-sample 2 -q 2>/dev/null"),
+            2);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
   // Stop: samples 2 and 7 and the documents are gone, as if the study had been killed.
   for (const char* f :
        {"samples/sample_000002.json", "samples/sample_000007.json", "samples.csv", "summary.json"})
