@@ -5,8 +5,9 @@
 #   hand-calibrated rough set carries no fit covariance; the standard deviations are those of the
 #   DEM fit of the same surface (models/interfaces/fujian_sand_rough_dem.yaml, provenance:
 #   delta_cs +- 0.25 deg, h_hat +- 3.9 %, A_d +- 1.8 %), taken relative for h_hat and A_d. The
-#   model files do not store the fit's correlations: they are left independent here; replace the
-#   `correlation` matrix by the one `aspi calibrate` prints in calibration.md.
+#   shipped model files predate the `fit` block that aspi calibrate now writes (docs/uq.md), so
+#   the correlations are left independent here; with a refitted model give
+#   `correlation: from_model` (and leave out `sd`) to draw from the fit's own normal.
 # - the cover along the line: a normal field (1.2 m, sd 0.1 m) with an exponential correlation
 #   of 50 m correlation length, on 25 m segments;
 # - the slide's movement: lognormal, mean 0.3 m, sd 0.1 m.

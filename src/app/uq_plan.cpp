@@ -135,11 +135,58 @@ UqPlan::UqPlan(uq::Study study, std::size_t samples)
       it.model_texts.push_back(read_text(file));
     }
     const YAML::Node first = YAML::Load(it.model_texts.front());
+    // The model's fit statistics (aspi calibrate's `fit` block), for an sd or correlation the
+    // study takes from the model: the entry of each parameter's key.
+    const YAML::Node fit = first["fit"];
+    std::vector<int> fit_index(group.parameters.size(), -1);
+    for (std::size_t j = 0; j < group.parameters.size(); ++j) {
+      if (group.parameters[j].sd > 0.0 && !group.correlation_from_model) continue;
+      const io::InputNode pn = at.at("parameters")[j];
+      if (!fit || !fit["parameters"] || !fit["parameters"].IsSequence())
+        pn.fail(group.parameters[j].sd > 0.0 ? "key" : "sd",
+                it.model_files.front().string() +
+                    " has no `fit` block (aspi calibrate writes one): give `sd` and the "
+                    "`correlation` matrix in the study");
+      for (std::size_t e = 0; e < fit["parameters"].size(); ++e)
+        if (fit["parameters"][e]["key"] &&
+            fit["parameters"][e]["key"].as<std::string>() == group.parameters[j].key)
+          fit_index[j] = int(e);
+      if (fit_index[j] < 0)
+        pn.fail("key", "the `fit` of " + it.model_files.front().string() + " has no entry of '" +
+                           group.parameters[j].key + "'");
+    }
+    Eigen::MatrixXd correlation = group.correlation;
+    if (group.correlation_from_model) {
+      try {
+        for (std::size_t a = 0; a < group.parameters.size(); ++a)
+          for (std::size_t b = 0; b < group.parameters.size(); ++b)
+            correlation(Eigen::Index(a), Eigen::Index(b)) =
+                fit["correlation"][std::size_t(fit_index[a])][std::size_t(fit_index[b])]
+                    .as<double>();
+      } catch (const YAML::Exception&) {
+        at.fail("correlation", "the `fit.correlation` of " + it.model_files.front().string() +
+                                   " is not a matrix of its fitted constants");
+      }
+    }
     std::vector<std::string> names;
     std::vector<double> sd, lower, upper;
     for (std::size_t j = 0; j < group.parameters.size(); ++j) {
       const uq::InterfaceParameter& p = group.parameters[j];
       const io::InputNode pn = at.at("parameters")[j];
+      double sd_j = p.sd;
+      if (!(sd_j > 0.0)) {
+        const YAML::Node e = fit["parameters"][std::size_t(fit_index[j])]["sd"];
+        try {
+          sd_j = read_value(e, p.unit);
+        } catch (const std::exception&) {
+          pn.fail("sd", "the `fit` of " + it.model_files.front().string() + " gives '" + p.key +
+                            "' no standard deviation in " +
+                            (p.unit.empty() ? std::string("plain numbers") : p.unit) +
+                            " (`none`: the data do not determine it); give `sd`");
+        }
+        if (!(sd_j > 0.0) || !std::isfinite(sd_j))
+          pn.fail("sd", "the model's standard deviation of '" + p.key + "' is not > 0");
+      }
       const YAML::Node v = find_case_node(YAML::Clone(first), p.key);
       double m = 0.0;
       try {
@@ -153,11 +200,15 @@ UqPlan::UqPlan(uq::Study study, std::size_t samples)
         pn.fail("lower", "the model's value " + value_text(m, p.unit) + " lies outside the bounds");
       names.push_back(p.name);
       mean.push_back(m);
-      sd.push_back(p.sd);
+      sd.push_back(sd_j);
       lower.push_back(p.lower);
       upper.push_back(p.upper);
     }
-    it.normal.emplace(names, mean, sd, group.correlation, lower, upper);
+    try {
+      it.normal.emplace(names, mean, sd, correlation, lower, upper);
+    } catch (const std::invalid_argument& e) {
+      at.fail("correlation", e.what());
+    }
     interfaces_.push_back(std::move(it));
   }
   // Fields: the zone's extent split into segments; one expansion per field.

@@ -30,6 +30,52 @@ std::string quoted(const std::string& s) {
   return o + "\"";
 }
 
+/// The key path of a fitted constant in the model file, "none" when no single key holds it
+/// (band_thickness is written as the band_thickness_d50 pair; de_Gamma_s in an inline soil).
+std::string model_key(const std::string& name) {
+  if (name == "delta_cs") return "friction.delta_cs";
+  if (name == "kappa_int") return "unsaturated.kappa_int";
+  if (name == "c_s") return "unsaturated.capillary_cohesion";
+  if (name == "h_b") return "unsaturated.hardening_stiffening";
+  if (name == "t_b") return "unsaturated.band_thickening";
+  if (name == "c_int") return "cns_model.cohesion";
+  if (name == "band_thickness" || name == "de_Gamma_s") return "none";
+  return "cns_model." + name;
+}
+
+/// The `fit` block: each fitted constant's key, value and standard deviation in the unit its key
+/// holds, and the fit's correlation matrix, so that a probabilistic study can draw the constants
+/// from the fit's asymptotic normal (Seber & Wild 1989, ch. 5; docs/uq.md).
+std::string fit_block(const CalibrationResult& r) {
+  std::ostringstream o;
+  o << "fit:\n  source: \"aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 "
+       "(J^T J)^-1 (none: not determined by the data); the values are this file's keys\"\n";
+  o << "  parameters:\n";
+  for (const ParameterOutcome& q : r.parameters) {
+    const std::string u = parameter_unit(q.spec.name);
+    const std::string unit = u.empty() ? "" : " " + u;
+    o << "    - {name: " << q.spec.name << ", key: " << model_key(q.spec.name)
+      << ", value: " << num(to_display_unit(q.spec.name, q.value)) << unit << ", sd: "
+      << (std::isfinite(q.std_dev) ? num(to_display_unit(q.spec.name, q.std_dev)) + unit
+                                   : std::string("none"))
+      << "}\n";
+  }
+  o << "  correlation:\n";
+  const std::size_t n = r.parameters.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    o << "    - [";
+    for (std::size_t b = 0; b < n; ++b) {
+      // Written from the upper triangle so the matrix is symmetric as written.
+      const double v = a == b ? 1.0 : r.fit.correlation[std::min(a, b)][std::max(a, b)];
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.4g", std::isfinite(v) ? v : 0.0);
+      o << (b ? ", " : "") << buf;
+    }
+    o << "]\n";
+  }
+  return o.str();
+}
+
 }  // namespace
 
 std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult& r,
@@ -177,6 +223,8 @@ std::string model_file_text(const CalibrationSpec& spec, const CalibrationResult
                              : "start model")
       << "\n";
   }
+  // Last, so that everything above is written exactly as before the block existed.
+  if (!r.parameters.empty() && r.fit.correlation.size() == r.parameters.size()) o << fit_block(r);
   return o.str();
 }
 

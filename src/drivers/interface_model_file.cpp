@@ -75,6 +75,34 @@ double cnl_peak_ratio(const interface::CnsInterfaceParameters& p, double sigma_n
   return best;
 }
 
+/// The `fit` block's shape: a named entry per constant and a p x p correlation matrix
+/// (symmetric, unit diagonal, entries in [-1, 1]). The model itself does not use it.
+void check_fit(const io::InputSchema& schema, const io::InputNode& fit) {
+  schema.section("fit").expect_keys(fit);
+  const io::InputNode list = fit.at("parameters");
+  if (!list.is_sequence() || list.size() == 0)
+    fit.fail("parameters", "expected a list of the fitted constants");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    schema.section("fit.parameters[]").expect_keys(list[i]);
+    for (const char* k : {"name", "key", "value", "sd"}) list[i].text(k);
+  }
+  const std::size_t n = list.size();
+  const io::InputNode r = fit.at("correlation");
+  if (!r.is_sequence() || r.size() != n)
+    fit.fail("correlation", "expected " + std::to_string(n) + " rows, one per fitted constant");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!r[i].is_sequence() || r[i].size() != n)
+      r.fail("", "row " + std::to_string(i + 1) + " must hold " + std::to_string(n) + " numbers");
+    for (std::size_t j = 0; j < n; ++j) {
+      const double v = r[i][j].as_number();
+      if (!(v >= -1.0 && v <= 1.0) || (i == j && v != 1.0) || v != r[j][i].as_number())
+        r[i][j].fail("",
+                     "a correlation matrix is symmetric with a unit diagonal and entries "
+                     "in [-1, 1]");
+    }
+  }
+}
+
 }  // namespace
 
 InterfaceDefinition read_interface_model(const io::InputNode& node) {
@@ -169,6 +197,7 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   } catch (const std::invalid_argument& e) {
     node.fail("cns_model", e.what());
   }
+  if (auto fit = node.find("fit")) check_fit(schema, *fit);
   return d;
 }
 

@@ -85,6 +85,9 @@ io::InputSchema build_interface() {
            "measured interface friction angles (`friction.*`); absent: f_R phi of the soil"},
           {"cns_model", "mapping", "required", "constants of the CNS interface model"},
           {"unsaturated", "mapping", "none", "unsaturated interface constants"},
+          {"fit", "mapping", "none",
+           "the calibration's fit statistics (`fit.*`, written by `aspi calibrate`): the "
+           "asymptotic normal of the fitted constants that `aspi uq` draws from"},
       }));
   s.push_back(InputSection(
       "surface", "",
@@ -148,6 +151,28 @@ io::InputSchema build_interface() {
                         "t_b: the band thickens as the bridges shrink, t_s S_r^(-t_b), in [0, 1]"},
                        {"source", "text", "none", "where the values come from"},
                    }));
+  s.push_back(InputSection(
+      "fit", "",
+      {
+          {"source", "text", "none", "what the statistics are"},
+          {"parameters", "list", "required",
+           "the fitted constants (`fit.parameters[].*`), in the order of the matrix"},
+          {"correlation", "list", "required",
+           "their p x p correlation matrix (rows; symmetric, unit diagonal, entries in [-1, 1])"},
+      },
+      "The fitted values themselves are the model's keys; `fit` only records their statistics "
+      "and is not read by the model."));
+  s.push_back(InputSection(
+      "fit.parameters[]", "",
+      {
+          {"name", "text", "required", "the fitted constant (aspi calibrate's name)"},
+          {"key", "text", "required",
+           "its key path in this file (friction.delta_cs, cns_model.h_hat, ...), `none` when no "
+           "single key holds it (band_thickness: the band_thickness_d50 pair)"},
+          {"value", "text", "required", "the fitted value in the key's unit (as the key holds it)"},
+          {"sd", "text", "required",
+           "its standard deviation in that unit, or `none` where the data do not determine it"},
+      }));
   return io::InputSchema(
       "interface", "Interface model files (`models/interfaces/*.yaml`)",
       "Named by a case's `interface:` or a pipeline zone's `axial.model:` (a path or inline). "

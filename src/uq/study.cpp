@@ -139,15 +139,22 @@ InterfaceGroup read_interface(const io::InputNode& n) {
     q.key = p.text("key");
     q.unit = unit_of(p);
     const core::Dimension d = dimension_of_unit(q.unit);
-    q.sd = p.quantity("sd", d);
-    if (!(q.sd > 0.0) || !std::isfinite(q.sd)) p.fail("sd", "must be finite and > 0");
+    if (p.has("sd")) {
+      q.sd = p.quantity("sd", d);
+      if (!(q.sd > 0.0) || !std::isfinite(q.sd)) p.fail("sd", "must be finite and > 0");
+    }
     q.lower = p.quantity_or("lower", d, -kInf);
     q.upper = p.quantity_or("upper", d, kInf);
     if (!(q.lower < q.upper)) p.fail("upper", "must be greater than lower");
     q.location = p.location();
     g.parameters.push_back(q);
   }
-  g.correlation = read_matrix(n, "correlation", g.parameters.size());
+  g.correlation_from_model = n.has("correlation") && n.at("correlation").is_scalar() &&
+                             n.text("correlation") == "from_model";
+  g.correlation = g.correlation_from_model
+                      ? Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(g.parameters.size()),
+                                                  static_cast<Eigen::Index>(g.parameters.size()))
+                      : read_matrix(n, "correlation", g.parameters.size());
   return g;
 }
 

@@ -30,7 +30,7 @@ struct InterfaceParameter {
   std::string name;
   std::string key;  ///< key path inside the model file, e.g. "friction.delta_cs"
   std::string unit;
-  double sd = 0.0;                  ///< standard deviation of the fit (SI)
+  double sd = 0.0;  ///< standard deviation of the fit (SI); 0: the model file's `fit` gives it
   double lower = 0.0, upper = 0.0;  ///< parameter bounds (SI)
   core::SourceLocation location;
 };
@@ -39,7 +39,8 @@ struct InterfaceParameter {
 struct InterfaceGroup {
   std::vector<int> zones;  ///< soil zones whose `axial.model` is replaced per sample
   std::vector<InterfaceParameter> parameters;
-  Eigen::MatrixXd correlation;  ///< identity when not given
+  Eigen::MatrixXd correlation;          ///< identity when not given
+  bool correlation_from_model = false;  ///< `correlation: from_model`: the model file's `fit`
   core::SourceLocation location;
 };
 

@@ -111,8 +111,9 @@ io::InputSchema build() {
           {"parameters", "list", "required",
            "the model constants (`interface_parameters[].parameters[].*`); their means are the "
            "model file's values"},
-          {"correlation", "list", "identity",
-           "p x p correlation matrix of the constants (the calibration's), positive definite"},
+          {"correlation", "list or `from_model`", "identity",
+           "p x p correlation matrix of the constants (the calibration's), positive definite; "
+           "`from_model`: the model file's `fit.correlation` (written by aspi calibrate)"},
       }));
   s.push_back(InputSection(
       "interface_parameters[].parameters[]", "",
@@ -120,7 +121,9 @@ io::InputSchema build() {
           {"name", "text", "required", "the constant's name (column of samples.csv)"},
           {"key", "text", "required", "key path in the model file, e.g. friction.delta_cs"},
           {"unit", "text", "none (plain numbers)", "unit of the value, e.g. deg"},
-          {"sd", "in `unit`", "required", "standard deviation of the fit, finite and > 0"},
+          {"sd", "in `unit`", "the model's `fit`",
+           "standard deviation of the fit, finite and > 0; absent: the model file's "
+           "`fit.parameters[]` entry of this `key`"},
           {"lower", "in `unit`", "-inf", "lower bound of the truncation"},
           {"upper", "in `unit`", "+inf", "upper bound of the truncation, > lower"},
       }));

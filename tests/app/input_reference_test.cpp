@@ -220,6 +220,17 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
   read_pipeline_case(
       io::InputNode::from_string(pipeline_case(ramberg, kOtherRoot, kGroundStage), cases));
 
+  // The `fit` block aspi calibrate appends (no shipped model has one yet).
+  drivers::read_interface_model(io::InputNode::from_string(
+      "kind: interface\nname: x\nsoil: ../soils/fujian_sand_dense.yaml\n"
+      "surface: {name: s, R_max: 0.38 mm, hardness_HRA: 59}\n"
+      "cns_model: {k_t: 2e4 kPa/mm, k_n: 400 kPa/mm, n_e: 1, h_hat: 59, A_d: 0.3, n_d: 20,\n"
+      "  n_b: 2.4, c_alpha: 500 1/m, A_z: 0.3, c_zeta: 2e4 1/m, de_zeta: 0.18, psi_formed: 0.05,\n"
+      "  band_thickness_d50: {smooth: 34, rough: 34}}\n"
+      "fit:\n  source: test\n  parameters:\n"
+      "    - {name: h_hat, key: cns_model.h_hat, value: 59, sd: 2}\n"
+      "  correlation: [[1]]\n",
+      (kSource / "models/interfaces/x.yaml").string()));
   for (const fs::path& f : yaml_files(kSource / "cases/uq"))
     if (io::InputNode::load_file(f).text("kind") == "uq_study") uq::read_study_file(f);
   // The marginals and keys the shipped studies leave out.

@@ -123,5 +123,75 @@ TEST_F(UqPlanTest, TargetsTheCaseDoesNotHaveAreInputErrors) {
   EXPECT_THROW(UqPlan(uq::read_study_file(study(text)), 0), core::InputError);
 }
 
+/// An interface model with aspi calibrate's `fit` block (sd and correlation of two constants).
+std::string model_with_fit(bool fit) {
+  std::string m =
+      "kind: interface\nname: fitted\nsoil: " ASPI_SOURCE_DIR
+      "/models/soils/fujian_sand_dense.yaml\n"
+      "surface: {name: s, R_max: 0.38 mm, hardness_HRA: 59}\n"
+      "friction: {delta_peak: 49.7 deg, delta_cs: 34 deg}\n"
+      "cns_model: {k_t: 2e4 kPa/mm, k_n: 400 kPa/mm, n_e: 1, h_hat: 59.3, A_d: 0.29,\n"
+      "  n_d: 20, n_b: 2.4, c_alpha: 500 1/m, A_z: 0.3, c_zeta: 2e4 1/m, de_zeta: 0.18,\n"
+      "  psi_formed: 0.05, band_thickness_d50: {smooth: 34, rough: 34}}\n";
+  if (fit)
+    m += "fit:\n  parameters:\n"
+         "    - {name: delta_cs, key: friction.delta_cs, value: 34 deg, sd: 0.25 deg}\n"
+         "    - {name: k_t, key: cns_model.k_t, value: 2e4 kPa/mm, sd: none}\n"
+         "    - {name: h_hat, key: cns_model.h_hat, value: 59.3, sd: 2.3}\n"
+         "  correlation: [[1, 0, -0.6], [0, 1, 0], [-0.6, 0, 1]]\n";
+  return m;
+}
+
+const char* kInterfaceStudy = R"(kind: uq_study
+case: case.yaml
+sampling: {method: monte_carlo, samples: 8, seed: 5}
+interface_parameters:
+  - zones: [0]
+    parameters:
+      - {name: delta_cs, key: friction.delta_cs, unit: deg, SD_DELTA lower: 30 deg, upper: 37 deg}
+      - {name: h_hat, key: cns_model.h_hat, SD_H lower: 1, upper: 200}
+    CORRELATION
+)";
+
+TEST_F(UqPlanTest, InterfaceStatisticsComeFromTheModelsFitBlock) {
+  std::string c = kCase;
+  const std::string axial =
+      "axial: {law: ala_bilinear, coating: fusion_bonded_epoxy, slip_displacement: 3 mm}";
+  c.replace(c.find(axial), axial.size(), "axial: {law: interface, model: model.yaml}");
+  std::ofstream(dir_ / "case.yaml") << c;
+  std::ofstream(dir_ / "model.yaml") << model_with_fit(true);
+  auto text = [](const std::string& sd_delta, const std::string& sd_h, const std::string& r) {
+    std::string t = kInterfaceStudy;
+    t.replace(t.find("SD_DELTA "), 9, sd_delta);
+    t.replace(t.find("SD_H "), 5, sd_h);
+    t.replace(t.find("CORRELATION"), 11, r);
+    return t;
+  };
+  // From the model: the sd of each key's entry and the submatrix of the two constants.
+  const UqPlan from_model(uq::read_study_file(study(text("", "", "correlation: from_model"))), 0);
+  const UqPlan given(uq::read_study_file(study(text("sd: 0.25 deg, ", "sd: 2.3, ",
+                                                    "correlation: [[1, -0.6], [-0.6, 1]]"))),
+                     0);
+  const UqPlan independent(uq::read_study_file(study(text("", "", ""))), 0);
+  bool differs = false;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const std::vector<SampleValue> a = from_model.values(i), b = given.values(i),
+                                   u = independent.values(i);
+    ASSERT_EQ(a.size(), 2u);
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].si, b[k].si) << i << " " << k;
+    differs = differs || u[1].si != a[1].si;  // the correlation changes h_hat's draws
+  }
+  EXPECT_TRUE(differs);
+  // A model without the block: the study must give the sd.
+  std::ofstream(dir_ / "model.yaml") << model_with_fit(false);
+  try {
+    UqPlan plan(uq::read_study_file(study(text("", "sd: 2.3, ", ""))), 0);
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.key(), "interface_parameters[0].parameters[0].sd") << e.what();
+    EXPECT_NE(std::string(e.what()).find("no `fit` block"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace aspi::app

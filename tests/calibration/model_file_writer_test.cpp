@@ -4,9 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 
 #include "calibration/model_file_writer.hpp"
 #include "calibration/model_parameters.hpp"
+#include "core/errors.hpp"
 #include "io/input_node.hpp"
 
 namespace {
@@ -70,6 +73,71 @@ TEST(ModelFileWriter, WritesAModelThatReadsBackWithTheFittedConstants) {
   EXPECT_NE(provenance.find("abc123"), std::string::npos);
   EXPECT_NE(provenance.find("n_b 1.75 +- 0.1"), std::string::npos) << provenance;
   fs::remove_all(out.parent_path());
+}
+
+// The fit's statistics: a `fit` block after everything else, with each constant's key, value
+// and sd in the key's unit and the correlation matrix; the text above it (the fitted values) is
+// byte for byte what the writer writes without the statistics.
+TEST(ModelFileWriter, WritesTheFitsCorrelationsAfterTheUnchangedModel) {
+  const calibration::CalibrationSpec spec = rough_spec("test_model");
+  calibration::CalibrationResult r;
+  r.commit = "abc123";
+  r.date = "2026-12-13T00:00:00Z";
+  r.fitted = spec.start;
+  calibration::set_parameter(r.fitted, "delta_cs", 36.0 * M_PI / 180.0);
+  calibration::set_parameter(r.fitted, "h_hat", 12.5);
+  calibration::set_parameter(r.fitted, "k_t", 1234e6);
+  r.parameters.push_back({{"delta_cs", 0.6, 0.5, 0.7}, 36.0 * M_PI / 180.0, 0.25 * M_PI / 180.0});
+  r.parameters.push_back({{"h_hat", 10.0, 1.0, 200.0}, 12.5, 0.4});
+  r.parameters.push_back({{"k_t", 1e9, 1e8, 2e9}, 1234e6, std::numeric_limits<double>::infinity()});
+  const fs::path plain = write_model(spec, r, "aspi_model_writer_fit_plain");
+  r.fit.correlation = {{1.0, -0.62, 0.0}, {-0.62, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+  const fs::path out = write_model(spec, r, "aspi_model_writer_fit");
+  std::ifstream a(plain), b(out);
+  const std::string without((std::istreambuf_iterator<char>(a)), {});
+  const std::string with((std::istreambuf_iterator<char>(b)), {});
+  ASSERT_EQ(with.compare(0, without.size(), without), 0) << "the model above the block changed";
+  EXPECT_EQ(with.substr(without.size(), 5), "fit:\n");
+  const auto d = read_model(out);  // the reader takes the block and checks its shape
+  EXPECT_NEAR(d.parameters.h * d.parameters.t_s, 12.5, 1e-4);
+  const io::InputNode fit = io::InputNode::load_file(out).at("fit");
+  const io::InputNode p = fit.at("parameters");
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].text("key"), "friction.delta_cs");
+  EXPECT_EQ(p[0].text("value"), "36 deg");
+  EXPECT_EQ(p[0].text("sd"), "0.25 deg");
+  EXPECT_EQ(p[1].text("key"), "cns_model.h_hat");
+  EXPECT_EQ(p[1].text("sd"), "0.4");
+  EXPECT_EQ(p[2].text("sd"), "none");  // not determined by the data
+  EXPECT_DOUBLE_EQ(fit.at("correlation")[0][1].as_number(), -0.62);
+  EXPECT_DOUBLE_EQ(fit.at("correlation")[1][0].as_number(), -0.62);
+  fs::remove_all(plain.parent_path());
+  fs::remove_all(out.parent_path());
+}
+
+TEST(ModelFileWriter, ReaderRefusesAFitBlockWhoseMatrixIsNotACorrelation) {
+  const std::string model =
+      "kind: interface\nname: x\nsoil: " ASPI_SOURCE_DIR
+      "/models/soils/fujian_sand_dense.yaml\n"
+      "surface: {name: s, R_max: 0.38 mm, hardness_HRA: 59}\n"
+      "cns_model: {k_t: 2e4 kPa/mm, k_n: 400 kPa/mm, n_e: 1, h_hat: 59, A_d: 0.3, n_d: 20,\n"
+      "  n_b: 2.4, c_alpha: 500 1/m, A_z: 0.3, c_zeta: 2e4 1/m, de_zeta: 0.18, psi_formed: 0.05,\n"
+      "  band_thickness_d50: {smooth: 34, rough: 34}}\n"
+      "fit:\n  parameters:\n"
+      "    - {name: h_hat, key: cns_model.h_hat, value: 59, sd: 2}\n"
+      "    - {name: A_d, key: cns_model.A_d, value: 0.3, sd: 0.01}\n";
+  const std::string file = (fs::temp_directory_path() / "fit.yaml").string();
+  EXPECT_NO_THROW(drivers::read_interface_model(
+      io::InputNode::from_string(model + "  correlation: [[1, 0.5], [0.5, 1]]\n", file)));
+  EXPECT_THROW(drivers::read_interface_model(io::InputNode::from_string(
+                   model + "  correlation: [[1, 0.5], [0.4, 1]]\n", file)),
+               core::InputError);
+  EXPECT_THROW(drivers::read_interface_model(io::InputNode::from_string(
+                   model + "  correlation: [[1, 1.5], [1.5, 1]]\n", file)),
+               core::InputError);
+  EXPECT_THROW(drivers::read_interface_model(
+                   io::InputNode::from_string(model + "  correlation: [[1, 0.5]]\n", file)),
+               core::InputError);
 }
 
 // Suction constants: a retention curve fitted to the DEM and a fitted de_Gamma_s are soil
