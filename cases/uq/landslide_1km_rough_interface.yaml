@@ -4,10 +4,10 @@
 #   drawn from a normal around the model's values, truncated to the calibration bounds. The
 #   hand-calibrated rough set carries no fit covariance; the standard deviations are those of the
 #   DEM fit of the same surface (models/interfaces/fujian_sand_rough_dem.yaml, provenance:
-#   delta_cs +- 0.25 deg, h_hat +- 3.9 %, A_d +- 1.8 %), taken relative for h_hat and A_d. The
-#   shipped model files predate the `fit` block that aspi calibrate now writes (docs/uq.md), so
-#   the correlations are left independent here; with a refitted model give
-#   `correlation: from_model` (and leave out `sd`) to draw from the fit's own normal.
+#   delta_cs +- 0.25 deg, h_hat +- 3.9 %, A_d +- 1.8 %), taken relative for h_hat and A_d, and
+#   so are the correlations (that file's `fit.correlation`: delta_cs-h_hat -0.055, delta_cs-A_d
+#   +0.84, h_hat-A_d -0.20). A study of the DEM set itself gives `correlation: from_model` and
+#   leaves out `sd` (docs/uq.md).
 # - the cover along the line: a normal field (1.2 m, sd 0.1 m) with an exponential correlation
 #   of 50 m correlation length, on 25 m segments;
 # - the slide's movement: lognormal, mean 0.3 m, sd 0.1 m.
@@ -33,6 +33,10 @@ interface_parameters:
       - {name: delta_cs, key: friction.delta_cs, unit: deg, sd: 0.25 deg, lower: 30 deg, upper: 37 deg}
       - {name: h_hat, key: cns_model.h_hat, sd: 0.23, lower: 1, upper: 200}
       - {name: A_d, key: cns_model.A_d, sd: 0.018, lower: 0.1, upper: 2}
+    correlation:
+      - [1, -0.05452, 0.8413]
+      - [-0.05452, 1, -0.196]
+      - [0.8413, -0.196, 1]
 fields:
   - name: cover
     zone: 0

@@ -27,3 +27,23 @@ cns_model:
   psi_formed: 0.05
   band_thickness_d50: {smooth: 34.4822, rough: 34.4822}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
+# fit: the statistics of the fit above, appended from a refit of its spec from the stored DEM
+# curves (aspi calibrate --no-run, 2026-12-22) that reproduced every value above byte for byte.
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 38.1037 deg, sd: 0.252403 deg}
+    - {name: n_b, key: cns_model.n_b, value: 2.40989, sd: 0.0698299}
+    - {name: k_t, key: cns_model.k_t, value: 19999.9 kPa/mm, sd: none}
+    - {name: h_hat, key: cns_model.h_hat, value: 59.3007, sd: 2.30694}
+    - {name: band_thickness, key: none, value: 12.9308 mm, sd: 0.16027 mm}
+    - {name: A_d, key: cns_model.A_d, value: 0.29207, sd: 0.00518729}
+    - {name: n_d, key: cns_model.n_d, value: 19.9994, sd: none}
+  correlation:
+    - [1, -0.8435, 0, -0.05452, -0.6818, 0.8413, 0]
+    - [-0.8435, 1, 0, -0.2557, 0.3961, -0.7283, 0]
+    - [0, 0, 1, 0, 0, 0, 0]
+    - [-0.05452, -0.2557, 0, 1, 0.4307, -0.196, 0]
+    - [-0.6818, 0.3961, 0, 0.4307, 1, -0.7181, 0]
+    - [0.8413, -0.7283, 0, -0.196, -0.7181, 1, 0]
+    - [0, 0, 0, 0, 0, 0, 1]

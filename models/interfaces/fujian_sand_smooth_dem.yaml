@@ -28,3 +28,25 @@ cns_model:
   band_thickness_d50: {smooth: 9.50197, rough: 9.50197}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
   cohesion: 1.18795 kPa
+# fit: the statistics of the fit above, appended from a refit of its spec from the stored DEM
+# curves (aspi calibrate --no-run, 2026-12-22) that reproduced every value above byte for byte.
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 22.8781 deg, sd: 0.864314 deg}
+    - {name: c_int, key: cns_model.cohesion, value: 1.18795 kPa, sd: 0.464294 kPa}
+    - {name: n_b, key: cns_model.n_b, value: 0.0510216, sd: none}
+    - {name: h_hat, key: cns_model.h_hat, value: 2.43406, sd: 0.15193}
+    - {name: band_thickness, key: none, value: 3.56324 mm, sd: 0.0765922 mm}
+    - {name: A_d, key: cns_model.A_d, value: 10, sd: none}
+    - {name: n_d, key: cns_model.n_d, value: 0.05, sd: none}
+    - {name: k_t, key: cns_model.k_t, value: 19065.8 kPa/mm, sd: 2.02677e+06 kPa/mm}
+  correlation:
+    - [1, -0.8907, 0, 0.1081, 0.1125, 0, 0, -0.1695]
+    - [-0.8907, 1, 0, -0.03084, -0.1323, 0, 0, -0.02363]
+    - [0, 0, 1, 0, 0, 0, 0, 0]
+    - [0.1081, -0.03084, 0, 1, 0.5313, 0, 0, -0.8109]
+    - [0.1125, -0.1323, 0, 0.5313, 1, 0, 0, -0.1116]
+    - [0, 0, 0, 0, 0, 1, 0, 0]
+    - [0, 0, 0, 0, 0, 0, 1, 0]
+    - [-0.1695, -0.02363, 0, -0.8109, -0.1116, 0, 0, 1]
