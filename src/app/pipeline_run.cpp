@@ -16,7 +16,7 @@
 #include "app/pipeline_case.hpp"
 #include "app/pipeline_outputs.hpp"
 #include "app/report_command.hpp"
-#include "app/stop_signals.hpp"
+#include "io/stop_signals.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "core/progress.hpp"
@@ -163,8 +163,8 @@ void solve(pipeline::PipelineAnalysis& analysis, PipelineOutputs& outputs, RunPr
                                 [&outputs](const std::string& text) { outputs.load(text); });
   if (options.resume) analysis.resume_from(checkpoint_file(options).string());
   if (options.max_steps > 0) analysis.set_max_increments(options.max_steps);
-  const StopSignals signals;
-  analysis.set_stop_request([] { return StopSignals::requested(); });
+  const io::StopSignals signals;
+  analysis.set_stop_request([] { return io::StopSignals::requested(); });
   try {
     analysis.run();
   } catch (const pipeline::PipelineAnalysis::Interrupted&) {
@@ -288,7 +288,7 @@ int run_pipeline_command(const RunOptions& options) {
         directory.record("profiles.csv.part");
         io::update_manifest(options.out, directory.written(), options.resume);
       }
-      const int sig = StopSignals::signal_number();
+      const int sig = io::StopSignals::signal_number();
       const std::string how =
           "; continue with `aspi run " + options.case_file + " --out " + options.out + " --resume`";
       if (sig == 0) {  // --max-steps

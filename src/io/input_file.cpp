@@ -49,10 +49,13 @@ std::string not_a_regular_file(const std::filesystem::path& file) {
 }
 
 std::string read_input_file(const std::filesystem::path& file) {
+  return read_input_file(file, input_size_limit());
+}
+
+std::string read_input_file(const std::filesystem::path& file, std::uintmax_t limit) {
   const std::string what = not_a_regular_file(file);
   if (what == "no such file") refuse(file, "no such file");
   if (!what.empty()) refuse(file, "it is " + what + ", not a regular file");
-  const std::uintmax_t limit = input_size_limit();
   const std::string too_big =
       "larger than the input size limit of " + megabytes(limit) + " (raise it with --max-input-mb)";
   std::error_code error;

@@ -27,5 +27,7 @@ std::string not_a_regular_file(const std::filesystem::path& file);
 /// the limit and the flag that raises it), or unreadable. Never reads more than the limit plus
 /// one byte, so a file that grows while read (or claims size 0, like /proc) is refused too.
 std::string read_input_file(const std::filesystem::path& file);
+/// The same with an explicit limit in bytes (> 0) instead of input_size_limit().
+std::string read_input_file(const std::filesystem::path& file, std::uintmax_t limit);
 
 }  // namespace aspi::io

@@ -31,21 +31,22 @@ void append_values(std::string& out, const std::vector<double>& values, int per_
   out += "\n        ";
 }
 
-}  // namespace
-
-std::string vtu_polyline(const std::vector<std::array<double, 3>>& points,
-                         const std::vector<VtuArray>& point_data, const std::string& vectors) {
+// The grid of `points` joined by line cells (lines true) or without cells; `writer` names the
+// caller in the argument errors.
+std::string vtu_grid(const std::vector<std::array<double, 3>>& points,
+                     const std::vector<VtuArray>& point_data, const std::string& vectors,
+                     bool lines, const std::string& writer) {
   const std::size_t n = points.size();
   std::set<std::string> names;
   for (const VtuArray& a : point_data) {
     if (a.name.empty() || !names.insert(a.name).second)
-      throw std::invalid_argument("vtu_polyline: empty or duplicate array name '" + a.name + "'");
+      throw std::invalid_argument(writer + ": empty or duplicate array name '" + a.name + "'");
     if (a.components < 1 || a.values.size() != n * static_cast<std::size_t>(a.components))
-      throw std::invalid_argument("vtu_polyline: array '" + a.name + "' has " +
+      throw std::invalid_argument(writer + ": array '" + a.name + "' has " +
                                   std::to_string(a.values.size()) + " values for " +
                                   std::to_string(n) + " points");
   }
-  const std::size_t cells = n > 1 ? n - 1 : 0;
+  const std::size_t cells = lines && n > 1 ? n - 1 : 0;
   std::string s =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
@@ -85,6 +86,18 @@ std::string vtu_polyline(const std::vector<std::array<double, 3>>& points,
        "\n        </DataArray>\n";
   s += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   return s;
+}
+
+}  // namespace
+
+std::string vtu_polyline(const std::vector<std::array<double, 3>>& points,
+                         const std::vector<VtuArray>& point_data, const std::string& vectors) {
+  return vtu_grid(points, point_data, vectors, true, "vtu_polyline");
+}
+
+std::string vtu_points(const std::vector<std::array<double, 3>>& points,
+                       const std::vector<VtuArray>& point_data, const std::string& vectors) {
+  return vtu_grid(points, point_data, vectors, false, "vtu_points");
 }
 
 std::string pvd_collection(const std::vector<PvdEntry>& entries) {

@@ -1,5 +1,5 @@
-// VTK XML writers for ParaView: a polyline (pipe centreline) as an ASCII UnstructuredGrid (.vtu)
-// with point data, and a PVD collection of such files over time.
+// VTK XML writers for ParaView: a polyline (pipe centreline) or a point set (DEM particles) as an
+// ASCII UnstructuredGrid (.vtu) with point data, and a PVD collection of such files over time.
 #pragma once
 
 #include <array>
@@ -22,6 +22,11 @@ struct VtuArray {
 /// naming the array. `vectors` names the array ParaView shows as the active vectors ("" none).
 std::string vtu_polyline(const std::vector<std::array<double, 3>>& points,
                          const std::vector<VtuArray>& point_data, const std::string& vectors = "");
+
+/// The same file for a set of `points` without cells (particles: ParaView shows them as points
+/// or glyphs); the same checks as vtu_polyline.
+std::string vtu_points(const std::vector<std::array<double, 3>>& points,
+                       const std::vector<VtuArray>& point_data, const std::string& vectors = "");
 
 /// One dataset of a collection: a time value (any unit: load factor, step, ...) and its file,
 /// relative to the .pvd file.

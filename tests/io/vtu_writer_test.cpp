@@ -144,6 +144,23 @@ TEST(VtuWriter, PolylineParsesBackWithPointsCellsAndArrays) {
   EXPECT_EQ(numbers(cells.children[2].text), (std::vector<double>{3, 3, 3}));
 }
 
+TEST(VtuWriter, PointSetHasThePointsAndArraysButNoCells) {
+  const std::vector<std::array<double, 3>> points = {{0, 0, 0}, {1e-3, 2e-3, 3e-3}, {4, 5, 6}};
+  const std::string vtu = vtu_points(
+      points, {{"radius", 1, {1e-3, 2e-3, 1.5e-3}}, {"velocity", 3, std::vector<double>(9, 0.5)}},
+      "velocity");
+  const Element root = Xml(vtu).parse();
+  const Element& piece = child(child(root, "UnstructuredGrid"), "Piece");
+  EXPECT_EQ(piece.attributes.at("NumberOfPoints"), "3");
+  EXPECT_EQ(piece.attributes.at("NumberOfCells"), "0");
+  const Element& pd = child(piece, "PointData");
+  EXPECT_EQ(pd.attributes.at("Vectors"), "velocity");
+  EXPECT_EQ(numbers(pd.children[0].text), (std::vector<double>{1e-3, 2e-3, 1.5e-3}));
+  EXPECT_EQ(numbers(child(child(piece, "Points"), "DataArray").text)[4], 2e-3);
+  for (const Element& a : child(piece, "Cells").children) EXPECT_TRUE(numbers(a.text).empty());
+  EXPECT_THROW(vtu_points(points, {{"r", 1, {1.0}}}), std::invalid_argument);
+}
+
 TEST(VtuWriter, BadArraysAreRejected) {
   const std::vector<std::array<double, 3>> points = {{0, 0, 0}, {1, 0, 0}};
   EXPECT_THROW(vtu_polyline(points, {{"a", 1, {1.0}}}), std::invalid_argument);

@@ -1,10 +1,10 @@
 // Async-signal-safe stop requests: the handler writes one sig_atomic_t, the solver polls it.
-#include "app/stop_signals.hpp"
+#include "io/stop_signals.hpp"
 
 #include <unistd.h>
 #include <csignal>
 
-namespace aspi::app {
+namespace aspi::io {
 
 namespace {
 
@@ -38,4 +38,4 @@ bool StopSignals::requested() { return g_signal != 0; }
 
 int StopSignals::signal_number() { return static_cast<int>(g_signal); }
 
-}  // namespace aspi::app
+}  // namespace aspi::io

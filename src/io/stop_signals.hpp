@@ -1,7 +1,7 @@
 // SIGINT and SIGTERM ask a long run to stop cleanly (checkpoint, then exit) instead of dying.
 #pragma once
 
-namespace aspi::app {
+namespace aspi::io {
 
 /// Installs SIGINT and SIGTERM handlers that only record the request, for the lifetime of the
 /// object; the previous handlers come back afterwards. A second signal while a stop is pending
@@ -19,4 +19,4 @@ class StopSignals {
   static int signal_number();
 };
 
-}  // namespace aspi::app
+}  // namespace aspi::io

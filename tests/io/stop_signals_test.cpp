@@ -1,5 +1,5 @@
 // SIGINT and SIGTERM become a polled stop request while StopSignals is alive, and only then.
-#include "app/stop_signals.hpp"
+#include "io/stop_signals.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 
 namespace {
 
-using aspi::app::StopSignals;
+using aspi::io::StopSignals;
 
 TEST(StopSignals, RecordsTheSignalInsteadOfDying) {
   {
