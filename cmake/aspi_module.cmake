@@ -2,19 +2,22 @@
 
 # aspi_module(NAME <name> [DEPS <targets...>] [PUBLIC_DEPS <targets...>])
 # Builds aspi_<name> (alias aspi::<name>) from every .cpp in the current folder. Headers are
-# included as "<module>/<file>.hpp" from src/. Only the listed dependencies are visible, so an
+# included as "<module>/<file>.hpp" from src/ (found from this file, so that dem_reference/ built
+# on its own gets the same include root). Only the listed dependencies are visible, so an
 # include that docs/design.md forbids fails to compile.
+set(ASPI_SRC_DIR ${CMAKE_CURRENT_LIST_DIR}/../src)
+cmake_path(NORMAL_PATH ASPI_SRC_DIR)
 function(aspi_module)
   cmake_parse_arguments(M "" "NAME" "DEPS;PUBLIC_DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   if(_src)
     add_library(aspi_${M_NAME} STATIC ${_src})
-    target_include_directories(aspi_${M_NAME} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+    target_include_directories(aspi_${M_NAME} PUBLIC $<BUILD_INTERFACE:${ASPI_SRC_DIR}>)
     target_link_libraries(aspi_${M_NAME} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_DEPS})
     target_compile_options(aspi_${M_NAME} PRIVATE -Wall -Wextra -Wpedantic)
   else()
     add_library(aspi_${M_NAME} INTERFACE)
-    target_include_directories(aspi_${M_NAME} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+    target_include_directories(aspi_${M_NAME} INTERFACE $<BUILD_INTERFACE:${ASPI_SRC_DIR}>)
     target_link_libraries(aspi_${M_NAME} INTERFACE ${M_PUBLIC_DEPS} ${M_DEPS})
   endif()
   add_library(aspi::${M_NAME} ALIAS aspi_${M_NAME})

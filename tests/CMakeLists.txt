@@ -31,4 +31,13 @@ if(TARGET aspi-dem)
 endif()
 if(TARGET aspi_dem)
   aspi_tests(DIR dem_reference LIBS aspi::dem)
+  # dem_reference/ configured and built on its own (aspi-dem only; the compiler launcher of this
+  # build, e.g. ccache, is passed on).
+  add_test(NAME dem_reference_standalone_build
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DBINARY_DIR=${PROJECT_BINARY_DIR}/dem_reference_standalone
+            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/dem_reference/standalone_build_test.cmake)
+  set_tests_properties(dem_reference_standalone_build PROPERTIES LABELS unit TIMEOUT 900
+    PROCESSORS 2)
 endif()

@@ -1,23 +1,18 @@
-// Output files of aspi-dem runs: atomic writes, VTU particle snapshots, the ParaView collection.
+// Output files of aspi-dem runs that are the DEM's own: the particle snapshots (aspi::io VTU).
 #pragma once
 
-#include <filesystem>
 #include <string>
 
 #include "dem/simulation.hpp"
 
 namespace aspi::dem {
 
-/// Writes text to path through a temporary name, so an interrupted run leaves no half file.
-void write_atomic(const std::filesystem::path& path, const std::string& text);
+/// "snapshots/particles_<step, 9 digits>.vtu": the snapshot of `step`, relative to the run's
+/// directory (zero-padded, so the names sort by step).
+std::string snapshot_name(long step);
 
-/// The spheres as a VTU point set (radius, velocity, clump index).
-std::string vtu(const Simulation& sim);
-
-/// Writes the snapshot at the current step to dir/snapshots/particles_<step>.vtu.
-void write_snapshot(const std::filesystem::path& dir, const Simulation& sim);
-
-/// Writes dir/particles.pvd listing every dir/snapshots/*.vtu in step order.
-void write_pvd(const std::filesystem::path& dir);
+/// The spheres as a VTU point set: radius [m], velocity [m/s] (the active vectors) and the
+/// index of the clump a sphere belongs to (-1 for a free sphere).
+std::string particles_vtu(const Simulation& sim);
 
 }  // namespace aspi::dem

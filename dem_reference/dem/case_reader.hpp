@@ -1,18 +1,23 @@
-// The case-file reader of aspi-dem: YAML mappings read key by key, quantities with units.
+// The case-file reader of aspi-dem: YAML mappings read key by key, quantities with units
+// (aspi::core's unit parser, so a case accepts the same spellings as an aspi case).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
 
+#include "core/dimension.hpp"
+#include "core/errors.hpp"
 #include "dem/material.hpp"
 #include "dem/packing.hpp"
-#include "dem/quantity.hpp"
 
 namespace aspi::dem {
+
+namespace dim = core::dim;
 
 /// Bad input: the message names the file, line, column and key (exit code 2).
 class CaseError : public std::runtime_error {
@@ -20,8 +25,13 @@ class CaseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };  // class CaseError
 
-/// Levenshtein distance (the "did you mean" of unknown keys).
-std::size_t edit_distance(const std::string& a, const std::string& b);
+/// An aspi::io reading error in the case files' form "file:line:col: key: what".
+CaseError case_error(const core::InputError& e);
+
+/// The root mapping of a case file read through aspi::io: a regular file of at most `limit`
+/// bytes, valid YAML without duplicate keys and with a bounded alias expansion. CaseError
+/// otherwise (with the file, line and column where known).
+YAML::Node load_case_yaml(const std::string& path, std::uintmax_t limit);
 
 /// A YAML mapping whose keys are read once each; finish() rejects the keys nobody read.
 class Reader {
@@ -47,15 +57,12 @@ class Reader {
     if (v && !v.IsScalar() && !v.IsMap()) fail(v, full(key), "must be a value or a mapping");
     return v;
   }
-  void quantity(const std::string& key, Dimension dim, double& out, bool required = false) {
+  /// A quantity with a unit ("34 kPa"), in SI, checked against `d` (core::parse_quantity).
+  void quantity(const std::string& key, const core::Dimension& d, double& out,
+                bool required = false) {
     const YAML::Node v = get(key, required);
     if (!v) return;
-    if (!v.IsScalar()) fail(v, full(key), "expected a " + dimension_name(dim));
-    try {
-      out = parse_quantity(v.Scalar(), dim);
-    } catch (const std::invalid_argument& e) {
-      fail(v, full(key), e.what());
-    }
+    out = quantity_of(v, full(key), d);
   }
   void number(const std::string& key, double& out, bool required = false) {
     const YAML::Node v = get(key, required);
@@ -91,14 +98,7 @@ class Reader {
     return v;
   }
   /// A quantity from a scalar node (inside a list).
-  double quantity_of(const YAML::Node& v, const std::string& key, Dimension dim) const {
-    if (!v.IsScalar()) fail(v, key, "expected a " + dimension_name(dim));
-    try {
-      return parse_quantity(v.Scalar(), dim);
-    } catch (const std::invalid_argument& e) {
-      fail(v, key, e.what());
-    }
-  }
+  double quantity_of(const YAML::Node& v, const std::string& key, const core::Dimension& d) const;
   double number_of(const YAML::Node& v, const std::string& key) const {
     try {
       const double x = v.as<double>();
@@ -115,22 +115,8 @@ class Reader {
     if (!v) v = YAML::Node(YAML::NodeType::Map);
     return Reader(v, file_, full(key));
   }
-  void finish() const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (allowed_.count(key)) continue;
-      std::string hint;
-      std::size_t best = 3;
-      for (const auto& k : allowed_) {
-        const std::size_t d = edit_distance(key, k);
-        if (d < best) {
-          best = d;
-          hint = " (did you mean '" + k + "'?)";
-        }
-      }
-      fail(kv.first, full(key), "unknown key" + hint);
-    }
-  }
+  /// Rejects the keys no reader asked for, with a "did you mean" (core::closest_match).
+  void finish() const;
 
  private:
   YAML::Node node_;

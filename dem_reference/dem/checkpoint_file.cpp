@@ -1,11 +1,13 @@
-// aspi-dem checkpoint files: atomic write with an FNV-1a 64 trailer, and its check on reading.
+// aspi-dem checkpoint files: an FNV-1a 64 trailer (aspi::core), atomic writes (aspi::io) and the
+// trailer's check on reading.
 #include "dem/checkpoint_file.hpp"
 
 #include <cstring>
 #include <fstream>
 #include <iterator>
 
-#include "dem/checksum.hpp"
+#include "core/content_hash.hpp"
+#include "io/run_directory.hpp"
 
 namespace aspi::dem {
 
@@ -13,17 +15,16 @@ namespace {
 constexpr char kTrailerTag[8] = {'A', 'D', 'E', 'M', 'S', 'U', 'M', '1'};
 }  // namespace
 
+std::string with_checksum(const std::string& bytes) {
+  const std::uint64_t sum = core::fnv1a64_bytes(bytes.data(), bytes.size());
+  std::string out = bytes;
+  out.append(kTrailerTag, sizeof kTrailerTag);
+  out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  return out;
+}
+
 void write_checked_checkpoint(const std::filesystem::path& file, const std::string& bytes) {
-  const std::uint64_t sum = fnv1a64(bytes.data(), bytes.size());
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.write(kTrailerTag, sizeof kTrailerTag);
-    f.write(reinterpret_cast<const char*>(&sum), sizeof sum);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
+  io::RunDirectory(file.parent_path()).write(file.filename().string(), with_checksum(bytes));
 }
 
 std::string read_checked_checkpoint(const std::filesystem::path& file) {
@@ -39,7 +40,7 @@ std::string read_checked_checkpoint(const std::filesystem::path& file) {
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
   bytes.resize(bytes.size() - trailer);
-  if (fnv1a64(bytes.data(), bytes.size()) != stored)
+  if (core::fnv1a64_bytes(bytes.data(), bytes.size()) != stored)
     throw std::invalid_argument("checkpoint " + file.string() +
                                 ": damaged (its checksum does not match its content); run again "
                                 "without --resume");

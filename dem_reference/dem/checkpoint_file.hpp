@@ -11,8 +11,11 @@
 
 namespace aspi::dem {
 
-/// Writes `bytes` to `file` through a temporary name (a reader sees the old checkpoint or the
-/// new one), followed by the trailer: 8 bytes "ADEMSUM1" and the FNV-1a 64 of `bytes`.
+/// `bytes` followed by the trailer: 8 bytes "ADEMSUM1" and the FNV-1a 64 of `bytes`.
+std::string with_checksum(const std::string& bytes);
+
+/// Writes with_checksum(bytes) to `file` through a temporary name (aspi::io's RunDirectory: a
+/// reader sees the old checkpoint or the new one).
 void write_checked_checkpoint(const std::filesystem::path& file, const std::string& bytes);
 
 /// The content of a checkpoint file with its trailer checked and removed. Throws

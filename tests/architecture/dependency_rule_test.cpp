@@ -84,19 +84,37 @@ TEST(DependencyRule, EveryModuleFolderIsInTheTable) {
           << entry.path() << " is not in design.md's dependency table";
 }
 
-TEST(DependencyRule, DemReferenceUsesNothingFromSrc) {
+// dem_reference/ may use aspi::core and aspi::io (units, YAML input with locations, run
+// directories, JSON, VTU, stop signals) but nothing of the physics modules or the app.
+TEST(DependencyRule, DemReferenceUsesOnlyCoreAndIoFromSrc) {
   const fs::path dem = fs::path(ASPI_SOURCE_DIR) / "dem_reference";
   if (!fs::exists(dem)) GTEST_SKIP() << "no dem_reference/ yet";
   static const std::regex src_include(
-      R"(^\s*#\s*include\s*"(core|io|soil|interface|guidelines|drivers|pipeline|calibration|app)/)");
+      R"(^\s*#\s*include\s*"(soil|interface|guidelines|drivers|pipeline|calibration|uq|app|cases|report)/)");
+  static const std::regex core_or_io(R"(^\s*#\s*include\s*"(core|io)/)");
+  int files = 0, uses = 0;
   for (const auto& entry : fs::recursive_directory_iterator(dem)) {
     const auto ext = entry.path().extension();
     if (ext != ".hpp" && ext != ".cpp") continue;
+    ++files;
     std::ifstream in(entry.path());
     std::string line;
-    while (std::getline(in, line))
+    while (std::getline(in, line)) {
       EXPECT_FALSE(std::regex_search(line, src_include)) << entry.path() << ": " << line;
+      if (std::regex_search(line, core_or_io)) ++uses;
+    }
   }
+  EXPECT_GT(files, 20);
+  EXPECT_GT(uses, 0) << "dem_reference/ reads its cases through aspi::core and aspi::io";
+}
+
+// The copies dem_reference/ once kept of core and io (unit parser, YAML file checks, run
+// manifest, stop signals, checksum) stay gone: one implementation each, in src/.
+TEST(DependencyRule, DemReferenceKeepsNoCopiesOfCoreOrIo) {
+  const fs::path dem = fs::path(ASPI_SOURCE_DIR) / "dem_reference" / "dem";
+  for (const char* name : {"quantity", "input_file", "run_manifest", "stop_signals", "checksum"})
+    for (const char* ext : {".hpp", ".cpp"})
+      EXPECT_FALSE(fs::exists(dem / (std::string(name) + ext))) << name << ext;
 }
 
 }  // namespace

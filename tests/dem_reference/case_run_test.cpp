@@ -43,6 +43,30 @@ TEST(CaseFile, ReducedCaseReads) {
   EXPECT_NEAR(c.shear.soil.friction_angle, 22.0 * M_PI / 180.0, 1e-15);
 }
 
+TEST(CaseFile, TakesTheUnitSpellingsOfAspiCases) {
+  // The same unit parser as aspi's cases (core::parse_quantity): "34 kN/m^2" is 34 kPa.
+  const CaseSpec kpa = read_case(write_case(
+      "kpa.yaml", replace(reduced_case(), "normal_stress: 50 kPa", "normal_stress: 34 kPa")));
+  const CaseSpec kn = read_case(write_case(
+      "kn.yaml", replace(reduced_case(), "normal_stress: 50 kPa", "normal_stress: 34 kN/m^2")));
+  EXPECT_EQ(kn.shear.sigma_n, 34e3);
+  EXPECT_EQ(kn.shear.sigma_n, kpa.shear.sigma_n);
+  const CaseSpec stiff =
+      read_case(write_case("cns.yaml", replace(reduced_case(), "control: cnl",
+                                               "control: cns\n  cns_stiffness: 100 kN/m^2/mm")));
+  EXPECT_DOUBLE_EQ(stiff.shear.k_cns, 100e6);  // [Pa/m]
+  // A unit of another dimension is still refused at its key.
+  const fs::path p = write_case(
+      "len.yaml", replace(reduced_case(), "normal_stress: 50 kPa", "normal_stress: 34 kN/m"));
+  try {
+    read_case(p.string());
+    ADD_FAILURE() << "a force per length accepted as a stress";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string() + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("loading.normal_stress"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CaseFile, BareNumberNamesFileLineAndKey) {
   const fs::path p = write_case(
       "bare.yaml", replace(reduced_case(), "normal_stress: 50 kPa", "normal_stress: 50"));
