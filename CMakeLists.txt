@@ -40,6 +40,7 @@ add_subdirectory(src/interface)
 add_subdirectory(src/guidelines)
 add_subdirectory(src/drivers)
 add_subdirectory(src/pipeline)
+add_subdirectory(src/pipeline/results)
 add_subdirectory(src/uq)
 # The DEM engine builds on its own; calibration runs its virtual tests.
 add_subdirectory(dem_reference)

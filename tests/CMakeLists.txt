@@ -17,6 +17,7 @@ aspi_tests(DIR calibration LIBS aspi::calibration)
 aspi_tests(DIR uq LIBS aspi::uq)
 aspi_tests(DIR app LIBS aspi_app MAIN aspi_petsc_test_main)
 aspi_tests(DIR pipeline LIBS aspi::pipeline MAIN aspi_petsc_test_main)
+aspi_tests(DIR pipeline/results LIBS aspi::pipeline_results)
 aspi_tests(DIR architecture LIBS aspi::core)
 # Tests that run the aspi binary as separate processes: MPI ranks (mpiexec from FindMPI),
 # interrupted and resumed runs.

@@ -2,12 +2,12 @@
 // the shakedown/ratcheting criterion (case keys `output:` and `strain_limits:`).
 #pragma once
 
-#include <limits>
 #include <string>
 #include <vector>
 
 #include "io/input_node.hpp"
 #include "pipeline/load_stage.hpp"
+#include "pipeline/results/strain_limits.hpp"
 
 namespace aspi::pipeline {
 struct StepRecord;  // pipeline/pipeline_analysis.hpp (kept out of the case reader's headers)
@@ -23,32 +23,12 @@ struct OutputSchedule {
   static const std::vector<std::string>& names();  ///< "none", "final", ... as in case files
 };
 
-/// Strain limits of the strain checks (m/m, magnitudes).
-struct StrainLimits {
-  /// Tensile strain limit (m/m); NaN when the case gives none (no tensile check).
-  double tensile = std::numeric_limits<double>::quiet_NaN();
-  /// Compressive strain limit (m/m, magnitude); NaN for CSA Z662 Annex C at each step's pressure.
-  double compressive = std::numeric_limits<double>::quiet_NaN();
-  /// Specified minimum yield strength (Pa) for the CSA cap of the hoop stress; NaN: no cap.
-  double yield_strength = std::numeric_limits<double>::quiet_NaN();
-  bool csa_compressive() const { return !(compressive > 0.0); }
-};
-
-/// Shakedown against ratcheting: with d_k the largest translational displacement change (m) of
-/// any node from the end of cycle k-1 to the end of cycle k, the response ratchets when the last
-/// cycle's d_N > ratio d_1 and d_N > floor; it shakes down otherwise (undetermined with fewer
-/// than two cycles).
-struct CyclicCriterion {
-  double ratio = 0.05;  ///< last-cycle over first-cycle increment (-)
-  double floor = 1e-5;  ///< absolute floor (m) per cycle: 0.01 mm
-};
-
 /// Everything `output:` and `strain_limits:` choose.
 struct PipelineOutputOptions {
   OutputSchedule profiles;  ///< rows of profiles.csv (default stage_ends)
   OutputSchedule vtu;       ///< vtu/step_NNNNNN.vtu files listed in pipeline.pvd (stage_ends)
-  StrainLimits strain_limits;
-  CyclicCriterion cyclic;
+  pipeline::results::StrainLimits strain_limits;
+  pipeline::results::CyclicCriterion cyclic;
 };
 
 /// Reads the root keys

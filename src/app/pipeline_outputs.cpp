@@ -28,7 +28,7 @@ constexpr double kN = 1e3;   // N in one kN
 constexpr double MPa = 1e6;  // Pa in one MPa
 
 /// key, key_chainage_m, key_step, key_stage (name) and key_cycle of an extreme.
-void put_extreme(nlohmann::json& s, const std::string& key, const Extreme& e, double unit,
+void put_extreme(nlohmann::json& s, const std::string& key, const results::Extreme& e, double unit,
                  const std::vector<pipeline::LoadStage>& stages) {
   io::put_number(s, key, e.set ? e.value / unit : 0.0);
   io::put_number(s, key + "_chainage_m", e.x);
@@ -60,7 +60,7 @@ double larger_beside(const std::vector<double>& per_element, std::size_t i) {
 
 /// The warning of an element rotation beyond the moderate-rotation element's validity: its
 /// chord rotation (fixed-frame element) or its local rotation (corotational element).
-std::string rotation_warning(const Extreme& e, bool local) {
+std::string rotation_warning(const results::Extreme& e, bool local) {
   const std::string what =
       local ? "element local rotation (against its corotated frame) " : "element chord rotation ";
   const std::string remedy = local ? "refine the mesh"
@@ -73,9 +73,9 @@ std::string rotation_warning(const Extreme& e, bool local) {
          " rad: results from then on are not reliable; " + remedy;
 }
 
-nlohmann::json strain_checks(const PipelineCase& c, const PipelineEnvelopes& e) {
+nlohmann::json strain_checks(const PipelineCase& c, const results::PipelineEnvelopes& e) {
   const pipeline::PipeProperties& pipe = c.setup.pipe;
-  const StrainLimits& lim = e.limits();
+  const results::StrainLimits& lim = e.limits();
   const std::vector<pipeline::LoadStage>& st = c.setup.stages;
   nlohmann::json j = nlohmann::json::object();
   j["strain_definition"] = "mechanical (total less alpha dT - nu sigma_h / E), extreme fibre";
@@ -149,7 +149,7 @@ PipelineOutputs::PipelineOutputs(const PipelineCase& c,
 void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Profile& p) {
   ++steps_;
   if (p.x.empty()) return;  // ranks other than 0 hold no profile
-  const StepTag at{steps_, r.stage, r.cycle};
+  const results::StepTag at{steps_, r.stage, r.cycle};
   envelopes_.add(at, r, p);
   cycles_.add(at, r, p);
   last_ends_ = {p.u.front().ux, p.u.front().uy, p.u.front().uz,
@@ -160,7 +160,7 @@ void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Pro
     chord_rotation_.offer(p.chord_rotation[e], p.x_element[e], at, std::greater<double>());
   for (std::size_t e = 0; e < p.local_rotation.size() && e < p.x_element.size(); ++e)
     local_rotation_.offer(p.local_rotation[e], p.x_element[e], at, std::greater<double>());
-  const Extreme& bound = validity_rotation();
+  const results::Extreme& bound = validity_rotation();
   if (!rotation_warned_ && bound.value > pipeline::kChordRotationLimit) {
     core::log_warning(rotation_warning(bound, local_rotation_.set));
     rotation_warned_ = true;
@@ -172,7 +172,7 @@ void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Pro
 
 void PipelineOutputs::finish() { cycles_.finish(); }
 
-void PipelineOutputs::add_profile_rows(const StepTag& at, const pipeline::StepRecord& r,
+void PipelineOutputs::add_profile_rows(const results::StepTag& at, const pipeline::StepRecord& r,
                                        const pipeline::Profile& p) {
   io::CsvWriter csv(pipeline_profile_columns());
   const double eps0 = case_.setup.pipe.free_strain(r.dT, r.pressure);
@@ -262,7 +262,7 @@ std::string PipelineOutputs::profiles_csv() const {
   return text.substr(0, std::min<std::size_t>(text.size(), profiles_bytes_));
 }
 
-void PipelineOutputs::write_vtu(const StepTag& at, const pipeline::StepRecord& r,
+void PipelineOutputs::write_vtu(const results::StepTag& at, const pipeline::StepRecord& r,
                                 const pipeline::Profile& p) {
   const std::size_t n = p.x.size();
   const double eps0 = case_.setup.pipe.free_strain(r.dT, r.pressure);
@@ -331,7 +331,7 @@ std::string PipelineOutputs::envelopes_csv() const {
                      "max_mechanical_strain", "min_mechanical_strain", "max_von_mises_stress_MPa",
                      "max_axial_displacement_mm", "min_axial_displacement_mm",
                      "tensile_utilisation", "compressive_utilisation"});
-  const PipelineEnvelopes& e = envelopes_;
+  const results::PipelineEnvelopes& e = envelopes_;
   for (std::size_t i = 0; i < e.x_m.size(); ++i)
     csv.add_row({e.x_m[i], e.N_max_node[i] / kN, e.N_min_node[i] / kN, e.eps_max_node[i],
                  e.eps_min_node[i], e.sigma_vm_node[i] / MPa, e.ux_max_node[i] / mm,
@@ -371,7 +371,7 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
   }
   s["soil_zones"] = zones;
 
-  const PipelineEnvelopes& e = envelopes_;
+  const results::PipelineEnvelopes& e = envelopes_;
   s["axial_strain_definition"] =
       "extreme fibre with bending, mechanical (total less alpha dT - nu sigma_h / E), tension +";
   s["envelopes_over"] = "every converged increment";
@@ -416,16 +416,16 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
     io::put_number(s, "element_chord_rotation_limit_rad", pipeline::kChordRotationLimit);
   }
   nlohmann::json warnings = nlohmann::json::array();
-  const Extreme& bound = validity_rotation();
+  const results::Extreme& bound = validity_rotation();
   if (bound.set && bound.value > pipeline::kChordRotationLimit)
     warnings.push_back(rotation_warning(bound, local_rotation_.set));
 
   s["strain_checks"] = strain_checks(c, e);
 
-  const std::vector<CycleEnvelope>& cycles = cycles_.cycles();
+  const std::vector<results::CycleEnvelope>& cycles = cycles_.cycles();
   if (!cycles.empty()) {
     nlohmann::json list = nlohmann::json::array();
-    for (const CycleEnvelope& k : cycles) {
+    for (const results::CycleEnvelope& k : cycles) {
       nlohmann::json j = nlohmann::json::object();
       j["cycle"] = k.cycle;
       j["first_step"] = k.first_step;
@@ -445,14 +445,14 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
     }
     s["cycles"] = list;
     s["cycle_count"] = cycles.size();
-    const CyclicCriterion& crit = c.outputs.cyclic;
-    s["cyclic_response"] = cyclic_response(cycles, crit);
+    const results::CyclicCriterion& crit = c.outputs.cyclic;
+    s["cyclic_response"] = results::cyclic_response(cycles, crit);
     s["cyclic_response_criterion"] =
         "ratcheting when the last cycle's largest displacement change d_N (any node, from one "
         "cycle end to the next) exceeds " +
         core::format_number(100.0 * crit.ratio, 3) + " % of the first cycle's d_1 and " +
         core::format_number(crit.floor / mm, 3) + " mm; shakedown otherwise";
-    const CycleEnvelope& last = cycles.back();
+    const results::CycleEnvelope& last = cycles.back();
     const double walk =
         std::abs(last.walk_end) >= std::abs(last.walk_start) ? last.walk_end : last.walk_start;
     io::put_number(s, "walking_per_cycle_mm", walk / mm);
@@ -511,8 +511,8 @@ void PipelineOutputs::load(const std::string& text) {
     vtu_files_.push_back({f.at(0).get<double>(), f.at(1).get<std::string>()});
   last_ends_ = j.at("last_ends").get<std::array<double, 6>>();
   last_reactions_ = j.at("last_reactions").get<std::array<double, 12>>();
-  chord_rotation_ = Extreme::load(j.at("chord_rotation"));
-  local_rotation_ = Extreme::load(j.at("local_rotation"));
+  chord_rotation_ = results::Extreme::load(j.at("chord_rotation"));
+  local_rotation_ = results::Extreme::load(j.at("local_rotation"));
   rotation_warned_ = j.at("rotation_warned").get<bool>();
   wall_before_s_ = j.at("wall_time_s").get<double>();
 }
@@ -583,7 +583,7 @@ nlohmann::json pipeline_inputs_json(const PipelineCase& c) {
   }
   j["stages"] = stages;
   j["stage_count"] = setup.stages.size();
-  const StrainLimits& lim = c.outputs.strain_limits;
+  const results::StrainLimits& lim = c.outputs.strain_limits;
   nlohmann::json l = nlohmann::json::object();
   if (lim.tensile > 0.0) io::put_number(l, "tensile", lim.tensile);
   if (lim.csa_compressive())

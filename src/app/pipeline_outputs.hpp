@@ -15,13 +15,15 @@
 #include <vector>
 
 #include "app/pipeline_case.hpp"
-#include "app/pipeline_cycles.hpp"
-#include "app/pipeline_envelopes.hpp"
 #include "io/run_directory.hpp"
 #include "io/vtu_writer.hpp"
 #include "pipeline/pipeline_analysis.hpp"
+#include "pipeline/results/pipeline_cycles.hpp"
+#include "pipeline/results/pipeline_envelopes.hpp"
 
 namespace aspi::app {
+
+namespace results = pipeline::results;
 
 /// Everything a pipeline run writes, accumulated from the observer so that no profile is kept
 /// per step or stage (thousands of cycles stay in constant memory). observe() runs on every rank
@@ -64,8 +66,8 @@ class PipelineOutputs {
   int vtu_files() const { return static_cast<int>(vtu_files_.size()); }
   int steps() const { return steps_; }
 
-  const PipelineEnvelopes& envelopes() const { return envelopes_; }
-  const PipelineCycles& cycles() const { return cycles_; }
+  const results::PipelineEnvelopes& envelopes() const { return envelopes_; }
+  const results::PipelineCycles& cycles() const { return cycles_; }
 
   /// The accumulators as text for a checkpoint, and back (same case).
   /// The wall time (s) of this invocation so far, saved with the state so that a resumed run's
@@ -75,9 +77,10 @@ class PipelineOutputs {
   void load(const std::string& text);
 
  private:
-  void add_profile_rows(const StepTag& at, const pipeline::StepRecord& r,
+  void add_profile_rows(const results::StepTag& at, const pipeline::StepRecord& r,
                         const pipeline::Profile& p);
-  void write_vtu(const StepTag& at, const pipeline::StepRecord& r, const pipeline::Profile& p);
+  void write_vtu(const results::StepTag& at, const pipeline::StepRecord& r,
+                 const pipeline::Profile& p);
 
   /// Opens the part file for appending, cut back to profiles_bytes_ (header first if empty).
   void open_profiles();
@@ -90,8 +93,8 @@ class PipelineOutputs {
   std::optional<std::filesystem::path> profiles_part_;
   std::ofstream profiles_out_;
   std::uintmax_t profiles_bytes_ = 0;
-  PipelineEnvelopes envelopes_;
-  PipelineCycles cycles_;
+  results::PipelineEnvelopes envelopes_;
+  results::PipelineCycles cycles_;
   std::string profile_rows_;  // rows of profiles.csv without the header (no directory)
   std::vector<io::PvdEntry> vtu_files_;
   // The final state's end-node translations (m): start ux uy uz, end ux uy uz.
@@ -101,8 +104,8 @@ class PipelineOutputs {
   // Largest element chord rotation over the run (rad), at the element midpoint's chainage;
   // with the corotational element also its largest local rotation (its deformation), which is
   // then the one kChordRotationLimit bounds.
-  Extreme chord_rotation_, local_rotation_;
-  const Extreme& validity_rotation() const {
+  results::Extreme chord_rotation_, local_rotation_;
+  const results::Extreme& validity_rotation() const {
     return local_rotation_.set ? local_rotation_ : chord_rotation_;
   }
   bool rotation_warned_ = false;  // the warning beyond kChordRotationLimit was logged

@@ -494,7 +494,9 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
   rec.ground_factor = gf_;
   rec.newton_iterations = iterations;
   rec.cuts = cuts;
-  double extremes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  StepExtremes extremes;
+  static_assert(sizeof(StepExtremes) == kStepExtremes * sizeof(double), "plain doubles");
+  static_assert(sizeof(ElementResult) == kElementResults * sizeof(double), "plain doubles");
   // The support reactions live on the ranks that own the end nodes (zeros elsewhere): summed
   // onto every rank, for the profile (rank 0) and the step record (all).
   std::array<double, 12> reaction{};
@@ -526,18 +528,20 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     std::vector<double> vm_max(n, 0.0);
     std::vector<int> count(n, 0);
     for (int e = 0; e < setup_.elements; ++e) {
-      const PetscScalar* r = ez + kElementResults * e;
+      ElementResult r;
+      std::memcpy(&r, ez + kElementResults * e, sizeof(ElementResult));
       p.x_element.push_back((e + 0.5) * h_);
-      p.N_element.push_back(r[10]);
-      p.eps_element.push_back(r[11]);
+      p.N_element.push_back(r.N_mid);
+      p.eps_element.push_back(r.eps_mid);
       if (setup_.geometry == PipelineSetup::Geometry::corotational)
-        p.local_rotation.push_back(r[12]);
+        p.local_rotation.push_back(r.local_rotation);
       for (int a = 0; a < 2; ++a) {
-        N_sum[e + a] += r[5 * a + 0];
-        eps_sum[e + a] += r[5 * a + 1];
-        ky_sum[e + a] += r[5 * a + 2];
-        kz_sum[e + a] += r[5 * a + 3];
-        vm_max[e + a] = std::max(vm_max[e + a], r[5 * a + 4]);
+        const ElementEndResult& end = r.end[a];
+        N_sum[e + a] += end.N;
+        eps_sum[e + a] += end.eps_axial;
+        ky_sum[e + a] += end.kappa_v;
+        kz_sum[e + a] += end.kappa_w;
+        vm_max[e + a] = std::max(vm_max[e + a], end.sigma_vm);
         ++count[e + a];
       }
     }
@@ -566,28 +570,28 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
                                p.u[e + 1].uz - p.u[e].uz);
       p.chord_rotation[e] = std::atan2(c0.cross(c1).norm(), c0.dot(c1));
     }
-    extremes[6] = *std::max_element(p.sigma_vm.begin(), p.sigma_vm.end());
-    extremes[7] = *std::max_element(p.eps_bending.begin(), p.eps_bending.end());
-    extremes[0] = *std::max_element(p.N.begin(), p.N.end());
-    extremes[1] = *std::min_element(p.N.begin(), p.N.end());
-    extremes[2] = *std::max_element(p.eps_max.begin(), p.eps_max.end());
-    extremes[3] = *std::min_element(p.eps_min.begin(), p.eps_min.end());
-    extremes[4] = p.u.front().ux;
-    extremes[5] = p.u.back().ux;
+    extremes.sigma_vm_max = *std::max_element(p.sigma_vm.begin(), p.sigma_vm.end());
+    extremes.eps_bending_max = *std::max_element(p.eps_bending.begin(), p.eps_bending.end());
+    extremes.N_max = *std::max_element(p.N.begin(), p.N.end());
+    extremes.N_min = *std::min_element(p.N.begin(), p.N.end());
+    extremes.eps_max = *std::max_element(p.eps_max.begin(), p.eps_max.end());
+    extremes.eps_min = *std::min_element(p.eps_min.begin(), p.eps_min.end());
+    extremes.ux_start = p.u.front().ux;
+    extremes.ux_end = p.u.back().ux;
     profile_ = std::move(p);
   }
   interface_results(profile_);  // collective; fills profile_ on rank 0
-  MPI_Bcast(extremes, 8, MPI_DOUBLE, 0, comm_);
+  MPI_Bcast(&extremes, kStepExtremes, MPI_DOUBLE, 0, comm_);
   std::copy_n(reaction.begin(), 3, rec.reaction_start.begin());
   std::copy_n(reaction.begin() + 6, 3, rec.reaction_end.begin());
-  rec.N_max = extremes[0];
-  rec.N_min = extremes[1];
-  rec.eps_max = extremes[2];
-  rec.eps_min = extremes[3];
-  rec.ux_start = extremes[4];
-  rec.ux_end = extremes[5];
-  rec.sigma_vm_max = extremes[6];
-  rec.eps_bending_max = extremes[7];
+  rec.N_max = extremes.N_max;
+  rec.N_min = extremes.N_min;
+  rec.eps_max = extremes.eps_max;
+  rec.eps_min = extremes.eps_min;
+  rec.ux_start = extremes.ux_start;
+  rec.ux_end = extremes.ux_end;
+  rec.sigma_vm_max = extremes.sigma_vm_max;
+  rec.eps_bending_max = extremes.eps_bending_max;
   history_.push_back(rec);
   if (observer_) observer_(rec, profile_);
 }

@@ -203,11 +203,34 @@ class PipelineAnalysis {
   /// False, with the node in `why`, when an owned node's rotation is beyond the corotational
   /// element's range (always true for the other geometries).
   bool rotations_in_range(const NodeDofs* xa, std::string& why) const;
-  /// Results of the owned elements at X_ into E_ (kElementResults per element, at its first
-  /// node's slot): N, eps, kappa_v, kappa_w, sigma_vm at xi = 0 and 1, then N and eps at 1/2,
-  /// then the corotational element's local rotation (0 for the others).
+  /// Section results at one end of an element (xi = 0 or 1).
+  struct ElementEndResult {
+    double N = 0.0;          ///< axial force (N), tension +
+    double eps_axial = 0.0;  ///< centreline axial strain (m/m)
+    double kappa_v = 0.0;    ///< lateral curvature v'' in the element frame (1/m)
+    double kappa_w = 0.0;    ///< vertical curvature w'' in the element frame (1/m)
+    double sigma_vm = 0.0;   ///< largest fibre von Mises stress with the hoop stress (Pa)
+  };
+  /// Results of one element, the block of E_ that PETSc gathers as plain doubles.
+  struct ElementResult {
+    ElementEndResult end[2];      ///< at xi = 0 and xi = 1
+    double N_mid = 0.0;           ///< axial force at the midpoint (N)
+    double eps_mid = 0.0;         ///< centreline axial strain at the midpoint (m/m)
+    double local_rotation = 0.0;  ///< corotational element's local rotation (rad), 0 otherwise
+  };
+  /// Extremes of one converged state over the pipe, broadcast from rank 0 as plain doubles.
+  struct StepExtremes {
+    double N_max = 0.0, N_min = 0.0;      ///< axial force (N)
+    double eps_max = 0.0, eps_min = 0.0;  ///< extreme fibre strain (m/m)
+    double ux_start = 0.0, ux_end = 0.0;  ///< axial displacement of the end nodes (m)
+    double sigma_vm_max = 0.0;            ///< largest von Mises stress (Pa)
+    double eps_bending_max = 0.0;         ///< largest bending strain (m/m)
+  };
+  /// Results of the owned elements at X_ into E_ (one ElementResult per element, at its first
+  /// node's slot).
   void element_results();
-  static constexpr int kElementResults = 13;
+  static constexpr int kElementResults = sizeof(ElementResult) / sizeof(double);
+  static constexpr int kStepExtremes = sizeof(StepExtremes) / sizeof(double);
 
   // Element state for checkpoints: committed fibre states of element e (global index) while e
   // is held on this rank (e_begin_ <= e < e_end_: the owned elements and the ghost ones).

@@ -194,7 +194,7 @@ void PipelineAnalysis::element_results() {
       ue[c] = dof(xa[e], c);
       ue[6 + c] = dof(xa[e + 1], c);
     }
-    double* out = ea + kElementResults * (e - xs_);
+    ElementResult out;
     const FibreState* c = fibres_committed_.data() + k * n_state;
     auto result = [&](int point) {
       return corotational_.empty() ? elements_[k].result(ctx, ue, c, scratch.data(), point)
@@ -204,16 +204,13 @@ void PipelineAnalysis::element_results() {
       // The committed states are those of X_ after commit; re-evaluating from them (one more
       // step of zero increment) returns the same stresses.
       const BeamPointResult r = result(2 * a);
-      out[5 * a + 0] = r.N;
-      out[5 * a + 1] = r.eps_axial;
-      out[5 * a + 2] = r.kappa_v;
-      out[5 * a + 3] = r.kappa_w;
-      out[5 * a + 4] = r.sigma_vm;
+      out.end[a] = {r.N, r.eps_axial, r.kappa_v, r.kappa_w, r.sigma_vm};
     }
     const BeamPointResult mid = result(1);
-    out[10] = mid.N;
-    out[11] = mid.eps_axial;
-    out[12] = corotational_.empty() ? 0.0 : corotational_[k].local_rotation(ue);
+    out.N_mid = mid.N;
+    out.eps_mid = mid.eps_axial;
+    out.local_rotation = corotational_.empty() ? 0.0 : corotational_[k].local_rotation(ue);
+    std::memcpy(ea + kElementResults * (e - xs_), &out, sizeof(ElementResult));
   }
   petsc_check(VecRestoreArray(E_, &ea), "VecRestoreArray");
   petsc_check(DMDAVecRestoreArrayRead(da_, xl, &xa), "DMDAVecRestoreArrayRead");

@@ -12,15 +12,15 @@
 #include <sstream>
 #include <string>
 
-#include "app/pipeline_synthetic.hpp"
 #include "core/logger.hpp"
+#include "pipeline/results/pipeline_synthetic.hpp"
 
 namespace aspi::app {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::profile;
-using testing::record;
+using pipeline::results::testing::profile;
+using pipeline::results::testing::record;
 
 /// Pressurise, then two heat-cool cycles; 2 steps per stage.
 PipelineCase cycling_case() {

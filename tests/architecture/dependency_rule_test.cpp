@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
@@ -22,11 +23,12 @@ const std::map<std::string, std::set<std::string>> kAllowedModules = {
     {"guidelines", {"core", "soil"}},
     {"drivers", {"core", "io", "soil", "interface", "guidelines"}},
     {"pipeline", {"core", "io", "soil", "interface", "guidelines"}},
+    {"pipeline/results", {"core", "io", "soil", "interface", "guidelines", "pipeline"}},
     {"calibration", {"core", "io", "interface", "drivers", "dem"}},
     {"uq", {"core", "io"}},
     {"app",
-     {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "calibration", "uq",
-      "app", "dem"}},
+     {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "pipeline/results",
+      "calibration", "uq", "app", "dem"}},
 };
 
 // Third-party headers reserved to some modules (prefix of the <...> include).
@@ -38,8 +40,20 @@ const std::map<std::string, std::set<std::string>> kLibraryOwners = {
     {"gsl", {"calibration", "app"}},     {"yaml-cpp", {"io", "app"}},
 };
 
+// The module a path under src/ (a file's folder, or the folder part of an include) belongs to:
+// the longest table entry it starts with ("pipeline/results/x" is in pipeline/results, not in
+// pipeline); "" when none.
+std::string module_of(const std::string& dir) {
+  std::string best;
+  for (const auto& entry : kAllowedModules) {
+    const std::string& m = entry.first;
+    if ((dir == m || dir.rfind(m + "/", 0) == 0) && m.size() > best.size()) best = m;
+  }
+  return best;
+}
+
 std::set<std::string> violations_in(const fs::path& file, const std::string& module) {
-  static const std::regex local(R"(^\s*#\s*include\s*"([a-z_]+)/)");
+  static const std::regex local(R"(^\s*#\s*include\s*"([a-z_/]+)/[^/"]+")");
   static const std::regex system(R"(^\s*#\s*include\s*<([a-z_\-]+))");
   std::set<std::string> bad;
   std::ifstream in(file);
@@ -50,7 +64,8 @@ std::set<std::string> violations_in(const fs::path& file, const std::string& mod
     std::smatch m;
     const std::string where = file.string() + ":" + std::to_string(n) + ": ";
     if (std::regex_search(line, m, local)) {
-      const std::string target = m[1];
+      std::string target = module_of(m[1]);
+      if (target.empty()) target = std::string(m[1]).substr(0, std::string(m[1]).find('/'));
       const auto& allowed = kAllowedModules.at(module);
       if (target != module && !allowed.count(target)) bad.insert(where + line);
     } else if (std::regex_search(line, m, system)) {
@@ -64,24 +79,40 @@ std::set<std::string> violations_in(const fs::path& file, const std::string& mod
 TEST(DependencyRule, SourceModulesIncludeOnlyWhatTheyMayUse) {
   const fs::path src = fs::path(ASPI_SOURCE_DIR) / "src";
   int files = 0;
-  for (const auto& [module, allowed] : kAllowedModules) {
-    const fs::path dir = src / module;
-    if (!fs::exists(dir)) continue;
-    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-      const auto ext = entry.path().extension();
-      if (ext != ".hpp" && ext != ".cpp") continue;
-      ++files;
-      for (const auto& v : violations_in(entry.path(), module)) ADD_FAILURE() << v;
-    }
+  for (const auto& entry : fs::recursive_directory_iterator(src)) {
+    const auto ext = entry.path().extension();
+    if (ext != ".hpp" && ext != ".cpp") continue;
+    const std::string module =
+        module_of(entry.path().parent_path().lexically_relative(src).generic_string());
+    ASSERT_FALSE(module.empty()) << entry.path() << " is in no module of the table";
+    ++files;
+    for (const auto& v : violations_in(entry.path(), module)) ADD_FAILURE() << v;
   }
   EXPECT_GT(files, 20);
 }
 
 TEST(DependencyRule, EveryModuleFolderIsInTheTable) {
-  for (const auto& entry : fs::directory_iterator(fs::path(ASPI_SOURCE_DIR) / "src"))
+  const fs::path src = fs::path(ASPI_SOURCE_DIR) / "src";
+  for (const auto& entry : fs::recursive_directory_iterator(src))
     if (entry.is_directory())
-      EXPECT_TRUE(kAllowedModules.count(entry.path().filename().string()))
+      EXPECT_TRUE(kAllowedModules.count(entry.path().lexically_relative(src).generic_string()))
           << entry.path() << " is not in design.md's dependency table";
+}
+
+TEST(DependencyRule, ModulesDependWithoutCycles) {
+  // Depth-first search over the table: no module may reach itself through the ones it may use.
+  std::map<std::string, int> state;  // 0 unvisited, 1 on the path, 2 done
+  std::function<bool(const std::string&)> acyclic = [&](const std::string& m) {
+    if (state[m] == 1) return false;
+    if (state[m] == 2 || !kAllowedModules.count(m)) return true;
+    state[m] = 1;
+    for (const auto& d : kAllowedModules.at(m))
+      if (d != m && !acyclic(d)) return false;
+    state[m] = 2;
+    return true;
+  };
+  for (const auto& entry : kAllowedModules)
+    EXPECT_TRUE(acyclic(entry.first)) << "a cycle through " << entry.first;
 }
 
 TEST(DependencyRule, DemReferenceUsesNothingFromSrc) {

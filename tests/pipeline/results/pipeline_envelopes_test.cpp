@@ -1,14 +1,14 @@
-// Unit tests of app/pipeline_envelopes.hpp with synthetic records and profiles.
-#include "app/pipeline_envelopes.hpp"
+// Unit tests of pipeline/results/pipeline_envelopes.hpp with synthetic records and profiles.
+#include "pipeline/results/pipeline_envelopes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "app/pipeline_synthetic.hpp"
 #include "guidelines/csa_z662.hpp"
+#include "pipeline/results/pipeline_synthetic.hpp"
 
-namespace aspi::app {
+namespace aspi::pipeline::results {
 namespace {
 
 using testing::profile;
@@ -77,4 +77,4 @@ TEST(PipelineEnvelopes, EmptyProfileOfOtherRanksIsIgnoredAndStateRoundTrips) {
 }
 
 }  // namespace
-}  // namespace aspi::app
+}  // namespace aspi::pipeline::results

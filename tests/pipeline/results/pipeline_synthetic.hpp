@@ -3,7 +3,7 @@
 
 #include "pipeline/pipeline_analysis.hpp"
 
-namespace aspi::app::testing {
+namespace aspi::pipeline::results::testing {
 
 /// A profile of n nodes at 10 m spacing: uniform strain `eps` (total, m/m) plus bending strain
 /// `bend` at node `peak`, axial force N (N) and axial displacement ux(x) = ux0 + ux1 x / L (m).
@@ -46,4 +46,4 @@ inline pipeline::StepRecord record(int stage, int step, double lambda, int cycle
   return r;
 }
 
-}  // namespace aspi::app::testing
+}  // namespace aspi::pipeline::results::testing

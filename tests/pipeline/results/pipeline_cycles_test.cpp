@@ -1,15 +1,15 @@
-// Unit tests of app/pipeline_cycles.hpp: per-cycle envelopes, walking and the shakedown or
-// ratcheting verdict, with synthetic heat-cool cycles.
-#include "app/pipeline_cycles.hpp"
+// Unit tests of pipeline/results/pipeline_cycles.hpp: per-cycle envelopes, walking and the
+// shakedown or ratcheting verdict, with synthetic heat-cool cycles.
+#include "pipeline/results/pipeline_cycles.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "app/pipeline_synthetic.hpp"
+#include "pipeline/results/pipeline_synthetic.hpp"
 
-namespace aspi::app {
+namespace aspi::pipeline::results {
 namespace {
 
 using testing::profile;
@@ -92,4 +92,4 @@ TEST(PipelineCycles, StateRoundTripsMidCycle) {
 }
 
 }  // namespace
-}  // namespace aspi::app
+}  // namespace aspi::pipeline::results

@@ -1,6 +1,6 @@
 // Pipeline envelopes: extremes with where and when, strain utilisation against the limits
 // (CSA Z662 Annex C compressive capacity, docs/theory.md section 7), per-node envelopes.
-#include "app/pipeline_envelopes.hpp"
+#include "pipeline/results/pipeline_envelopes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "guidelines/csa_z662.hpp"
 
-namespace aspi::app {
+namespace aspi::pipeline::results {
 
 namespace {
 
@@ -149,4 +149,4 @@ void PipelineEnvelopes::load(const nlohmann::json& j) {
   compressive_utilisation_node = j.at("compressive_utilisation_node").get<std::vector<double>>();
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::pipeline::results

@@ -1,12 +1,12 @@
 // Per-cycle envelopes and pipeline walking: peaks within each cycle, displacement changes from
 // one cycle end to the next, and the shakedown/ratcheting criterion on them.
-#include "app/pipeline_cycles.hpp"
+#include "pipeline/results/pipeline_cycles.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 
-namespace aspi::app {
+namespace aspi::pipeline::results {
 
 nlohmann::json CycleEnvelope::save() const {
   return {{"cycle", cycle},
@@ -160,4 +160,4 @@ void PipelineCycles::load(const nlohmann::json& j) {
   ref_u_ = field(j.at("ref_u"));
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::pipeline::results

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline_case_outputs.hpp"
-#include "app/pipeline_envelopes.hpp"
 #include "pipeline/beam_element.hpp"
 #include "pipeline/pipeline_analysis.hpp"
+#include "pipeline/results/pipeline_envelopes.hpp"
+#include "pipeline/results/strain_limits.hpp"
 
-namespace aspi::app {
+namespace aspi::pipeline::results {
 
 /// One load cycle (StepRecord::cycle k >= 1): peaks over its increments and its end state.
 struct CycleEnvelope {
@@ -67,4 +67,4 @@ class PipelineCycles {
   std::vector<std::array<double, 3>> end_u_, ref_u_;
 };
 
-}  // namespace aspi::app
+}  // namespace aspi::pipeline::results

@@ -9,11 +9,11 @@
 
 #include <vector>
 
-#include "app/pipeline_case_outputs.hpp"
 #include "pipeline/beam_element.hpp"
 #include "pipeline/pipeline_analysis.hpp"
+#include "pipeline/results/strain_limits.hpp"
 
-namespace aspi::app {
+namespace aspi::pipeline::results {
 
 /// When an increment converged: its 1-based number in the run, its stage (0-based) and cycle.
 struct StepTag {
@@ -94,4 +94,4 @@ class PipelineEnvelopes {
   StrainLimits limits_;
 };
 
-}  // namespace aspi::app
+}  // namespace aspi::pipeline::results
