@@ -42,6 +42,7 @@ add_subdirectory(src/drivers)
 add_subdirectory(src/pipeline)
 add_subdirectory(src/pipeline/results)
 add_subdirectory(src/uq)
+add_subdirectory(src/cases)
 # The DEM engine builds on its own; calibration runs its virtual tests.
 add_subdirectory(dem_reference)
 add_subdirectory(src/calibration)

@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "app/data_root.hpp"
-#include "app/error_report.hpp"
 #include "app/petsc_session.hpp"
-#include "app/pipeline_case.hpp"
+#include "cases/pipeline_case.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/input_node.hpp"
@@ -100,7 +100,7 @@ int bench_pipeline_command(const BenchOptions& options) {
     PetscSession petsc;
     const auto t0 = std::chrono::steady_clock::now();
     // The pseudo file sits in cases/pipeline so that the model path resolves as in a case.
-    const PipelineCase c = read_pipeline_case(io::InputNode::from_string(
+    const cases::PipelineCase c = cases::read_pipeline_case(io::InputNode::from_string(
         yaml, (data_root() / "cases" / "pipeline" / "bench.yaml").string()));
     const auto t1 = std::chrono::steady_clock::now();
     pipeline::PipelineAnalysis analysis(c.setup);
@@ -137,7 +137,7 @@ int bench_pipeline_command(const BenchOptions& options) {
     j["us_per_element_step"] = steps > 0 ? 1e6 * solve_s / (steps * c.setup.elements) : 0.0;
     std::printf("%s\n", j.dump().c_str());
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::computation);
+    return core::report_failure(std::current_exception(), core::Phase::computation);
   }
   return core::kExitOk;
 }

@@ -7,7 +7,6 @@
 #include <optional>
 
 #include "app/data_root.hpp"
-#include "app/error_report.hpp"
 #include "app/report_calibration.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
@@ -16,6 +15,7 @@
 #include "calibration/dem_test_store.hpp"
 #include "calibration/model_file_writer.hpp"
 #include "calibration/model_parameters.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
@@ -74,7 +74,7 @@ int calibrate_command(const CalibrateOptions& options) {
     spec = calibration::read_calibration_spec(options.spec, default_calibration_store());
     check_out_folder(options.out);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::input);
+    return core::report_failure(std::current_exception(), core::Phase::input);
   }
   const auto t0 = std::chrono::steady_clock::now();
   const calibration::DemTestStore store(spec->store, calibration::engine_commit(ASPI_SOURCE_DIR));
@@ -83,8 +83,8 @@ int calibrate_command(const CalibrateOptions& options) {
     result = calibration::run_calibration(*spec, store, !options.no_run, options.threads,
                                           [](const std::string& m) { core::log_info(m); });
   } catch (...) {
-    return report_failure(std::current_exception(),
-                          options.no_run ? Phase::input : Phase::computation);
+    return core::report_failure(std::current_exception(),
+                                options.no_run ? core::Phase::input : core::Phase::computation);
   }
   std::string report_file;
   const fs::path model_file = !options.model_out.empty() ? fs::path(options.model_out)
@@ -103,7 +103,7 @@ int calibrate_command(const CalibrateOptions& options) {
     if (options.report) dir.record("report.html");
     io::update_manifest(options.out, dir.written(), false);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::output);
+    return core::report_failure(std::current_exception(), core::Phase::output);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -9,12 +9,12 @@
 
 #include "app/bench_command.hpp"
 #include "app/calibrate_command.hpp"
-#include "app/error_report.hpp"
 #include "app/keys_command.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "app/uq_command.hpp"
 #include "app/validate_command.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/input_file.hpp"
@@ -87,7 +87,7 @@ int run_cli(int argc, char** argv) {
     if (uq->parsed()) return uq_command(uq_options);
   } catch (...) {
     // The commands map their own errors; this is the last guard against a crash.
-    return report_failure(std::current_exception(), Phase::computation);
+    return core::report_failure(std::current_exception(), core::Phase::computation);
   }
   return core::kExitInput;
 }

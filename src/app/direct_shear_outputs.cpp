@@ -22,8 +22,8 @@ double stress_ratio(const drivers::ShearRecord& r) {
 }
 }  // namespace
 
-nlohmann::json direct_shear_summary(const CaseResult& result) {
-  const drivers::CaseDefinition& c = result.prepared.definition;
+nlohmann::json direct_shear_summary(const cases::CaseResult& result) {
+  const cases::CaseDefinition& c = result.prepared.definition;
   const auto& h = result.direct_shear;
   nlohmann::json s = case_summary_header(c);
   const bool cns = c.normal.kind == interface::NormalCondition::Kind::constant_stiffness;
@@ -54,7 +54,7 @@ nlohmann::json direct_shear_summary(const CaseResult& result) {
   return s;
 }
 
-std::string direct_shear_history_csv(const CaseResult& result) {
+std::string direct_shear_history_csv(const cases::CaseResult& result) {
   const int e_index = result.prepared.model->info().index_of("void_ratio");
   if (e_index < 0)
     throw std::logic_error("direct shear output: the model has no 'void_ratio' variable");

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "app/case_runner.hpp"
+#include "cases/case_runner.hpp"
 
 namespace aspi::app {
 
@@ -16,11 +16,11 @@ namespace aspi::app {
 /// final_normal_stress_kPa, final_stress_ratio, final_friction_angle_deg,
 /// final_normal_displacement_mm), max_dilation_mm (largest opening, dilation +), steps and the
 /// case's measured values.
-nlohmann::json direct_shear_summary(const CaseResult& result);
+nlohmann::json direct_shear_summary(const cases::CaseResult& result);
 
 /// history.csv of a direct shear, one row per committed step: step, displacement_mm,
 /// shear_stress_kPa, normal_stress_kPa (compression +), normal_displacement_mm (dilation +),
 /// void_ratio (of the shear band).
-std::string direct_shear_history_csv(const CaseResult& result);
+std::string direct_shear_history_csv(const cases::CaseResult& result);
 
 }  // namespace aspi::app

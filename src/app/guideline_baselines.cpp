@@ -17,7 +17,7 @@ namespace aspi::app {
 
 namespace {
 
-double required(const std::optional<double>& value, const drivers::CaseDefinition& c,
+double required(const std::optional<double>& value, const cases::CaseDefinition& c,
                 const std::string& key) {
   if (!value)
     throw std::invalid_argument(c.file.string() + ": the thesis closed form needs measured." + key);
@@ -25,13 +25,13 @@ double required(const std::optional<double>& value, const drivers::CaseDefinitio
 }
 
 /// Apparent pipe unit weight minus the soil's (N/m^3): pipe weight per length over pi D^2/4.
-double computed_dgamma(const drivers::CaseDefinition& c) {
+double computed_dgamma(const cases::CaseDefinition& c) {
   const double area = core::pi * c.pipe.D * c.pipe.D / 4.0;
   return c.pipe.weight() / area - c.interface.soil.unit_weight;
 }
 
 /// S_r used by the unsaturated closed form: measured if given, else the retention curve.
-double closed_form_saturation(const drivers::CaseDefinition& c) {
+double closed_form_saturation(const cases::CaseDefinition& c) {
   if (c.measured.degree_of_saturation) return *c.measured.degree_of_saturation;
   return c.interface.soil.retention.degree_of_saturation(c.suction);
 }
@@ -45,11 +45,11 @@ constexpr double kThesisKappaInt = 2.5;                   // chi_int = S_r^kappa
 
 }  // namespace
 
-bool in_unsaturated_set(const drivers::CaseDefinition& c) {
+bool in_unsaturated_set(const cases::CaseDefinition& c) {
   return c.interface.soil.retention.a > 0.0;
 }
 
-double ala2001_baseline_T(const drivers::CaseDefinition& c) {
+double ala2001_baseline_T(const cases::CaseDefinition& c) {
   if (c.ala_coating.empty())
     throw std::invalid_argument(c.file.string() + ": the ALA 2001 baseline needs pipe.ala_coating");
   guidelines::Ala2001AxialInput in{};
@@ -62,7 +62,7 @@ double ala2001_baseline_T(const drivers::CaseDefinition& c) {
   return guidelines::ala2001_axial_T(in);
 }
 
-double thesis_baseline_T(const drivers::CaseDefinition& c) {
+double thesis_baseline_T(const cases::CaseDefinition& c) {
   const drivers::SoilProperties& soil = c.interface.soil;
   const double sigma_i = 0.5 * (1.0 + soil.K0) * c.nominal_pressure;
   const double u_c = required(c.measured.critical_displacement, c, "critical_displacement");

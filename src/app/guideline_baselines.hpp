@@ -1,7 +1,7 @@
 // The two baselines `aspi validate` compares against: ALA 2001 and the thesis closed form.
 #pragma once
 
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
 
 namespace aspi::app {
 
@@ -12,7 +12,7 @@ namespace aspi::app {
 /// FBE 0.6), and c_u = 0: the sand is drained and the thesis treats the compacted clayey sand
 /// with effective-stress parameters, so the adhesion term is absent and suction is ignored, as
 /// ALA does. Throws std::invalid_argument when the case has no pipe.ala_coating.
-double ala2001_baseline_T(const drivers::CaseDefinition& c);
+double ala2001_baseline_T(const cases::CaseDefinition& c);
 
 /// The thesis's closed-form peak T (N/m), docs/theory.md section 5.
 /// Dry set (Eq. 4-10): G = Oztoprak-Bolton at sigma_i' = (1 + K0)/2 sigma_c'; u_c = the case's
@@ -25,10 +25,10 @@ double ala2001_baseline_T(const drivers::CaseDefinition& c);
 /// G_u = S_r^kappa_G, with S_r the case's measured degree_of_saturation if given, else the
 /// soil's retention curve at the case suction; G_u from the soil's modulus law at sigma_i_net =
 /// (1 + K0)/2 sigma_c_net. Throws std::invalid_argument when a needed measured value is missing.
-double thesis_baseline_T(const drivers::CaseDefinition& c);
+double thesis_baseline_T(const cases::CaseDefinition& c);
 
 /// True when the case belongs to the unsaturated set: its soil has a water-retention curve (it
 /// can carry suction), whether or not this test is saturated.
-bool in_unsaturated_set(const drivers::CaseDefinition& c);
+bool in_unsaturated_set(const cases::CaseDefinition& c);
 
 }  // namespace aspi::app

@@ -3,9 +3,9 @@
 
 #include <stdexcept>
 
-#include "app/pipeline_case_schema.hpp"
 #include "calibration/calibration_spec_schema.hpp"
-#include "drivers/case_file_schema.hpp"
+#include "cases/case_file_schema.hpp"
+#include "cases/pipeline_case_schema.hpp"
 #include "drivers/model_file_schema.hpp"
 
 namespace aspi::app {
@@ -27,8 +27,8 @@ std::pair<std::size_t, std::size_t> block_of(const std::string& document) {
 }  // namespace
 
 std::vector<const io::InputSchema*> input_schemas() {
-  return {&drivers::element_case_schema(), &drivers::soil_model_schema(),
-          &drivers::interface_model_schema(), &pipeline_case_schema(),
+  return {&cases::element_case_schema(), &drivers::soil_model_schema(),
+          &drivers::interface_model_schema(), &cases::pipeline_case_schema(),
           &calibration::calibration_spec_schema()};
 }
 

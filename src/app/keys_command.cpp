@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/error_report.hpp"
 #include "app/input_reference.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
@@ -68,7 +68,7 @@ int keys_command(const KeysOptions& options) {
     const fs::path file = fs::absolute(options.readme);
     io::RunDirectory(file.parent_path()).write(file.filename().string(), updated);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::output);
+    return core::report_failure(std::current_exception(), core::Phase::output);
   }
   core::log_info(updated == text.str() ? options.readme + ": input reference already up to date"
                                        : options.readme + ": input reference rewritten");

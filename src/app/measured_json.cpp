@@ -10,7 +10,7 @@
 
 namespace aspi::app {
 
-nlohmann::json measured_json(const drivers::MeasuredResults& m) {
+nlohmann::json measured_json(const cases::MeasuredResults& m) {
   nlohmann::json out = nlohmann::json::object();
   auto put = [&out](const std::string& key, const std::optional<double>& value, double unit) {
     if (value) io::put_number(out, key, *value / unit);

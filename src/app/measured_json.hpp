@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
 
 namespace aspi::app {
 
@@ -11,6 +11,6 @@ namespace aspi::app {
 /// residual_resistance_kN_per_m, degradation_factor, post_cyclic_factor, settlement_mm,
 /// dgamma_kN_per_m3, psi_max_deg, degree_of_saturation, peak_shear_stress_kPa,
 /// peak_friction_angle_deg. An empty object when there are none.
-nlohmann::json measured_json(const drivers::MeasuredResults& measured);
+nlohmann::json measured_json(const cases::MeasuredResults& measured);
 
 }  // namespace aspi::app

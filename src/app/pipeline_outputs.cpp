@@ -73,7 +73,7 @@ std::string rotation_warning(const results::Extreme& e, bool local) {
          " rad: results from then on are not reliable; " + remedy;
 }
 
-nlohmann::json strain_checks(const PipelineCase& c, const results::PipelineEnvelopes& e) {
+nlohmann::json strain_checks(const cases::PipelineCase& c, const results::PipelineEnvelopes& e) {
   const pipeline::PipeProperties& pipe = c.setup.pipe;
   const results::StrainLimits& lim = e.limits();
   const std::vector<pipeline::LoadStage>& st = c.setup.stages;
@@ -137,7 +137,7 @@ const std::vector<std::string>& pipeline_profile_columns() {
   return columns;
 }
 
-PipelineOutputs::PipelineOutputs(const PipelineCase& c,
+PipelineOutputs::PipelineOutputs(const cases::PipelineCase& c,
                                  std::optional<io::RunDirectory> vtu_directory)
     : case_(c),
       vtu_directory_(std::move(vtu_directory)),
@@ -165,9 +165,9 @@ void PipelineOutputs::observe(const pipeline::StepRecord& r, const pipeline::Pro
     core::log_warning(rotation_warning(bound, local_rotation_.set));
     rotation_warned_ = true;
   }
-  const StepPlace place = step_place(r, case_.setup.stages);
-  if (output_due(case_.outputs.profiles, steps_, place)) add_profile_rows(at, r, p);
-  if (vtu_directory_ && output_due(case_.outputs.vtu, steps_, place)) write_vtu(at, r, p);
+  const cases::StepPlace place = cases::step_place(r, case_.setup.stages);
+  if (cases::output_due(case_.outputs.profiles, steps_, place)) add_profile_rows(at, r, p);
+  if (vtu_directory_ && cases::output_due(case_.outputs.vtu, steps_, place)) write_vtu(at, r, p);
 }
 
 void PipelineOutputs::finish() { cycles_.finish(); }
@@ -342,7 +342,7 @@ std::string PipelineOutputs::envelopes_csv() const {
 
 nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>& history,
                                         double wall_s) const {
-  const PipelineCase& c = case_;
+  const cases::PipelineCase& c = case_;
   const pipeline::PipelineSetup& setup = c.setup;
   const auto& st = setup.stages;
   nlohmann::json s = nlohmann::json::object();
@@ -356,7 +356,7 @@ nlohmann::json PipelineOutputs::summary(const std::vector<pipeline::StepRecord>&
   io::put_number(s, "diameter_mm", setup.pipe.D / mm);
   io::put_number(s, "wall_thickness_mm", setup.pipe.t / mm);
   nlohmann::json zones = nlohmann::json::array();
-  for (const PipelineSoilZone& z : c.zones) {
+  for (const cases::PipelineSoilZone& z : c.zones) {
     nlohmann::json j = nlohmann::json::object();
     io::put_number(j, "from_m", z.from);
     io::put_number(j, "cover_m", z.cover);
@@ -517,7 +517,7 @@ void PipelineOutputs::load(const std::string& text) {
   wall_before_s_ = j.at("wall_time_s").get<double>();
 }
 
-nlohmann::json pipeline_inputs_json(const PipelineCase& c) {
+nlohmann::json pipeline_inputs_json(const cases::PipelineCase& c) {
   const pipeline::PipelineSetup& setup = c.setup;
   const pipeline::PipeProperties& pipe = setup.pipe;
   nlohmann::json j = nlohmann::json::object();
@@ -536,7 +536,7 @@ nlohmann::json pipeline_inputs_json(const PipelineCase& c) {
   io::put_number(j, "element_size_m", setup.length / setup.elements);
   nlohmann::json zones = nlohmann::json::object();
   for (std::size_t k = 0; k < c.zones.size(); ++k) {
-    const PipelineSoilZone& z = c.zones[k];
+    const cases::PipelineSoilZone& z = c.zones[k];
     nlohmann::json zj = nlohmann::json::object();
     io::put_number(zj, "from_m", z.from);
     io::put_number(zj, "cover_m", z.cover);
@@ -593,11 +593,11 @@ nlohmann::json pipeline_inputs_json(const PipelineCase& c) {
   if (lim.yield_strength > 0.0) io::put_number(l, "yield_strength_MPa", lim.yield_strength / MPa);
   j["strain_limits"] = l;
   nlohmann::json o = nlohmann::json::object();
-  o["profiles"] = OutputSchedule::names()[static_cast<int>(c.outputs.profiles.kind)];
-  o["vtu"] = OutputSchedule::names()[static_cast<int>(c.outputs.vtu.kind)];
-  if (c.outputs.profiles.kind == OutputSchedule::Kind::every_n_steps)
+  o["profiles"] = cases::OutputSchedule::names()[static_cast<int>(c.outputs.profiles.kind)];
+  o["vtu"] = cases::OutputSchedule::names()[static_cast<int>(c.outputs.vtu.kind)];
+  if (c.outputs.profiles.kind == cases::OutputSchedule::Kind::every_n_steps)
     o["profiles_every"] = c.outputs.profiles.every;
-  if (c.outputs.vtu.kind == OutputSchedule::Kind::every_n_steps)
+  if (c.outputs.vtu.kind == cases::OutputSchedule::Kind::every_n_steps)
     o["vtu_every"] = c.outputs.vtu.every;
   io::put_number(o, "ratcheting_ratio", c.outputs.cyclic.ratio);
   io::put_number(o, "ratcheting_floor_mm", c.outputs.cyclic.floor / mm);

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/pipeline_case.hpp"
+#include "cases/pipeline_case.hpp"
 #include "io/run_directory.hpp"
 #include "io/vtu_writer.hpp"
 #include "pipeline/pipeline_analysis.hpp"
@@ -41,7 +41,7 @@ namespace results = pipeline::results;
 class PipelineOutputs {
  public:
   /// `vtu_directory` is where VTU files go (none are written when empty).
-  PipelineOutputs(const PipelineCase& c, std::optional<io::RunDirectory> vtu_directory);
+  PipelineOutputs(const cases::PipelineCase& c, std::optional<io::RunDirectory> vtu_directory);
 
   /// The observer: record, envelopes, cycles, profiles.csv rows and VTU files that are due.
   void observe(const pipeline::StepRecord& r, const pipeline::Profile& p);
@@ -85,7 +85,7 @@ class PipelineOutputs {
   /// Opens the part file for appending, cut back to profiles_bytes_ (header first if empty).
   void open_profiles();
 
-  const PipelineCase& case_;
+  const cases::PipelineCase& case_;
   std::optional<io::RunDirectory> vtu_directory_;
   int steps_ = 0;
   // Streamed profiles.csv (with a directory): the part file, its stream, and its length in
@@ -116,7 +116,7 @@ class PipelineOutputs {
 
 /// inputs.json of a pipeline run, in report units with the unit in each key: pipe, mesh, soil
 /// zones, load stages, strain limits and output schedules as the run used them.
-nlohmann::json pipeline_inputs_json(const PipelineCase& c);
+nlohmann::json pipeline_inputs_json(const cases::PipelineCase& c);
 
 /// history.csv: one row per converged load increment.
 std::string pipeline_history_csv(const std::vector<pipeline::StepRecord>& history);

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "app/error_report.hpp"
 #include "app/petsc_session.hpp"
-#include "app/pipeline_case.hpp"
 #include "app/pipeline_outputs.hpp"
 #include "app/report_command.hpp"
 #include "app/stop_signals.hpp"
+#include "cases/pipeline_case.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "core/progress.hpp"
@@ -40,7 +40,7 @@ constexpr int kExitPaused = 75;
 /// step does not move it back), the cycle k/N inside cycles.
 class RunProgress {
  public:
-  RunProgress(const PipelineCase& c, bool quiet)
+  RunProgress(const cases::PipelineCase& c, bool quiet)
       : stages_(c.setup.stages), progress_(core::Progress::mode_for(quiet)), start_(Clock::now()) {
     double sum = 0.0;
     for (const pipeline::LoadStage& s : stages_) {
@@ -84,8 +84,8 @@ std::filesystem::path checkpoint_file(const RunOptions& options) {
 
 /// 1. Input: the whole case (interface models included) and the output folder; --resume needs
 /// the folder's checkpoint.
-PipelineCase read_input(const RunOptions& options) {
-  PipelineCase c = read_pipeline_case_file(options.case_file);
+cases::PipelineCase read_input(const RunOptions& options) {
+  cases::PipelineCase c = cases::read_pipeline_case_file(options.case_file);
   // A checkpoint resumes only the same inputs: the case text, the files it included and what
   // was read from them.
   c.setup.input_digest = c.text + c.included_text + pipeline_inputs_json(c).dump();
@@ -100,7 +100,7 @@ PipelineCase read_input(const RunOptions& options) {
 /// The solver options PETSc refused, as bad input at their key in the case: the first option
 /// nothing reads, or the one whose value PETSc's message names (an unknown type), else the
 /// `petsc_options` mapping; options of the environment (PETSC_OPTIONS) without a location.
-core::InputError bad_petsc_options(const PipelineCase& c,
+core::InputError bad_petsc_options(const cases::PipelineCase& c,
                                    const pipeline::PipelineAnalysis::BadOptions& e) {
   const std::string what = e.what();
   const io::InputNode root = io::InputNode::load_file(c.file);  // read before: reads again
@@ -132,13 +132,13 @@ void warn_unused_petsc_options() {
   if (!list.empty()) core::log_warning("PETSc options that nothing read (typos?): " + list);
 }
 
-void log_case(const PipelineCase& c) {
+void log_case(const cases::PipelineCase& c) {
   core::log_info("running " + c.name + ": " + c.title);
   core::log_verbose("  " + std::to_string(c.setup.elements) + " elements of " +
                     core::format_quantity(c.setup.length / c.setup.elements, "m", 4) + ", " +
                     std::to_string(c.setup.stages.size()) + " load stages, " +
                     std::to_string(c.zones.size()) + " soil zones");
-  for (const PipelineSoilZone& z : c.zones) {
+  for (const cases::PipelineSoilZone& z : c.zones) {
     std::string line =
         "  zone from " + core::format_quantity(z.from, "m", 6) + ": axial " + z.axial_law;
     if (z.axial_capacity > 0.0)
@@ -152,7 +152,7 @@ void log_case(const PipelineCase& c) {
 /// analysis checkpoints to DIR/checkpoint.bin (with the outputs' accumulators as its caller
 /// block) every --checkpoint-interval seconds, at the end and on SIGINT/SIGTERM.
 void solve(pipeline::PipelineAnalysis& analysis, PipelineOutputs& outputs, RunProgress* progress,
-           const PipelineCase& c, const RunOptions& options) {
+           const cases::PipelineCase& c, const RunOptions& options) {
   analysis.set_observer(
       [&outputs, progress](const pipeline::StepRecord& r, const pipeline::Profile& p) {
         outputs.observe(r, p);
@@ -187,7 +187,7 @@ struct PipelineDocuments {
   nlohmann::json inputs, summary;
 };
 
-PipelineDocuments build_documents(const PipelineCase& c, const PipelineOutputs& outputs,
+PipelineDocuments build_documents(const cases::PipelineCase& c, const PipelineOutputs& outputs,
                                   const std::vector<pipeline::StepRecord>& history, double wall_s) {
   PipelineDocuments d;
   d.history = pipeline_history_csv(history);
@@ -237,11 +237,11 @@ void log_results(const nlohmann::json& s, double wall_s) {
 }  // namespace
 
 int run_pipeline_command(const RunOptions& options) {
-  std::optional<PipelineCase> c;
+  std::optional<cases::PipelineCase> c;
   try {
     c = read_input(options);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::input);
+    return core::report_failure(std::current_exception(), core::Phase::input);
   }
   log_case(*c);
 
@@ -308,7 +308,7 @@ int run_pipeline_command(const RunOptions& options) {
     try {
       documents = build_documents(*c, outputs, analysis->history(), wall_s);
     } catch (...) {
-      return report_failure(std::current_exception(), Phase::computation);
+      return core::report_failure(std::current_exception(), core::Phase::computation);
     }
     try {
       write_documents(directory, documents, outputs);
@@ -317,11 +317,11 @@ int run_pipeline_command(const RunOptions& options) {
       if (options.report) directory.record("report.html");
       io::update_manifest(options.out, directory.written(), options.resume);
     } catch (...) {
-      return report_failure(std::current_exception(), Phase::output);
+      return core::report_failure(std::current_exception(), core::Phase::output);
     }
     log_results(documents.summary, wall_s);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::computation);
+    return core::report_failure(std::current_exception(), core::Phase::computation);
   }
   if (!options.quiet) {
     const std::filesystem::path dir(options.out);

@@ -11,8 +11,8 @@ namespace aspi::app {
 
 using namespace report_unit;
 
-nlohmann::json pullout_summary(const CaseResult& result) {
-  const drivers::CaseDefinition& c = result.prepared.definition;
+nlohmann::json pullout_summary(const cases::CaseResult& result) {
+  const cases::CaseDefinition& c = result.prepared.definition;
   const drivers::PulloutMetrics& m = *result.metrics;
   const interface::PipeSectionSetup& section = result.prepared.pullout.section;
   nlohmann::json s = case_summary_header(c);
@@ -47,7 +47,7 @@ nlohmann::json pullout_summary(const CaseResult& result) {
   return s;
 }
 
-std::string pullout_history_csv(const CaseResult& result) {
+std::string pullout_history_csv(const cases::CaseResult& result) {
   std::vector<std::string> columns = {"step", "displacement_mm", "force_kN_per_m",
                                       "mean_contact_pressure_kPa"};
   for (const char* name : interface::PipeSection::point_names())

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "app/case_runner.hpp"
+#include "cases/case_runner.hpp"
 
 namespace aspi::app {
 
@@ -16,11 +16,11 @@ namespace aspi::app {
 /// +), initial_mean_contact_pressure_kPa, steps; for cyclic runs `cycles` ([{cycle,
 /// loading_peak_kN_per_m, unloading_peak_kN_per_m}]), degradation_factor (T_u/T_1) and, with a
 /// post-cyclic pull, post_cyclic_factor (T_p/T_1); `measured` repeats the case's measured values.
-nlohmann::json pullout_summary(const CaseResult& result);
+nlohmann::json pullout_summary(const cases::CaseResult& result);
 
 /// history.csv of a pull-out run, one row per committed step: step, displacement_mm,
 /// force_kN_per_m, mean_contact_pressure_kPa, <point>_pressure_kPa for crown, shoulder,
 /// springline, haunch and invert, mean_shear_stress_kPa, settlement_mm (down +).
-std::string pullout_history_csv(const CaseResult& result);
+std::string pullout_history_csv(const cases::CaseResult& result);
 
 }  // namespace aspi::app

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/error_report.hpp"
 #include "app/report_calibration_html.hpp"
 #include "app/report_common.hpp"
 #include "app/report_element.hpp"
 #include "app/report_html.hpp"
 #include "app/report_pipeline.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
@@ -123,7 +123,7 @@ int report_command(const ReportOptions& options) {
   try {
     written = write_report(options.run_dir, options.out);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::output);
+    return core::report_failure(std::current_exception(), core::Phase::output);
   }
   core::log_verbose("  read " + options.run_dir + "/summary.json and history.csv");
   if (!options.quiet) std::printf("report: %s\n", written.string().c_str());

@@ -17,7 +17,7 @@ using namespace report_unit;
 namespace {
 constexpr double deg = core::pi / 180.0;
 
-nlohmann::json protocol_json(const drivers::CaseDefinition& c) {
+nlohmann::json protocol_json(const cases::CaseDefinition& c) {
   nlohmann::json p = nlohmann::json::object();
   const drivers::ShearProtocol& pr = c.protocol;
   if (pr.cycles > 0) {
@@ -37,8 +37,8 @@ nlohmann::json protocol_json(const drivers::CaseDefinition& c) {
 }
 }  // namespace
 
-nlohmann::json run_inputs_json(const PreparedCase& prepared) {
-  const drivers::CaseDefinition& c = prepared.definition;
+nlohmann::json run_inputs_json(const cases::PreparedCase& prepared) {
+  const cases::CaseDefinition& c = prepared.definition;
   nlohmann::json in = case_summary_header(c);
   in["case_file"] = c.file.empty() ? std::string() : std::filesystem::absolute(c.file).string();
   in["aspi_version"] = ASPI_VERSION;
@@ -71,7 +71,7 @@ nlohmann::json run_inputs_json(const PreparedCase& prepared) {
   io::put_number(in, "suction_kPa", c.suction / kPa);
   in["protocol"] = protocol_json(c);
   io::put_number(in, "step_mm", c.step / mm);
-  if (c.kind == drivers::CaseKind::pullout) {
+  if (c.kind == cases::CaseKind::pullout) {
     nlohmann::json pipe = nlohmann::json::object();
     io::put_number(pipe, "diameter_mm", c.pipe.D / mm);
     io::put_number(pipe, "wall_thickness_mm", c.pipe.wall / mm);
@@ -95,7 +95,7 @@ nlohmann::json run_inputs_json(const PreparedCase& prepared) {
   return in;
 }
 
-void write_run_inputs(const io::RunDirectory& directory, const PreparedCase& prepared) {
+void write_run_inputs(const io::RunDirectory& directory, const cases::PreparedCase& prepared) {
   const std::filesystem::path& file = prepared.definition.file;
   std::string text;
   if (!file.empty()) {

@@ -10,14 +10,14 @@
 #include <filesystem>
 #include <optional>
 
-#include "app/case_runner.hpp"
 #include "app/direct_shear_outputs.hpp"
-#include "app/error_report.hpp"
-#include "app/pipeline_case.hpp"
 #include "app/pipeline_run.hpp"
 #include "app/pullout_outputs.hpp"
 #include "app/report_command.hpp"
 #include "app/report_inputs.hpp"
+#include "cases/case_runner.hpp"
+#include "cases/pipeline_case.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/quantity.hpp"
 #include "io/json_number.hpp"
@@ -93,38 +93,38 @@ int run_command(const RunOptions& options) {
                       : options.verbose ? core::LogLevel::verbose
                                         : core::LogLevel::normal);
   // A pipeline case has its own reader, solver (PETSc) and outputs.
-  if (is_pipeline_case_file(options.case_file)) return run_pipeline_command(options);
+  if (cases::is_pipeline_case_file(options.case_file)) return run_pipeline_command(options);
   if (options.resume)
     core::log_info("--resume: an element test has no checkpoint (it takes seconds); running it");
   namespace fs = std::filesystem;
   // 1. Input: the whole case, its model and its setup, and the output folder.
-  std::optional<PreparedCase> prepared;
+  std::optional<cases::PreparedCase> prepared;
   try {
-    prepared = prepare_case(options.case_file);
+    prepared = cases::prepare_case(options.case_file);
     check_out_folder(options.out);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::input);
+    return core::report_failure(std::current_exception(), core::Phase::input);
   }
-  const drivers::CaseDefinition& c = prepared->definition;
+  const cases::CaseDefinition& c = prepared->definition;
   core::log_info("running " + c.name + ": " + c.title);
   core::log_verbose("  interface model: " + c.interface.name);
-  if (c.kind == drivers::CaseKind::pullout) {
+  if (c.kind == cases::CaseKind::pullout) {
     core::log_verbose(
         "  k_cns = 4G/D = " + core::format_quantity(prepared->pullout.section.k_cns, "kPa/mm", 4) +
         ", K0 = " + core::format_number(prepared->pullout.section.K0, 4));
   }
 
   // 2. Computation.
-  std::optional<CaseResult> result;
+  std::optional<cases::CaseResult> result;
   try {
-    result = run_case(*prepared);
+    result = cases::run_case(*prepared);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::computation);
+    return core::report_failure(std::current_exception(), core::Phase::computation);
   }
 
   // 3. Output: both documents are built before the first write (a NaN stops both), and
   // summary.json is written last, so its presence means the run is complete.
-  const bool pullout = c.kind == drivers::CaseKind::pullout;
+  const bool pullout = c.kind == cases::CaseKind::pullout;
   std::string history;
   nlohmann::json summary;
   try {
@@ -132,7 +132,7 @@ int run_command(const RunOptions& options) {
     summary = pullout ? pullout_summary(*result) : direct_shear_summary(*result);
     io::require_finite(summary, "summary");
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::computation);
+    return core::report_failure(std::current_exception(), core::Phase::computation);
   }
   const io::RunDirectory directory(options.out);
   try {
@@ -140,7 +140,7 @@ int run_command(const RunOptions& options) {
     write_run_inputs(directory, *prepared);
     directory.write_json("summary.json", summary);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::output);
+    return core::report_failure(std::current_exception(), core::Phase::output);
   }
 
   if (pullout) {
@@ -160,7 +160,7 @@ int run_command(const RunOptions& options) {
     if (options.report) directory.record("report.html");
     io::update_manifest(options.out, directory.written(), false);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::output);
+    return core::report_failure(std::current_exception(), core::Phase::output);
   }
   if (!options.quiet) {
     const fs::path dir(options.out);

@@ -3,12 +3,12 @@
 
 namespace aspi::app {
 
-nlohmann::json case_summary_header(const drivers::CaseDefinition& c) {
+nlohmann::json case_summary_header(const cases::CaseDefinition& c) {
   nlohmann::json s = nlohmann::json::object();
   s["case"] = c.name;
   s["case_file"] = c.file.string();
   s["title"] = c.title;
-  s["kind"] = drivers::case_kind_name(c.kind);
+  s["kind"] = cases::case_kind_name(c.kind);
   s["interface_model"] = c.interface.name;
   return s;
 }

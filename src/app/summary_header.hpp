@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
 
 namespace aspi::app {
 
@@ -16,6 +16,6 @@ inline constexpr double kPa_per_mm = 1e6;  ///< Pa/m in one kPa/mm
 }  // namespace report_unit
 
 /// {case, case_file, title, kind, interface_model} of a case.
-nlohmann::json case_summary_header(const drivers::CaseDefinition& c);
+nlohmann::json case_summary_header(const cases::CaseDefinition& c);
 
 }  // namespace aspi::app

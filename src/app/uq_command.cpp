@@ -8,19 +8,22 @@
 #include <optional>
 #include <sstream>
 
-#include "app/error_report.hpp"
 #include "app/petsc_session.hpp"
 #include "app/run_command.hpp"
-#include "app/uq_plan.hpp"
 #include "app/uq_runner.hpp"
 #include "app/uq_summary.hpp"
+#include "cases/uq_plan.hpp"
 #include "core/content_hash.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "core/quantity.hpp"
 #include "io/run_directory.hpp"
 
 namespace aspi::app {
+
+using core::Phase;
+using core::report_failure;
 
 CLI::App* add_uq_command(CLI::App& app, UqOptions& options) {
   CLI::App* uq = app.add_subcommand(

@@ -7,9 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "app/uq_plan.hpp"
+#include "cases/uq_plan.hpp"
 
 namespace aspi::app {
+
+using cases::SampleValue;  // the study reader lives in src/cases
+using cases::UqPlan;
 
 /// The summary quantities of one pipeline run (SI strains; the units in the names).
 struct SampleResult {

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "app/uq_plan.hpp"
+#include "cases/uq_plan.hpp"
 
 namespace aspi::app {
+
+using cases::UqPlan;  // the study reader lives in src/cases
 
 /// samples.csv: one row per run (sample, ok, with sensitivity its base_row and variant, the
 /// inputs in their units, the results; a failed run's results empty). `records` in run order.

@@ -5,11 +5,11 @@
 #include <exception>
 #include <filesystem>
 
-#include "app/case_runner.hpp"
 #include "app/data_root.hpp"
-#include "app/error_report.hpp"
 #include "app/validation_document.hpp"
 #include "app/validation_table.hpp"
+#include "cases/case_runner.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
@@ -56,15 +56,15 @@ int write_validation_document(const ValidateOptions& options) {
     text = validation_document(options.cases, data / "cases" / "calibration",
                                data / "dem_reference" / "results" / "calibration", options.threads);
   } catch (...) {
-    core::log_error(one_line_message(std::current_exception()));
-    return exit_code_for(std::current_exception(), Phase::input);
+    core::log_error(core::one_line_message(std::current_exception()));
+    return core::exit_code_for(std::current_exception(), core::Phase::input);
   }
   try {
     const fs::path file = fs::absolute(options.doc);
     io::RunDirectory(file.parent_path()).write(file.filename().string(), text);
   } catch (...) {
-    core::log_error(one_line_message(std::current_exception()));
-    return exit_code_for(std::current_exception(), Phase::output);
+    core::log_error(core::one_line_message(std::current_exception()));
+    return core::exit_code_for(std::current_exception(), core::Phase::output);
   }
   core::log_info("validation document written to " + options.doc);
   return core::kExitOk;
@@ -92,10 +92,10 @@ int validate_command(const ValidateOptions& options) {
   }
   core::log_info("running " + std::to_string(files.size()) + " cases from " + options.cases +
                  " in " + std::to_string(options.threads) + " threads");
-  const std::vector<BatchOutcome> outcomes = run_cases(files, options.threads);
+  const std::vector<cases::BatchOutcome> outcomes = cases::run_cases(files, options.threads);
   int code = core::kExitOk;
-  std::vector<const CaseResult*> results;
-  for (const BatchOutcome& o : outcomes) {
+  std::vector<const cases::CaseResult*> results;
+  for (const cases::BatchOutcome& o : outcomes) {
     if (o.result) {
       results.push_back(&*o.result);
       continue;
@@ -107,8 +107,8 @@ int validate_command(const ValidateOptions& options) {
   try {
     table = build_validation_table(results);
   } catch (...) {
-    core::log_error(one_line_message(std::current_exception()));
-    return exit_code_for(std::current_exception(), Phase::input);
+    core::log_error(core::one_line_message(std::current_exception()));
+    return core::exit_code_for(std::current_exception(), core::Phase::input);
   }
   if (!options.quiet) std::fputs(validation_text(table).c_str(), stdout);
   if (!options.json.empty()) {
@@ -118,8 +118,8 @@ int validate_command(const ValidateOptions& options) {
           .write_json(file.filename().string(), validation_json(table));
       if (!options.quiet) std::printf("\ntable written to %s\n", options.json.c_str());
     } catch (...) {
-      core::log_error(one_line_message(std::current_exception()));
-      return exit_code_for(std::current_exception(), Phase::output);
+      core::log_error(core::one_line_message(std::current_exception()));
+      return core::exit_code_for(std::current_exception(), core::Phase::output);
     }
   }
   return code;

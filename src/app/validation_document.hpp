@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "app/case_runner.hpp"
 #include "calibration/calibration_run.hpp"
 #include "calibration/calibration_spec.hpp"
+#include "cases/case_runner.hpp"
 
 namespace aspi::app {
 
@@ -29,7 +29,7 @@ std::vector<DemComparison> dem_comparisons(const std::filesystem::path& spec_dir
 /// The document from the thesis cases' results (successful or not, in any order: rows come by
 /// case name) and the DEM comparisons; it also runs the CNL element tests of the cases' dry-sand
 /// interface models (about a second). The same inputs give the same bytes.
-std::string validation_markdown(const std::vector<BatchOutcome>& outcomes,
+std::string validation_markdown(const std::vector<cases::BatchOutcome>& outcomes,
                                 const std::vector<DemComparison>& dem);
 
 /// Runs every case of `thesis_dir` (in `threads`), evaluates the calibrations of `spec_dir` on

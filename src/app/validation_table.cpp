@@ -41,12 +41,11 @@ double rmse_normalised(const std::vector<ValidationTest>& tests, double Validati
   return std::sqrt(sum / static_cast<double>(tests.size()));
 }
 
-ValidationTable build_validation_table(const std::vector<const CaseResult*>& results) {
+ValidationTable build_validation_table(const std::vector<const cases::CaseResult*>& results) {
   ValidationTable table;
-  for (const CaseResult* r : results) {
-    const drivers::CaseDefinition& c = r->prepared.definition;
-    if (c.kind != drivers::CaseKind::pullout || !r->metrics || !c.measured.peak_resistance)
-      continue;
+  for (const cases::CaseResult* r : results) {
+    const cases::CaseDefinition& c = r->prepared.definition;
+    if (c.kind != cases::CaseKind::pullout || !r->metrics || !c.measured.peak_resistance) continue;
     ValidationTest t;
     t.name = c.name;
     t.D = c.pipe.D;

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/case_runner.hpp"
+#include "cases/case_runner.hpp"
 
 namespace aspi::app {
 
@@ -41,7 +41,7 @@ std::vector<std::filesystem::path> validation_case_files(const std::filesystem::
 /// Builds the table from successful pull-out results that have a measured peak (others are
 /// skipped). Baselines as in guideline_baselines.hpp; throws std::invalid_argument if a case
 /// lacks what a baseline needs.
-ValidationTable build_validation_table(const std::vector<const CaseResult*>& results);
+ValidationTable build_validation_table(const std::vector<const cases::CaseResult*>& results);
 
 /// Root-mean-square of (T_model - T_measured)/(pi D) over the tests (Pa); 0 for no tests.
 double rmse_normalised(const std::vector<ValidationTest>& tests, double ValidationTest::*column);

@@ -161,8 +161,8 @@ PulloutTarget read_pullout_target(const io::InputNode& t) {
   schema("fit.pullout_targets[]").expect_keys(t);
   PulloutTarget p;
   p.case_file = t.path("case");
-  p.pullout = drivers::read_case_file(p.case_file);
-  if (p.pullout.kind != drivers::CaseKind::pullout) t.fail("case", "must be a pull-out case");
+  p.pullout = cases::read_case_file(p.case_file);
+  if (p.pullout.kind != cases::CaseKind::pullout) t.fail("case", "must be a pull-out case");
   p.quantity = schema("fit.pullout_targets[]").choice(t, "quantity");
   const std::optional<double> v = measured_value(p.pullout, p.quantity);
   if (!v) t.fail("quantity", "the case gives no measured." + p.quantity);

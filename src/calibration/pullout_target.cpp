@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "drivers/case_setup.hpp"
+#include "cases/case_setup.hpp"
 #include "drivers/pullout.hpp"
 #include "drivers/pullout_metrics.hpp"
 #include "interface/cns_interface_model.hpp"
@@ -16,14 +16,14 @@ namespace {
 /// reports print it.
 struct Quantity {
   const char* name;
-  std::optional<double> drivers::MeasuredResults::*measured;
+  std::optional<double> cases::MeasuredResults::*measured;
   std::optional<double> (*model)(const drivers::PulloutMetrics&);
   double display_scale;  ///< SI -> the printed unit
   const char* unit;
 };
 
 const std::vector<Quantity>& quantities() {
-  using drivers::MeasuredResults;
+  using cases::MeasuredResults;
   using drivers::PulloutMetrics;
   using Value = std::optional<double>;
   static const std::vector<Quantity> q = {
@@ -58,8 +58,7 @@ const std::vector<std::string>& pullout_target_quantities() {
   return names;
 }
 
-std::optional<double> measured_value(const drivers::CaseDefinition& c,
-                                     const std::string& quantity) {
+std::optional<double> measured_value(const cases::CaseDefinition& c, const std::string& quantity) {
   return c.measured.*quantity_named(quantity).measured;
 }
 
@@ -73,9 +72,9 @@ std::string pullout_display_unit(const std::string& quantity) {
 
 double model_pullout_value(const PulloutTarget& t, const drivers::InterfaceDefinition& interface) {
   const Quantity& q = quantity_named(t.quantity);
-  drivers::CaseDefinition c = t.pullout;
+  cases::CaseDefinition c = t.pullout;
   c.interface = interface;
-  const drivers::PulloutSetup setup = drivers::make_pullout_setup(c);
+  const drivers::PulloutSetup setup = cases::make_pullout_setup(c);
   const interface::CnsInterfaceModel model(interface.parameters);
   const std::optional<double> v =
       q.model(drivers::pullout_metrics(drivers::run_pullout(model, setup), setup.protocol));

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
 #include "drivers/interface_model_file.hpp"
 
 namespace aspi::calibration {
@@ -16,7 +16,7 @@ namespace aspi::calibration {
 /// interface in place of the case's own.
 struct PulloutTarget {
   std::filesystem::path case_file;
-  drivers::CaseDefinition pullout;  ///< the case as read (its interface is replaced when run)
+  cases::CaseDefinition pullout;  ///< the case as read (its interface is replaced when run)
   /// "peak_resistance" (N/m), "peak_displacement" (m), "critical_displacement" (Audibert-Nyman
   /// u_c, m),
   /// "degradation_factor" or "post_cyclic_factor" (-)
@@ -29,7 +29,7 @@ struct PulloutTarget {
 const std::vector<std::string>& pullout_target_quantities();
 
 /// The measured value of `quantity` in the case, or nullopt when the case does not give it.
-std::optional<double> measured_value(const drivers::CaseDefinition& c, const std::string& quantity);
+std::optional<double> measured_value(const cases::CaseDefinition& c, const std::string& quantity);
 
 /// A value of `quantity` as reports print it: kN/m for a resistance, mm for a displacement,
 /// plain for a factor; and that unit ("kN/m", "mm" or "").

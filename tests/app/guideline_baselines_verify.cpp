@@ -17,7 +17,7 @@ constexpr double kDeg = kPi / 180.0;
 // K0 = 1 - sin(phi'), e_0 at I_D 0.85, Oztoprak-Bolton A 126, m 1, Bolton psi_max, f_R at the
 // rough bound R_n 0.5, u_c 2.85 mm, dgamma of a 4 mm steel wall against 17 kN/m^3 sand.
 TEST(GuidelineBaselines, ThesisDryClosedFormOfRough34) {
-  const drivers::CaseDefinition c = drivers::read_case_file(kCases + "pullout_rough_34.yaml");
+  const cases::CaseDefinition c = cases::read_case_file(kCases + "pullout_rough_34.yaml");
   const double D = 0.102, sigma_c = 34.0, phi = 39.6 * kDeg;  // kPa inside the Bolton logs
   const double K0 = 1.0 - std::sin(phi);
   const double sigma_i = 0.5 * (1.0 + K0) * sigma_c;
@@ -41,9 +41,9 @@ TEST(GuidelineBaselines, Ala2001OfRough34AndFbe34) {
   const auto ala = [&](double f) {
     return kPi * D * 0.5 * (1.0 + K0) * sigma_c * std::tan(f * phi);
   };
-  const auto rough = drivers::read_case_file(kCases + "pullout_rough_34.yaml");
-  const auto fbe = drivers::read_case_file(kCases + "pullout_fbe_34.yaml");
-  const auto smooth = drivers::read_case_file(kCases + "pullout_smooth_34.yaml");
+  const auto rough = cases::read_case_file(kCases + "pullout_rough_34.yaml");
+  const auto fbe = cases::read_case_file(kCases + "pullout_fbe_34.yaml");
+  const auto smooth = cases::read_case_file(kCases + "pullout_smooth_34.yaml");
   EXPECT_NEAR(ala2001_baseline_T(rough) / 1e3, ala(0.8), 1e-9);
   EXPECT_NEAR(ala2001_baseline_T(fbe) / 1e3, ala(0.6), 1e-9);
   EXPECT_NEAR(ala2001_baseline_T(smooth) / 1e3, ala(0.7), 1e-9);
@@ -55,7 +55,7 @@ TEST(GuidelineBaselines, Ala2001OfRough34AndFbe34) {
 // section 10); G_u = 6.113 MPa/(1 + e)^3 (sigma' in kPa)^0.448 with chi = S_r^2
 // (models/soils/cdg_clayey_sand).
 TEST(GuidelineBaselines, ThesisUnsaturatedClosedFormOfP17W14) {
-  const drivers::CaseDefinition c = drivers::read_case_file(kCases + "unsat_P17W14.yaml");
+  const cases::CaseDefinition c = cases::read_case_file(kCases + "unsat_P17W14.yaml");
   ASSERT_TRUE(in_unsaturated_set(c));
   const double D = 0.102, sigma_c = 17.0, s = 70.2, S_r = 0.692;
   const double K0 = 1.0 - std::sin(38.0 * kDeg);
@@ -69,7 +69,7 @@ TEST(GuidelineBaselines, ThesisUnsaturatedClosedFormOfP17W14) {
 }
 
 TEST(GuidelineBaselines, MissingInputsAreReported) {
-  drivers::CaseDefinition c = drivers::read_case_file(kCases + "pullout_rough_34.yaml");
+  cases::CaseDefinition c = cases::read_case_file(kCases + "pullout_rough_34.yaml");
   c.measured.critical_displacement.reset();
   EXPECT_THROW(thesis_baseline_T(c), std::invalid_argument);
   c.ala_coating.clear();

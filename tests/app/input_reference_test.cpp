@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "app/pipeline_case.hpp"
 #include "calibration/calibration_spec.hpp"
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
+#include "cases/pipeline_case.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
 
@@ -170,24 +170,25 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
       else
         drivers::read_interface_model(n);
     }
-  for (const fs::path& f : yaml_files(kSource / "cases/thesis")) drivers::read_case_file(f);
-  for (const fs::path& f : yaml_files(kSource / "cases/pipeline")) read_pipeline_case_file(f);
+  for (const fs::path& f : yaml_files(kSource / "cases/thesis")) cases::read_case_file(f);
+  for (const fs::path& f : yaml_files(kSource / "cases/pipeline"))
+    cases::read_pipeline_case_file(f);
   for (const fs::path& f : yaml_files(kSource / "cases/calibration"))
     calibration::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
 
   const std::string cases = (kSource / "cases" / "x.yaml").string();
-  drivers::read_case(io::InputNode::from_string(kDirectShearCns, cases));
+  cases::read_case(io::InputNode::from_string(kDirectShearCns, cases));
   const std::string elastic = "{law: elastic}";
   const std::string bilinear =
       "{law: bilinear, yield_strength: 448 MPa, ultimate_strength: 531 MPa, uniform_strain: "
       "0.05, fibres: 16}";
   const std::string ramberg =
       "{law: ramberg_osgood, yield_strength: 448 MPa, ultimate_strength: 531 MPa, exponent: 15}";
-  read_pipeline_case(
+  cases::read_pipeline_case(
       io::InputNode::from_string(pipeline_case(elastic, "length: 60 m\n", kAllPatterns), cases));
-  read_pipeline_case(
+  cases::read_pipeline_case(
       io::InputNode::from_string(pipeline_case(bilinear, "length: 60 m\n", kTableHistory), cases));
-  read_pipeline_case(
+  cases::read_pipeline_case(
       io::InputNode::from_string(pipeline_case(ramberg, kOtherRoot, kGroundStage), cases));
 
   // dem.numerics, which the stored specs leave at its defaults.

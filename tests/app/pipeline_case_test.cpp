@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "app/pipeline_case.hpp"
+#include "cases/pipeline_case.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "guidelines/ala2001_axial.hpp"
@@ -66,8 +66,8 @@ std::string valid_case(const std::string& length = "100 m",
          "      steps: 2\n";
 }
 
-PipelineCase read(const std::string& yaml) {
-  return read_pipeline_case(io::InputNode::from_string(yaml, "pipe_case.yaml"));
+cases::PipelineCase read(const std::string& yaml) {
+  return cases::read_pipeline_case(io::InputNode::from_string(yaml, "pipe_case.yaml"));
 }
 
 /// The InputError of reading `yaml` (fails the test if there is none).
@@ -113,9 +113,10 @@ TEST(PipelineCase, NegativeLengthIsRejectedAtTheKey) {
 }
 
 TEST(PipelineCase, PetscOptionsAreNamedValuesOrFlags) {
-  const PipelineCase c = read(valid_case() +
-                              "petsc_options:\n  snes_rtol: 1e-8\n  snes_linesearch_type: l2\n"
-                              "  snes_converged_reason:\n");
+  const cases::PipelineCase c =
+      read(valid_case() +
+           "petsc_options:\n  snes_rtol: 1e-8\n  snes_linesearch_type: l2\n"
+           "  snes_converged_reason:\n");
   using Option = std::pair<std::string, std::string>;
   ASSERT_EQ(c.setup.petsc_options.size(), 3u);
   EXPECT_EQ(c.setup.petsc_options[0], Option("snes_rtol", "1e-8"));
@@ -150,7 +151,7 @@ TEST(PipelineCase, GroundMovementMustBeAppliedByAStage) {
 }
 
 TEST(PipelineCase, AlaAxialCapacityAndZonesByChainage) {
-  const PipelineCase c = read(valid_case());
+  const cases::PipelineCase c = read(valid_case());
   EXPECT_EQ(c.setup.elements, 10);
   ASSERT_EQ(c.zones.size(), 2u);
   EXPECT_EQ(c.zones[0].axial_law, "linear");
@@ -180,7 +181,7 @@ TEST(PipelineCase, TzSimple1AxialFromAlaOrGivenTult) {
   yaml = replaced(
       yaml, "axial: {law: ala_bilinear, coating: fusion_bonded_epoxy, slip_displacement: 3 mm}",
       "axial: {law: tz_simple1, type: 1, coating: fusion_bonded_epoxy, z50: 1.5 mm}");
-  const PipelineCase c = read(yaml);
+  const cases::PipelineCase c = read(yaml);
   EXPECT_EQ(c.zones[0].axial_law, "tz_simple1");
   EXPECT_DOUBLE_EQ(c.zones[0].axial_capacity, 12e3);
   const double phi = 36.0 * M_PI / 180.0;
@@ -223,7 +224,7 @@ TEST(PipelineCase, AlaHyperbolicTransverseSprings) {
   std::string yaml = replaced(valid_case(), "lateral: {law: linear, stiffness: 10 MPa}",
                               "lateral: {law: ala_hyperbolic}");
   yaml = replaced(yaml, "vertical: {law: ala_bilinear}", "vertical: {law: ala_hyperbolic}");
-  const PipelineCase c = read(yaml);
+  const cases::PipelineCase c = read(yaml);
   EXPECT_EQ(c.zones[0].lateral_law, "ala_hyperbolic");
   EXPECT_EQ(c.zones[0].vertical_law, "ala_hyperbolic");
   std::string why;
@@ -247,7 +248,7 @@ TEST(PipelineCase, AlaHyperbolicTransverseSprings) {
 }
 
 TEST(PipelineCase, GroundMovementListOfEveryPatternType) {
-  const PipelineCase c = read(with_loads(
+  const cases::PipelineCase c = read(with_loads(
       "  ground_movement:\n"
       "    - {type: longitudinal_block, start: 10 m, length: 10 m, displacement: 0.1 m}\n"
       "    - {type: longitudinal_ramp, start: 30 m, length: 20 m, displacement: 0.2 m}\n"
@@ -323,7 +324,7 @@ TEST(PipelineCase, BadGroundMovementNamesTheKey) {
 }
 
 TEST(PipelineCase, HistoryCyclesAfterStages) {
-  const PipelineCase c = read(
+  const cases::PipelineCase c = read(
       with_loads("  stages:\n"
                  "    - {name: pressurise, pressure: 10 MPa, steps: 2}\n"
                  "  history:\n"
@@ -339,7 +340,7 @@ TEST(PipelineCase, HistoryCyclesAfterStages) {
   EXPECT_EQ(s[2].name, "hold 1");
   EXPECT_EQ(s.back().cycle, 3);
   EXPECT_DOUBLE_EQ(s.back().dT, 0.0);
-  const PipelineCase p =
+  const cases::PipelineCase p =
       read(with_loads("  history:\n"
                       "    cycles: {count: 2, temperature_low: 5 K, temperature_high: 60 K,\n"
                       "             pressure_low: 0 MPa, pressure_high: 8 MPa}\n"));
@@ -349,7 +350,7 @@ TEST(PipelineCase, HistoryCyclesAfterStages) {
 }
 
 TEST(PipelineCase, HistoryTableRowsAndCsvFile) {
-  const PipelineCase c =
+  const cases::PipelineCase c =
       read(with_loads("  history:\n"
                       "    table:\n"
                       "      steps: 3\n"
@@ -370,7 +371,8 @@ TEST(PipelineCase, HistoryTableRowsAndCsvFile) {
       fs::temp_directory_path() / ("aspi_history_" + std::to_string(::getpid()) + ".csv");
   std::ofstream(csv) << "time, temperature_change, pressure\n0 h, 0 K, 0 MPa\n"
                         "1 h, 40 K, 5 MPa\n2 h, 0 K, 0 MPa\n";
-  const PipelineCase f = read(with_loads("  history:\n    table: {file: " + csv.string() + "}\n"));
+  const cases::PipelineCase f =
+      read(with_loads("  history:\n    table: {file: " + csv.string() + "}\n"));
   ASSERT_EQ(f.setup.stages.size(), 2u);
   EXPECT_DOUBLE_EQ(f.setup.stages[0].pressure, 5e6);
   EXPECT_EQ(f.setup.stages[0].steps, 10);
@@ -426,10 +428,10 @@ TEST(PipelineCase, MoreLoadIncrementsThanTheLimitAreRefusedAtTheKey) {
 
 TEST(PipelineCase, APipelineThatNeedsMoreMemoryThanTheMachineHasIsRefusedUpFront) {
   const io::InputNode root = io::InputNode::from_string(valid_case(), "pipe_case.yaml");
-  const PipelineCase c = read_pipeline_case(root);  // 10 elements: about 40 to 80 kB
-  EXPECT_NO_THROW(check_pipeline_memory(root, c, 1e9));
+  const cases::PipelineCase c = cases::read_pipeline_case(root);  // 10 elements: about 40 to 80 kB
+  EXPECT_NO_THROW(cases::check_pipeline_memory(root, c, 1e9));
   try {
-    check_pipeline_memory(root, c, 1e4);
+    cases::check_pipeline_memory(root, c, 1e4);
     ADD_FAILURE() << "accepted";
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.key(), "element_size");
@@ -447,11 +449,12 @@ TEST(PipelineCase, NotesAndTitlesAreText) {
 
 TEST(PipelineCase, RepositoryCasesReadWithTheirLoads) {
   const fs::path dir = fs::path(ASPI_SOURCE_DIR) / "cases" / "pipeline";
-  const PipelineCase cycles = read_pipeline_case_file(dir / "hot_pipeline_2km_cycles.yaml");
+  const cases::PipelineCase cycles =
+      cases::read_pipeline_case_file(dir / "hot_pipeline_2km_cycles.yaml");
   ASSERT_EQ(cycles.setup.stages.size(), 201u);  // pressurise, then 100 x (heat, cool)
   EXPECT_EQ(cycles.setup.stages.back().cycle, 100);
   EXPECT_EQ(cycles.zones[0].axial_law, "tz_simple1");
-  const PipelineCase fault = read_pipeline_case_file(dir / "fault_crossing_1km.yaml");
+  const cases::PipelineCase fault = cases::read_pipeline_case_file(dir / "fault_crossing_1km.yaml");
   ASSERT_EQ(fault.setup.ground.patterns().size(), 1u);
   const auto far = fault.setup.ground.at(900.0);
   EXPECT_NEAR(far[0], 0.5, 1e-12);  // Delta cos(60 deg)
@@ -460,7 +463,7 @@ TEST(PipelineCase, RepositoryCasesReadWithTheirLoads) {
 }
 
 TEST(PipelineCase, EndsFixedFreeOrPrescribedPerDof) {
-  const PipelineCase plain = read(valid_case());
+  const cases::PipelineCase plain = read(valid_case());
   EXPECT_EQ(plain.setup.fixed_start,
             (std::array<bool, 6>{false, false, false, true, false, false}));
   EXPECT_FALSE(plain.setup.moves_ends());
@@ -469,7 +472,7 @@ TEST(PipelineCase, EndsFixedFreeOrPrescribedPerDof) {
                         "ends:\n  start: {ux: 50 mm, uy: fixed, rx: free, rz: 0.5 deg}\n"
                         "  end: anchored\nsoil_zones:\n"),
                "      steps: 2\n", "      ground_factor: 1\n      steps: 2\n");
-  const PipelineCase c = read(moving);
+  const cases::PipelineCase c = read(moving);
   EXPECT_EQ(c.setup.fixed_start, (std::array<bool, 6>{true, true, false, false, false, true}));
   EXPECT_EQ(c.setup.fixed_end, (std::array<bool, 6>{true, true, true, true, true, true}));
   EXPECT_DOUBLE_EQ(c.setup.prescribed_start[0], 0.05);
@@ -704,7 +707,7 @@ TEST_F(PipelineRun, ResumeRefusesAnEditedIncludedModel) {
                "    axial: {law: linear, stiffness: 5 MPa}\n",
                "    axial: {law: interface, model: interfaces/fujian_sand_rough.yaml}\n");
   const fs::path file = write("included.yaml", yaml), out = dir_ / "out";
-  const PipelineCase c = read_pipeline_case_file(file);
+  const cases::PipelineCase c = cases::read_pipeline_case_file(file);
   EXPECT_NE(c.included_text.find("fujian_sand_rough.yaml\n"), std::string::npos);
   EXPECT_NE(c.included_text.find("fujian_sand_dense.yaml\n"), std::string::npos);  // nested
   ASSERT_EQ(aspi_run(file, out, {"--max-steps", "1"}), 75) << log_.str();
@@ -757,7 +760,7 @@ TEST(PipelineCase, SteelGradeAlignmentAndGeometry) {
                   "  - [0 m, 0 m, -1.2 m]\n"
                   "  - {x: 60 m, y: 0 m, z: -1.2 m, bend_radius: 20 m}\n"
                   "  - [60 m, 60 m, -1.2 m]\n");
-  const PipelineCase c = read(yaml);
+  const cases::PipelineCase c = read(yaml);
   EXPECT_EQ(c.setup.steel.kind, pipeline::SteelLaw::Kind::ramberg_osgood);
   EXPECT_DOUBLE_EQ(c.setup.steel.sigma_y, 448e6);
   EXPECT_DOUBLE_EQ(c.setup.steel.sigma_u, 531e6);
@@ -770,11 +773,11 @@ TEST(PipelineCase, SteelGradeAlignmentAndGeometry) {
 
   const std::string bilinear = replaced(replaced(yaml, "law: ramberg_osgood", "law: bilinear"),
                                         "    exponent: 15\n", "    uniform_strain: 0.06\n");
-  const PipelineCase b = read(bilinear);
+  const cases::PipelineCase b = read(bilinear);
   EXPECT_EQ(b.setup.steel.kind, pipeline::SteelLaw::Kind::bilinear);
   EXPECT_DOUBLE_EQ(b.setup.steel.eps_u, 0.06);
   // Without steel: or geometry:, the elastic linear pipe of before.
-  const PipelineCase d = read(valid_case());
+  const cases::PipelineCase d = read(valid_case());
   EXPECT_TRUE(d.setup.steel.elastic());
   EXPECT_EQ(d.setup.geometry, pipeline::PipelineSetup::Geometry::linear);
   EXPECT_TRUE(d.setup.alignment.empty());

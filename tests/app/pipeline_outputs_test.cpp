@@ -23,8 +23,8 @@ using pipeline::results::testing::profile;
 using pipeline::results::testing::record;
 
 /// Pressurise, then two heat-cool cycles; 2 steps per stage.
-PipelineCase cycling_case() {
-  PipelineCase c;
+cases::PipelineCase cycling_case() {
+  cases::PipelineCase c;
   c.name = "synthetic";
   c.title = "synthetic cycles";
   c.setup.length = 40.0;
@@ -65,7 +65,7 @@ class PipelineOutputsTest : public ::testing::Test {
 };
 
 TEST_F(PipelineOutputsTest, SummaryHasEnvelopesChecksAndCycles) {
-  const PipelineCase c = cycling_case();
+  const cases::PipelineCase c = cycling_case();
   PipelineOutputs o(c, io::RunDirectory(dir_));
   feed(o);
   const nlohmann::json s = o.summary({}, 1.0);
@@ -97,7 +97,7 @@ TEST_F(PipelineOutputsTest, SummaryHasEnvelopesChecksAndCycles) {
 }
 
 TEST_F(PipelineOutputsTest, ProfilesAndVtuAtStageEnds) {
-  const PipelineCase c = cycling_case();
+  const cases::PipelineCase c = cycling_case();
   PipelineOutputs o(c, io::RunDirectory(dir_));
   feed(o);
   std::istringstream csv(o.profiles_csv());
@@ -120,14 +120,14 @@ TEST_F(PipelineOutputsTest, ProfilesAndVtuAtStageEnds) {
 }
 
 TEST_F(PipelineOutputsTest, NothingOnOtherRanksAndCheckpointRoundTrip) {
-  const PipelineCase c = cycling_case();
+  const cases::PipelineCase c = cycling_case();
   PipelineOutputs other(c, std::nullopt);
   other.observe(record(0, 1, 1.0), pipeline::Profile{});
   EXPECT_EQ(other.steps(), 1);
   EXPECT_EQ(other.vtu_files(), 0);
 
-  PipelineCase every = cycling_case();
-  every.outputs.vtu.kind = OutputSchedule::Kind::none;
+  cases::PipelineCase every = cycling_case();
+  every.outputs.vtu.kind = cases::OutputSchedule::Kind::none;
   PipelineOutputs a(every, std::nullopt), b(every, std::nullopt);
   a.observe(record(0, 1, 0.5), profile(5, 0.0, 0.0, 0.0, 0.0));
   a.observe(record(0, 2, 1.0), profile(5, 0.0, 0.0, 0.0, 0.0));
@@ -167,8 +167,8 @@ std::string file_text(const fs::path& file) {
 // its checkpoint (rows of later steps already appended) resumes from the checkpoint's
 // accumulators, cuts the part file back and ends with exactly the rows of an uninterrupted run.
 TEST_F(PipelineOutputsTest, StreamedProfilesResumeWithoutLostOrRepeatedRows) {
-  PipelineCase c = cycling_case();
-  c.outputs.profiles.kind = OutputSchedule::Kind::every_n_steps;
+  cases::PipelineCase c = cycling_case();
+  c.outputs.profiles.kind = cases::OutputSchedule::Kind::every_n_steps;
   c.outputs.profiles.every = 1;
   const auto steps = steps_of_feed();
   const fs::path ref = dir_ / "reference", run = dir_ / "run";
@@ -212,8 +212,8 @@ TEST_F(PipelineOutputsTest, StreamedProfilesResumeWithoutLostOrRepeatedRows) {
   EXPECT_EQ(file_text(run / "profiles.csv"), reference);
 
   // No chosen step: the header alone.
-  PipelineCase none = cycling_case();
-  none.outputs.profiles.kind = OutputSchedule::Kind::none;
+  cases::PipelineCase none = cycling_case();
+  none.outputs.profiles.kind = cases::OutputSchedule::Kind::none;
   PipelineOutputs empty(none, io::RunDirectory(dir_ / "none"));
   empty.finish_profiles();
   const std::string header_only = file_text(dir_ / "none" / "profiles.csv");
@@ -224,7 +224,7 @@ TEST_F(PipelineOutputsTest, StreamedProfilesResumeWithoutLostOrRepeatedRows) {
 // The largest element chord rotation goes to summary.json with where and when; beyond the
 // moderate-rotation element's 0.3 rad it is a warning, logged once and listed in `warnings`.
 TEST_F(PipelineOutputsTest, ChordRotationBeyondTheElementLimitIsAWarning) {
-  const PipelineCase c = cycling_case();
+  const cases::PipelineCase c = cycling_case();
   std::ostringstream log;
   core::Logger::set_stream(&log);
   PipelineOutputs o(c, std::nullopt);
@@ -263,7 +263,7 @@ TEST_F(PipelineOutputsTest, ChordRotationBeyondTheElementLimitIsAWarning) {
 // Support reactions of the final state, and the interface state as VTU point data where the
 // axial law is the interface model (0 with interface_law 0 elsewhere).
 TEST_F(PipelineOutputsTest, ReactionsInTheSummaryAndInterfaceStateInTheVtu) {
-  const PipelineCase c = cycling_case();
+  const cases::PipelineCase c = cycling_case();
   PipelineOutputs o(c, io::RunDirectory(dir_));
   pipeline::Profile p = profile(5, 0.0, 0.0, 0.0, 0.0);
   p.reaction_start = {1.5e3, 0, 0, 2e3, 0, 0};

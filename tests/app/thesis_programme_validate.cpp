@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "app/case_runner.hpp"
 #include "app/validation_document.hpp"
 #include "app/validation_table.hpp"
+#include "cases/case_runner.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
 
@@ -50,21 +50,21 @@ class Programme {
     std::vector<fs::path> files;
     for (const auto& name : names)
       if (outcomes_.find(name) == outcomes_.end()) files.push_back(kThesis / (name + ".yaml"));
-    CaseEdit edit;
+    cases::CaseEdit edit;
     if (rough_)
-      edit = [this](drivers::CaseDefinition& d) {
+      edit = [this](cases::CaseDefinition& d) {
         if (d.interface.surface == rough_->surface && d.interface.soil.name == rough_->soil.name)
           d.interface = *rough_;
       };
-    for (auto& o : run_cases(files, 2, edit))
+    for (auto& o : cases::run_cases(files, 2, edit))
       outcomes_.emplace(o.file.stem().string(), std::move(o));
   }
-  const BatchOutcome& outcome(const std::string& name) {
+  const cases::BatchOutcome& outcome(const std::string& name) {
     need({name});
     return outcomes_.at(name);
   }
   const drivers::PulloutMetrics& metrics(const std::string& name) {
-    const BatchOutcome& o = outcome(name);
+    const cases::BatchOutcome& o = outcome(name);
     if (!o.result || !o.result->metrics)
       throw std::runtime_error("case " + name + " did not run: " + o.message);
     return *o.result->metrics;
@@ -80,7 +80,7 @@ class Programme {
 
  private:
   std::optional<drivers::InterfaceDefinition> rough_;
-  std::map<std::string, BatchOutcome> outcomes_;
+  std::map<std::string, cases::BatchOutcome> outcomes_;
 };
 
 class ThesisProgramme : public ::testing::TestWithParam<RoughModel> {
@@ -139,7 +139,7 @@ TEST_P(ThesisProgramme, EveryCaseRuns) {
   EXPECT_EQ(names.size(), 27u);
   programme().need(names);
   for (const auto& name : names) {
-    const BatchOutcome& o = programme().outcome(name);
+    const cases::BatchOutcome& o = programme().outcome(name);
     EXPECT_TRUE(o.result.has_value()) << name << ": " << o.message;
     if (o.result) std::printf("%-24s %6.2f s\n", name.c_str(), o.result->seconds);
   }
@@ -276,9 +276,9 @@ TEST_P(ThesisProgramme, AspiBeatsBothBaselinesOnEachSet) {
   std::vector<std::string> names;
   for (const auto& file : validation_case_files(kThesis)) names.push_back(file.stem().string());
   programme().need(names);
-  std::vector<const CaseResult*> results;
+  std::vector<const cases::CaseResult*> results;
   for (const auto& name : names) {
-    const BatchOutcome& o = programme().outcome(name);
+    const cases::BatchOutcome& o = programme().outcome(name);
     ASSERT_TRUE(o.result.has_value()) << name << ": " << o.message;
     results.push_back(&*o.result);
   }
@@ -302,7 +302,7 @@ TEST_P(ThesisProgramme, ValidationDocumentIsCurrent) {
   if (programme().replaces()) GTEST_SKIP() << "the document shows the case files' models";
   const std::vector<std::string> names = all_thesis_cases();
   programme().need(names);
-  std::vector<BatchOutcome> outcomes;
+  std::vector<cases::BatchOutcome> outcomes;
   for (const auto& name : names) outcomes.push_back(programme().outcome(name));
   const fs::path root(ASPI_SOURCE_DIR);
   const std::string generated = validation_markdown(

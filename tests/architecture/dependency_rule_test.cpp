@@ -24,11 +24,14 @@ const std::map<std::string, std::set<std::string>> kAllowedModules = {
     {"drivers", {"core", "io", "soil", "interface", "guidelines"}},
     {"pipeline", {"core", "io", "soil", "interface", "guidelines"}},
     {"pipeline/results", {"core", "io", "soil", "interface", "guidelines", "pipeline"}},
-    {"calibration", {"core", "io", "interface", "drivers", "dem"}},
+    {"cases",
+     {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "pipeline/results",
+      "uq"}},
+    {"calibration", {"core", "io", "interface", "drivers", "cases", "dem"}},
     {"uq", {"core", "io"}},
     {"app",
      {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "pipeline/results",
-      "calibration", "uq", "app", "dem"}},
+      "cases", "calibration", "uq", "app", "dem"}},
 };
 
 // Third-party headers reserved to some modules (prefix of the <...> include).
@@ -37,7 +40,7 @@ const std::map<std::string, std::set<std::string>> kLibraryOwners = {
     {"petsc", {"pipeline", "app"}},      {"cvode", {"interface", "app"}},
     {"sundials", {"interface", "app"}},  {"sunlinsol", {"interface", "app"}},
     {"sunmatrix", {"interface", "app"}}, {"nvector", {"interface", "app"}},
-    {"gsl", {"calibration", "app"}},     {"yaml-cpp", {"io", "app"}},
+    {"gsl", {"calibration", "app"}},     {"yaml-cpp", {"io", "cases", "app"}},
 };
 
 // The module a path under src/ (a file's folder, or the folder part of an include) belongs to:
@@ -119,7 +122,7 @@ TEST(DependencyRule, DemReferenceUsesNothingFromSrc) {
   const fs::path dem = fs::path(ASPI_SOURCE_DIR) / "dem_reference";
   if (!fs::exists(dem)) GTEST_SKIP() << "no dem_reference/ yet";
   static const std::regex src_include(
-      R"(^\s*#\s*include\s*"(core|io|soil|interface|guidelines|drivers|pipeline|calibration|app)/)");
+      R"(^\s*#\s*include\s*"(core|io|soil|interface|guidelines|drivers|pipeline|cases|calibration|uq|report|app)/)");
   for (const auto& entry : fs::recursive_directory_iterator(dem)) {
     const auto ext = entry.path().extension();
     if (ext != ".hpp" && ext != ".cpp") continue;

@@ -14,8 +14,8 @@
 #include "calibration/calibration_run.hpp"
 #include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
-#include "drivers/case_file.hpp"
-#include "drivers/case_setup.hpp"
+#include "cases/case_file.hpp"
+#include "cases/case_setup.hpp"
 #include "drivers/pullout.hpp"
 #include "drivers/pullout_metrics.hpp"
 #include "interface/cns_interface_model.hpp"
@@ -128,8 +128,8 @@ TEST_P(PulloutAtTheDemConfinement, SectionMatchesAUniformSectionOfTheDemTest) {
   const Calibrated& c = calibrated(GetParam().spec);
   const std::string surface = GetParam().surface;
   auto thesis_case = [](const std::string& surface, int kPa) {
-    return drivers::read_case_file(kRoot / "cases" / "thesis" /
-                                   ("pullout_" + surface + "_" + std::to_string(kPa) + ".yaml"));
+    return cases::read_case_file(kRoot / "cases" / "thesis" /
+                                 ("pullout_" + surface + "_" + std::to_string(kPa) + ".yaml"));
   };
   for (const int kPa : {17, 34, 50}) {
     const std::string name = "pipe_" + std::to_string(kPa);
@@ -137,14 +137,14 @@ TEST_P(PulloutAtTheDemConfinement, SectionMatchesAUniformSectionOfTheDemTest) {
     for (const auto& o : c.tests)
       if (o.test.name == name) t = &o;
     ASSERT_NE(t, nullptr) << GetParam().spec << " has no test " << name;
-    drivers::CaseDefinition pullout = thesis_case(surface, kPa);
+    cases::CaseDefinition pullout = thesis_case(surface, kPa);
     // The measured rough peak of the case file (the smooth cases leave theirs out: the thesis gives
     // the smooth peak only as a fraction of the rough one).
     const std::optional<double> T_rough =
         (surface == "rough" ? pullout : thesis_case("rough", kPa)).measured.peak_resistance;
     ASSERT_TRUE(T_rough.has_value()) << "pullout_rough_" << kPa << " has no measured peak";
     pullout.interface = c.model;
-    const drivers::PulloutSetup setup = drivers::make_pullout_setup(pullout);
+    const drivers::PulloutSetup setup = cases::make_pullout_setup(pullout);
     // The spec's test is at this case's confinement (to the 3 digits it is written with).
     const double sigma_i = 0.5 * (1.0 + setup.section.K0) * setup.section.sigma_c;
     EXPECT_NEAR(t->test.sigma_n / sigma_i, 1.0, 0.005) << name << ": initial contact pressure";

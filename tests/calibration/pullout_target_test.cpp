@@ -13,7 +13,7 @@ using namespace aspi;
 calibration::PulloutTarget target(const std::string& case_name, const std::string& quantity) {
   calibration::PulloutTarget t;
   t.case_file = std::string(ASPI_SOURCE_DIR) + "/cases/thesis/" + case_name;
-  t.pullout = drivers::read_case_file(t.case_file);
+  t.pullout = cases::read_case_file(t.case_file);
   t.quantity = quantity;
   t.value = *calibration::measured_value(t.pullout, quantity);
   return t;

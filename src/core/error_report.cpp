@@ -1,5 +1,5 @@
 // Exit codes and one-line messages for exceptions escaping a command.
-#include "app/error_report.hpp"
+#include "core/error_report.hpp"
 
 #include "core/logger.hpp"
 
@@ -8,7 +8,7 @@
 #include "core/errors.hpp"
 #include "core/quantity.hpp"
 
-namespace aspi::app {
+namespace aspi::core {
 
 int exit_code_for(const std::exception_ptr& error, Phase phase) {
   try {
@@ -47,4 +47,4 @@ int report_failure(const std::exception_ptr& error, Phase phase) {
   return exit_code_for(error, phase);
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::core

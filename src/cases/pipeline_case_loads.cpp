@@ -6,14 +6,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "app/pipeline_case_parts.hpp"
-#include "app/pipeline_case_schema.hpp"
+#include "cases/pipeline_case_parts.hpp"
+#include "cases/pipeline_case_schema.hpp"
 #include "core/dimension.hpp"
 #include "core/quantity.hpp"
 #include "io/input_file.hpp"
 #include "pipeline/load_history.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 namespace dim = core::dim;
 
@@ -366,4 +366,4 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
   return stages;
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

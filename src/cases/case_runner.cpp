@@ -1,5 +1,5 @@
 // Case preparation (input phase) and execution (computation phase), serial or in 2 threads.
-#include "app/case_runner.hpp"
+#include "cases/case_runner.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,26 +9,26 @@
 #include <thread>
 #include <utility>
 
-#include "app/error_report.hpp"
+#include "cases/case_setup.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
-#include "drivers/case_setup.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 PreparedCase prepare_case(const std::filesystem::path& file) {
-  return prepare_case(drivers::read_case_file(file));
+  return prepare_case(cases::read_case_file(file));
 }
 
-PreparedCase prepare_case(drivers::CaseDefinition definition) {
+PreparedCase prepare_case(cases::CaseDefinition definition) {
   PreparedCase p;
   p.definition = std::move(definition);
-  const drivers::CaseDefinition& c = p.definition;
+  const cases::CaseDefinition& c = p.definition;
   p.model = std::make_shared<const interface::CnsInterfaceModel>(c.interface.parameters,
                                                                  c.interface.name);
-  if (c.kind == drivers::CaseKind::pullout) {
-    p.pullout = drivers::make_pullout_setup(c);
+  if (c.kind == cases::CaseKind::pullout) {
+    p.pullout = cases::make_pullout_setup(c);
   } else {
-    p.direct_shear = drivers::make_direct_shear_setup(c);
+    p.direct_shear = cases::make_direct_shear_setup(c);
   }
   return p;
 }
@@ -37,9 +37,9 @@ CaseResult run_case(const PreparedCase& prepared) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult r;
   r.prepared = prepared;
-  const drivers::CaseDefinition& c = prepared.definition;
+  const cases::CaseDefinition& c = prepared.definition;
   try {
-    if (c.kind == drivers::CaseKind::pullout) {
+    if (c.kind == cases::CaseKind::pullout) {
       r.pullout = drivers::run_pullout(*prepared.model, prepared.pullout);
       r.metrics = drivers::pullout_metrics(r.pullout, prepared.pullout.protocol);
     } else {
@@ -49,7 +49,7 @@ CaseResult run_case(const PreparedCase& prepared) {
     throw;
   } catch (const std::exception& e) {
     // Name the case (the drivers name the step and displacement where they know them).
-    throw core::ComputationError(c.file.string() + " (" + drivers::case_kind_name(c.kind) + ")",
+    throw core::ComputationError(c.file.string() + " (" + cases::case_kind_name(c.kind) + ")",
                                  e.what());
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -60,7 +60,7 @@ namespace {
 
 /// Number of displacement steps a protocol takes (for scheduling the longest first).
 double estimated_steps(const PreparedCase& p) {
-  const drivers::CaseDefinition& c = p.definition;
+  const cases::CaseDefinition& c = p.definition;
   const drivers::ShearProtocol& pr = c.protocol;
   const double travel = pr.cycles > 0 ? 4.0 * pr.amplitude * pr.cycles + pr.post_cyclic_displacement
                                       : pr.monotonic_displacement;
@@ -68,11 +68,11 @@ double estimated_steps(const PreparedCase& p) {
 }
 
 BatchOutcome failure(const std::filesystem::path& file, const std::exception_ptr& error,
-                     Phase phase) {
+                     core::Phase phase) {
   BatchOutcome o;
   o.file = file;
-  o.exit_code = exit_code_for(error, phase);
-  o.message = one_line_message(error);
+  o.exit_code = core::exit_code_for(error, phase);
+  o.message = core::one_line_message(error);
   return o;
 }
 
@@ -102,14 +102,14 @@ std::vector<BatchOutcome> run_cases(const std::vector<std::filesystem::path>& fi
   parallel_for(n, threads, [&](std::size_t i) {
     try {
       if (edit) {
-        drivers::CaseDefinition d = drivers::read_case_file(files[i]);
+        cases::CaseDefinition d = cases::read_case_file(files[i]);
         edit(d);
         prepared[i] = prepare_case(std::move(d));
       } else {
         prepared[i] = prepare_case(files[i]);
       }
     } catch (...) {
-      outcomes[i] = failure(files[i], std::current_exception(), Phase::input);
+      outcomes[i] = failure(files[i], std::current_exception(), core::Phase::input);
     }
   });
   std::vector<std::size_t> order;
@@ -124,10 +124,10 @@ std::vector<BatchOutcome> run_cases(const std::vector<std::filesystem::path>& fi
       outcomes[i].file = files[i];
       outcomes[i].result = run_case(*prepared[i]);
     } catch (...) {
-      outcomes[i] = failure(files[i], std::current_exception(), Phase::computation);
+      outcomes[i] = failure(files[i], std::current_exception(), core::Phase::computation);
     }
   });
   return outcomes;
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

@@ -13,7 +13,7 @@
 #include "uq/study.hpp"
 #include "uq/truncated_multivariate_normal.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 /// One sample's drawn inputs: a column name, its SI value and the unit it is written in.
 struct SampleValue {
@@ -81,4 +81,4 @@ class UqPlan {
 /// `root` (a clone's node, writable), or an undefined node when it is not there.
 YAML::Node find_case_node(YAML::Node root, const std::string& path);
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

@@ -4,7 +4,7 @@
 #include <exception>
 #include <string>
 
-namespace aspi::app {
+namespace aspi::core {
 
 /// Which phase of a command an exception came from: bad input (reading, checking, setting up)
 /// maps std::invalid_argument to exit code 2; the computation maps everything but
@@ -26,4 +26,4 @@ std::string one_line_message(const std::exception_ptr& error);
 /// Logs the exception's one-line message as an error and returns its exit code for `phase`.
 int report_failure(const std::exception_ptr& error, Phase phase);
 
-}  // namespace aspi::app
+}  // namespace aspi::core

@@ -1,24 +1,25 @@
 // Element-test setups from case definitions (SI throughout).
-#include "drivers/case_setup.hpp"
+#include "cases/case_setup.hpp"
 
 #include <stdexcept>
 
-namespace aspi::drivers {
+namespace aspi::cases {
 
-PulloutSetup make_pullout_setup(const CaseDefinition& c) {
+drivers::PulloutSetup make_pullout_setup(const CaseDefinition& c) {
   if (c.kind != CaseKind::pullout)
     throw std::invalid_argument("case '" + c.name + "' is not a pull-out case");
-  PulloutSetup setup;
-  setup.section = build_pullout_section(c.interface, c.pipe, c.nominal_pressure, c.suction);
+  drivers::PulloutSetup setup;
+  setup.section =
+      drivers::build_pullout_section(c.interface, c.pipe, c.nominal_pressure, c.suction);
   setup.protocol = c.protocol;
   setup.du = c.step;
   return setup;
 }
 
-DirectShearSetup make_direct_shear_setup(const CaseDefinition& c) {
+drivers::DirectShearSetup make_direct_shear_setup(const CaseDefinition& c) {
   if (c.kind != CaseKind::direct_shear)
     throw std::invalid_argument("case '" + c.name + "' is not a direct-shear case");
-  DirectShearSetup setup;
+  drivers::DirectShearSetup setup;
   setup.sigma_n0 = c.normal_stress;
   setup.normal = c.normal;
   setup.external.suction = c.suction;
@@ -27,4 +28,4 @@ DirectShearSetup make_direct_shear_setup(const CaseDefinition& c) {
   return setup;
 }
 
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

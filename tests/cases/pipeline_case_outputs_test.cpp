@@ -1,6 +1,6 @@
 // Unit tests of app/pipeline_case_outputs.hpp: the `output:` and `strain_limits:` keys and where
 // an increment sits in the load programme.
-#include "app/pipeline_case_outputs.hpp"
+#include "cases/pipeline_case_outputs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include "core/errors.hpp"
 #include "pipeline/pipeline_analysis.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 namespace {
 
-PipelineOutputOptions read(const std::string& yaml) {
-  return read_pipeline_outputs(io::InputNode::from_string(yaml, "outputs.yaml"));
+cases::PipelineOutputOptions read(const std::string& yaml) {
+  return cases::read_pipeline_outputs(io::InputNode::from_string(yaml, "outputs.yaml"));
 }
 
 std::string error_key(const std::string& yaml) {
@@ -27,9 +27,9 @@ std::string error_key(const std::string& yaml) {
 }
 
 TEST(PipelineCaseOutputs, DefaultsAreStageEndsAndCsa) {
-  const PipelineOutputOptions o = read("kind: pipeline\n");
-  EXPECT_EQ(o.profiles.kind, OutputSchedule::Kind::stage_ends);
-  EXPECT_EQ(o.vtu.kind, OutputSchedule::Kind::stage_ends);
+  const cases::PipelineOutputOptions o = read("kind: pipeline\n");
+  EXPECT_EQ(o.profiles.kind, cases::OutputSchedule::Kind::stage_ends);
+  EXPECT_EQ(o.vtu.kind, cases::OutputSchedule::Kind::stage_ends);
   EXPECT_TRUE(std::isnan(o.strain_limits.tensile));
   EXPECT_TRUE(o.strain_limits.csa_compressive());
   EXPECT_DOUBLE_EQ(o.cyclic.ratio, 0.05);
@@ -37,12 +37,12 @@ TEST(PipelineCaseOutputs, DefaultsAreStageEndsAndCsa) {
 }
 
 TEST(PipelineCaseOutputs, SchedulesLimitsAndCriterion) {
-  const PipelineOutputOptions o = read(
+  const cases::PipelineOutputOptions o = read(
       "output: {profiles: cycle_ends, vtu_every: 10, ratcheting_ratio: 0.1, "
       "ratcheting_floor: 0.05 mm}\n"
       "strain_limits: {tensile: 2.5 %, compressive: 0.008, yield_strength: 415 MPa}\n");
-  EXPECT_EQ(o.profiles.kind, OutputSchedule::Kind::cycle_ends);
-  EXPECT_EQ(o.vtu.kind, OutputSchedule::Kind::every_n_steps);
+  EXPECT_EQ(o.profiles.kind, cases::OutputSchedule::Kind::cycle_ends);
+  EXPECT_EQ(o.vtu.kind, cases::OutputSchedule::Kind::every_n_steps);
   EXPECT_EQ(o.vtu.every, 10);
   EXPECT_DOUBLE_EQ(o.cyclic.ratio, 0.1);
   EXPECT_DOUBLE_EQ(o.cyclic.floor, 5e-5);
@@ -73,33 +73,36 @@ TEST(PipelineCaseOutputs, StepPlacesAndSchedules) {
   r.stage = 1;
   r.cycle = 1;
   r.lambda = 0.5;
-  StepPlace p = step_place(r, stages);
+  cases::StepPlace p = cases::step_place(r, stages);
   EXPECT_FALSE(p.stage_end);
   r.lambda = 1.0;
-  p = step_place(r, stages);
+  p = cases::step_place(r, stages);
   EXPECT_TRUE(p.stage_end);
   EXPECT_FALSE(p.cycle_end);  // stage 2 continues cycle 1
   r.stage = 2;
-  p = step_place(r, stages);
+  p = cases::step_place(r, stages);
   EXPECT_TRUE(p.cycle_end);
   EXPECT_FALSE(p.final_step);
   r.stage = 3;
   r.cycle = 2;
-  EXPECT_TRUE(step_place(r, stages).final_step);
+  EXPECT_TRUE(cases::step_place(r, stages).final_step);
 
-  OutputSchedule every{OutputSchedule::Kind::every_n_steps, 5};
-  EXPECT_TRUE(output_due(every, 10, StepPlace{}));
-  EXPECT_FALSE(output_due(every, 11, StepPlace{}));
-  StepPlace last;
+  cases::OutputSchedule every{cases::OutputSchedule::Kind::every_n_steps, 5};
+  EXPECT_TRUE(cases::output_due(every, 10, cases::StepPlace{}));
+  EXPECT_FALSE(cases::output_due(every, 11, cases::StepPlace{}));
+  cases::StepPlace last;
   last.stage_end = last.final_step = true;
-  EXPECT_TRUE(output_due(every, 11, last));
-  EXPECT_FALSE(output_due(OutputSchedule{OutputSchedule::Kind::none, 1}, 11, last));
-  StepPlace outside;  // end of a stage outside cycles
+  EXPECT_TRUE(cases::output_due(every, 11, last));
+  EXPECT_FALSE(
+      cases::output_due(cases::OutputSchedule{cases::OutputSchedule::Kind::none, 1}, 11, last));
+  cases::StepPlace outside;  // end of a stage outside cycles
   outside.stage_end = true;
-  EXPECT_TRUE(output_due(OutputSchedule{OutputSchedule::Kind::cycle_ends, 1}, 3, outside));
+  EXPECT_TRUE(cases::output_due(cases::OutputSchedule{cases::OutputSchedule::Kind::cycle_ends, 1},
+                                3, outside));
   outside.cycle = 1;
-  EXPECT_FALSE(output_due(OutputSchedule{OutputSchedule::Kind::cycle_ends, 1}, 3, outside));
+  EXPECT_FALSE(cases::output_due(cases::OutputSchedule{cases::OutputSchedule::Kind::cycle_ends, 1},
+                                 3, outside));
 }
 
 }  // namespace
-}  // namespace aspi::app
+}  // namespace aspi::cases

@@ -8,17 +8,17 @@
 #include <string>
 #include <vector>
 
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
 #include "drivers/direct_shear.hpp"
 #include "drivers/pullout.hpp"
 #include "drivers/pullout_metrics.hpp"
 #include "interface/cns_interface_model.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 /// A case whose whole input has been read and checked: nothing is left that can fail on input.
 struct PreparedCase {
-  drivers::CaseDefinition definition;
+  cases::CaseDefinition definition;
   std::shared_ptr<const interface::CnsInterfaceModel> model;  ///< const, shared by threads
   drivers::PulloutSetup pullout;                              ///< pull-out cases
   drivers::DirectShearSetup direct_shear;                     ///< direct-shear cases
@@ -37,7 +37,7 @@ struct CaseResult {
 /// core::QuantityError or std::invalid_argument for bad input (exit code 2).
 PreparedCase prepare_case(const std::filesystem::path& file);
 /// The same from an already read definition.
-PreparedCase prepare_case(drivers::CaseDefinition definition);
+PreparedCase prepare_case(cases::CaseDefinition definition);
 
 /// Runs a prepared case. Throws core::ComputationError naming the case file when the computation
 /// fails (exit code 1).
@@ -52,7 +52,7 @@ struct BatchOutcome {
 };
 
 /// A change made to each case as read, before it is prepared (e.g. another interface model).
-using CaseEdit = std::function<void(drivers::CaseDefinition&)>;
+using CaseEdit = std::function<void(cases::CaseDefinition&)>;
 
 /// Prepares and runs every file in `threads` std::threads (the model is const and thread safe),
 /// longest protocols first, each after `edit` when one is given. Outcomes come back in the order
@@ -60,4 +60,4 @@ using CaseEdit = std::function<void(drivers::CaseDefinition&)>;
 std::vector<BatchOutcome> run_cases(const std::vector<std::filesystem::path>& files,
                                     int threads = 2, const CaseEdit& edit = nullptr);
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

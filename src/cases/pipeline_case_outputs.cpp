@@ -1,7 +1,7 @@
 // Pipeline case reader, the outputs: `output:` schedules, `strain_limits:` and the cyclic
 // criterion; and where an increment sits in the load programme (stage, cycle and run ends).
-#include "app/pipeline_case_outputs.hpp"
-#include "app/pipeline_case_schema.hpp"
+#include "cases/pipeline_case_outputs.hpp"
+#include "cases/pipeline_case_schema.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "core/dimension.hpp"
 #include "pipeline/pipeline_analysis.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 namespace {
 
@@ -122,4 +122,4 @@ bool output_due(const OutputSchedule& schedule, int step, const StepPlace& place
   return false;
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

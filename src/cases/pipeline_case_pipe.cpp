@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline_case_parts.hpp"
-#include "app/pipeline_case_schema.hpp"
+#include "cases/pipeline_case_parts.hpp"
+#include "cases/pipeline_case_schema.hpp"
 #include "core/dimension.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 namespace dim = core::dim;
 
@@ -132,4 +132,4 @@ double read_pipe_length(const io::InputNode& root, const pipeline::Alignment& al
   return alignment.empty() ? length : alignment.length();
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

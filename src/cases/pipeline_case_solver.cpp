@@ -2,9 +2,9 @@
 #include <cctype>
 #include <string>
 
-#include "app/pipeline_case_parts.hpp"
+#include "cases/pipeline_case_parts.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 void read_petsc_options(const io::InputNode& root, pipeline::PipelineSetup& s) {
   const auto node = root.find("petsc_options");
@@ -29,4 +29,4 @@ void read_petsc_options(const io::InputNode& root, pipeline::PipelineSetup& s) {
   }
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

@@ -1,7 +1,7 @@
 // The schema of element-test case files: the keys read_case accepts, with units and meanings.
-#include "drivers/case_file_schema.hpp"
+#include "cases/case_file_schema.hpp"
 
-namespace aspi::drivers {
+namespace aspi::cases {
 
 namespace {
 
@@ -175,4 +175,4 @@ const io::InputSchema& element_case_schema() {
   return schema;
 }
 
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

@@ -11,7 +11,7 @@
 #include "interface/normal_condition.hpp"
 #include "io/input_node.hpp"
 
-namespace aspi::drivers {
+namespace aspi::cases {
 
 /// What a case runs.
 enum class CaseKind {
@@ -59,14 +59,14 @@ struct CaseDefinition {
   std::string name;            ///< file stem, e.g. "pullout_rough_34"
   std::string title;
   CaseKind kind = CaseKind::pullout;
-  InterfaceDefinition interface;  ///< the interface model (soil, surface, CNS constants)
-  double suction = 0.0;           ///< matric suction s around the pipe / in the box (Pa), >= 0
-  ShearProtocol protocol;         ///< displacement protocol (m)
-  double step = kDefaultStep;     ///< nominal displacement increment (m), (0, kMaxStep]
+  drivers::InterfaceDefinition interface;  ///< the interface model (soil, surface, CNS constants)
+  double suction = 0.0;             ///< matric suction s around the pipe / in the box (Pa), >= 0
+  drivers::ShearProtocol protocol;  ///< displacement protocol (m)
+  double step = kDefaultStep;       ///< nominal displacement increment (m), (0, kMaxStep]
 
   // --- pullout -------------------------------------------------------------------------------
-  PipeGeometry pipe;        ///< diameter, wall, density, contents (SI)
-  std::string ala_coating;  ///< ALA 2001 coating class for the guideline baseline ("" if none)
+  drivers::PipeGeometry pipe;  ///< diameter, wall, density, contents (SI)
+  std::string ala_coating;     ///< ALA 2001 coating class for the guideline baseline ("" if none)
   double nominal_pressure = 0.0;  ///< sigma_c', net vertical pressure at the pipe centre (Pa)
 
   // --- direct_shear --------------------------------------------------------------------------
@@ -95,4 +95,4 @@ CaseDefinition read_case(const io::InputNode& root);
 /// Loads and reads a case file (malformed YAML is an InputError with line and column).
 CaseDefinition read_case_file(const std::filesystem::path& file);
 
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

@@ -10,7 +10,7 @@
 #include "pipeline/load_stage.hpp"
 #include "pipeline/pipeline_setup.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 /// The pipe as read: the beam's properties, its steel, and the section geometry an interface
 /// spring needs.
@@ -54,4 +54,4 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
 /// Reads `petsc_options:` (a mapping of option names without '-' to values) into the setup.
 void read_petsc_options(const io::InputNode& root, pipeline::PipelineSetup& s);
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

@@ -1,18 +1,18 @@
 // A study made concrete against its pipeline case: each sample's inputs and its case text.
-#include "app/uq_plan.hpp"
+#include "cases/uq_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "app/pipeline_case.hpp"
+#include "cases/pipeline_case.hpp"
 #include "core/errors.hpp"
 #include "core/quantity.hpp"
 #include "io/run_directory.hpp"
 #include "uq/normal_distribution.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 namespace {
 
@@ -351,4 +351,4 @@ std::string UqPlan::case_text(std::size_t i, const std::vector<SampleValue>& val
   return std::string(e.c_str()) + "\n";
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

@@ -1,9 +1,9 @@
 // Pipeline case files: keys, units and ranges checked at the input boundary, springs per zone
 // from ALA 2001 (Appendix B; docs/theory.md section 5) or the interface model's hybrid section
 // (docs/theory.md section 3).
-#include "app/pipeline_case.hpp"
-#include "app/pipeline_case_parts.hpp"
-#include "app/pipeline_case_schema.hpp"
+#include "cases/pipeline_case.hpp"
+#include "cases/pipeline_case_parts.hpp"
+#include "cases/pipeline_case_schema.hpp"
 
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -30,7 +30,7 @@
 #include "pipeline/soil_spring.hpp"
 #include "pipeline/tz_simple1_spring.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 namespace dim = core::dim;
 
@@ -378,4 +378,4 @@ PipelineCase read_pipeline_case_file(const std::filesystem::path& file) {
   return read_pipeline_case(io::InputNode::load_file(file));
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

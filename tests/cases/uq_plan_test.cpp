@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline_case.hpp"
-#include "app/uq_plan.hpp"
+#include "cases/pipeline_case.hpp"
+#include "cases/uq_plan.hpp"
 #include "core/errors.hpp"
 #include "io/input_node.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 namespace {
 
 namespace fs = std::filesystem;
@@ -74,7 +74,7 @@ class UqPlanTest : public ::testing::Test {
 };
 
 TEST_F(UqPlanTest, ValuesLandAtTheirTargetsAndTheFieldSplitsItsZone) {
-  const UqPlan plan(uq::read_study_file(study(kStudy)), 0);
+  const cases::UqPlan plan(uq::read_study_file(study(kStudy)), 0);
   EXPECT_EQ(plan.samples(), 8u);
   const std::vector<std::string> columns = plan.columns();
   ASSERT_EQ(columns.size(), 2u + 4u);  // zone 0 (100 m) in 4 segments of 25 m
@@ -82,12 +82,12 @@ TEST_F(UqPlanTest, ValuesLandAtTheirTargetsAndTheFieldSplitsItsZone) {
   EXPECT_EQ(columns[1], "gamma2_kN_per_m3");
   EXPECT_EQ(columns[2], "cover_0_m");
   for (std::size_t i = 0; i < plan.samples(); ++i) {
-    const std::vector<SampleValue> v = plan.values(i);
+    const std::vector<cases::SampleValue> v = plan.values(i);
     EXPECT_EQ(v.size(), columns.size());
     std::vector<fs::path> written;
     const std::string text = plan.case_text(i, v, dir_ / "work", written);
-    const PipelineCase c =
-        read_pipeline_case(io::InputNode::from_string(text, (dir_ / "case.yaml").string()));
+    const cases::PipelineCase c =
+        cases::read_pipeline_case(io::InputNode::from_string(text, (dir_ / "case.yaml").string()));
     ASSERT_EQ(c.zones.size(), 5u);
     for (std::size_t s = 0; s < 4; ++s) {
       EXPECT_NEAR(c.zones[s].from, 25.0 * double(s), 1e-9);
@@ -101,7 +101,7 @@ TEST_F(UqPlanTest, ValuesLandAtTheirTargetsAndTheFieldSplitsItsZone) {
     ASSERT_EQ(c.setup.stages.size(), 1u);
     EXPECT_NEAR(c.setup.stages[0].dT, v[0].si, 1e-9 * std::abs(v[0].si));
     // The same sample again: the same values (a function of the seed and the index).
-    const std::vector<SampleValue> again = plan.values(i);
+    const std::vector<cases::SampleValue> again = plan.values(i);
     for (std::size_t k = 0; k < v.size(); ++k) EXPECT_EQ(again[k].si, v[k].si);
   }
 }
@@ -110,18 +110,18 @@ TEST_F(UqPlanTest, TargetsTheCaseDoesNotHaveAreInputErrors) {
   std::string text = kStudy;
   text.replace(text.find("soil_zones[1].unit_weight"), 25, "soil_zones[2].unit_weight");
   try {
-    UqPlan plan(uq::read_study_file(study(text)), 0);
+    cases::UqPlan plan(uq::read_study_file(study(text)), 0);
     FAIL() << "accepted";
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.key(), "inputs[1].target") << e.what();
   }
   text = kStudy;
   text.replace(text.find("zone: 0"), 7, "zone: 3");
-  EXPECT_THROW(UqPlan(uq::read_study_file(study(text)), 0), core::InputError);
+  EXPECT_THROW(cases::UqPlan(uq::read_study_file(study(text)), 0), core::InputError);
   text = kStudy;
   text.replace(text.find("unit: kN/m^3"), 12, "unit: m");  // 16 kN/m^3 is not a length
-  EXPECT_THROW(UqPlan(uq::read_study_file(study(text)), 0), core::InputError);
+  EXPECT_THROW(cases::UqPlan(uq::read_study_file(study(text)), 0), core::InputError);
 }
 
 }  // namespace
-}  // namespace aspi::app
+}  // namespace aspi::cases

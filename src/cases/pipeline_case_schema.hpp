@@ -3,7 +3,7 @@
 
 #include "io/input_schema.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 /// Sections of a pipeline case: "", "pipe", "pipe.steel", "alignment[]", "ends",
 /// "soil_zones[]" and its "axial", "lateral", "vertical", "loads", "loads.ground_movement",
@@ -11,4 +11,4 @@ namespace aspi::app {
 /// read_pipeline_case and its parts take their allowed keys and choices from here.
 const io::InputSchema& pipeline_case_schema();
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

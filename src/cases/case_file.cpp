@@ -1,17 +1,17 @@
 // Case files: keys, units and ranges checked at the input boundary, SI inside (docs/design.md).
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
 
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "cases/case_file_schema.hpp"
 #include "core/constants.hpp"
 #include "core/dimension.hpp"
 #include "core/quantity.hpp"
-#include "drivers/case_file_schema.hpp"
 
-namespace aspi::drivers {
+namespace aspi::cases {
 
 namespace dim = core::dim;
 
@@ -40,11 +40,11 @@ std::optional<double> optional_number(const io::InputNode& node, const std::stri
 }
 
 /// Reads `protocol:`; `step` (m) is the displacement increment already read.
-ShearProtocol read_protocol(const io::InputNode& root, double step) {
+drivers::ShearProtocol read_protocol(const io::InputNode& root, double step) {
   const io::InputNode p = root.at("protocol");
   const std::string type = schema("protocol").choice(p, "type");
   schema("protocol").expect_keys(p, type);
-  ShearProtocol protocol;
+  drivers::ShearProtocol protocol;
   if (type == "monotonic") {
     protocol.monotonic_displacement =
         p.quantity_in("displacement", dim::length, 0.0, kMaxProtocolTravel, false, true);
@@ -90,10 +90,10 @@ ShearProtocol read_protocol(const io::InputNode& root, double step) {
   return protocol;
 }
 
-PipeGeometry read_pipe(const io::InputNode& root) {
+drivers::PipeGeometry read_pipe(const io::InputNode& root) {
   const io::InputNode p = root.at("pipe");
   schema("pipe").expect_keys(p);
-  PipeGeometry pipe;
+  drivers::PipeGeometry pipe;
   pipe.D = p.quantity_in("diameter", dim::length, 0.0, 10.0, false, true);
   pipe.wall = p.quantity_in("wall_thickness", dim::length, 0.0, 0.5 * pipe.D, false, false);
   pipe.density = p.quantity_in("density", dim::density, 0.0, 1e5, false, true);
@@ -131,7 +131,7 @@ MeasuredResults read_measured(const io::InputNode& root, CaseKind kind) {
 /// count is bounded before anything runs (1e6: the longest protocol, 2 m, at 2 um steps).
 constexpr double kMaxSteps = 1e6;
 
-void check_step_count(const io::InputNode& root, const ShearProtocol& p, double step) {
+void check_step_count(const io::InputNode& root, const drivers::ShearProtocol& p, double step) {
   const double travel = p.cycles > 0 ? 4.0 * p.amplitude * p.cycles + p.post_cyclic_displacement
                                      : p.monotonic_displacement;
   const double steps = travel / step;
@@ -183,7 +183,7 @@ CaseDefinition read_case(const io::InputNode& root) {
   check_step_count(root, c.protocol, c.step);
   c.measured = read_measured(root, c.kind);
 
-  c.interface = read_interface_model(root.include_or_inline("interface"));
+  c.interface = drivers::read_interface_model(root.include_or_inline("interface"));
   if (c.suction > 0.0 && !(c.interface.soil.retention.a > 0.0))
     root.fail("suction", "the soil of interface '" + c.interface.name +
                              "' has no retention curve, so it cannot carry suction; use 0 kPa "
@@ -195,4 +195,4 @@ CaseDefinition read_case_file(const std::filesystem::path& file) {
   return read_case(io::InputNode::load_file(file));
 }
 
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

@@ -13,7 +13,7 @@ namespace aspi::pipeline {
 struct StepRecord;  // pipeline/pipeline_analysis.hpp (kept out of the case reader's headers)
 }  // namespace aspi::pipeline
 
-namespace aspi::app {
+namespace aspi::cases {
 
 /// Steps at which a field output (profiles.csv rows, a VTU file) is written.
 struct OutputSchedule {
@@ -55,4 +55,4 @@ StepPlace step_place(const pipeline::StepRecord& r, const std::vector<pipeline::
 /// none writes the final step.
 bool output_due(const OutputSchedule& schedule, int step, const StepPlace& place);
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

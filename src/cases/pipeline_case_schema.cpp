@@ -1,11 +1,11 @@
 // The schema of pipeline case files: the keys read_pipeline_case and its parts accept, with units
 // and meanings (ALA 2001 Appendix B, docs/theory.md section 5, for the ALA springs; section 3 for
 // the interface law).
-#include "app/pipeline_case_schema.hpp"
+#include "cases/pipeline_case_schema.hpp"
 
-#include "app/pipeline_case_outputs.hpp"
+#include "cases/pipeline_case_outputs.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 namespace {
 
@@ -380,4 +380,4 @@ const io::InputSchema& pipeline_case_schema() {
   return schema;
 }
 
-}  // namespace aspi::app
+}  // namespace aspi::cases

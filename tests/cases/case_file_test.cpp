@@ -1,5 +1,5 @@
 // Unit tests of drivers/case_file.hpp: valid cases in SI, and every kind of bad input located.
-#include "drivers/case_file.hpp"
+#include "cases/case_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "cases/case_setup.hpp"
 #include "core/errors.hpp"
-#include "drivers/case_setup.hpp"
 
-namespace aspi::drivers {
+namespace aspi::cases {
 namespace {
 
 namespace fs = std::filesystem;
@@ -60,8 +60,8 @@ std::string with_line(int line, const std::string& text) {
   return join(lines);
 }
 
-CaseDefinition read_text(const std::string& yaml) {
-  return read_case(io::InputNode::from_string(yaml, kFile));
+cases::CaseDefinition read_text(const std::string& yaml) {
+  return cases::read_case(io::InputNode::from_string(yaml, kFile));
 }
 
 /// Reads `yaml`, expects an InputError and checks that it names the file, line, column and key
@@ -87,8 +87,8 @@ void expect_error(const std::string& yaml, const std::string& key, int line, int
 }
 
 TEST(CaseFile, ReadsAPulloutCaseInSi) {
-  const CaseDefinition c = read_text(join(base_lines()));
-  EXPECT_EQ(c.kind, CaseKind::pullout);
+  const cases::CaseDefinition c = read_text(join(base_lines()));
+  EXPECT_EQ(c.kind, cases::CaseKind::pullout);
   EXPECT_EQ(c.name, "test_case");
   EXPECT_EQ(c.title, "Rough-34 short");
   EXPECT_DOUBLE_EQ(c.pipe.D, 0.102);
@@ -105,19 +105,19 @@ TEST(CaseFile, ReadsAPulloutCaseInSi) {
   EXPECT_FALSE(c.measured.degradation_factor.has_value());
   EXPECT_EQ(c.interface.name, "Fujian sand on turned steel (rough)");
   EXPECT_TRUE(c.ala_coating.empty());
-  const PulloutSetup setup = make_pullout_setup(c);
+  const drivers::PulloutSetup setup = cases::make_pullout_setup(c);
   EXPECT_DOUBLE_EQ(setup.du, 2e-5);
   EXPECT_DOUBLE_EQ(setup.section.sigma_c, 34e3);
   EXPECT_GT(setup.section.k_cns, 0.0);
-  EXPECT_THROW(make_direct_shear_setup(c), std::invalid_argument);
+  EXPECT_THROW(cases::make_direct_shear_setup(c), std::invalid_argument);
 }
 
 TEST(CaseFile, DefaultsStepAndSuction) {
   auto lines = base_lines();
   lines[9] = "# no suction";
   lines[13] = "# default step";
-  const CaseDefinition c = read_text(join(lines));
-  EXPECT_DOUBLE_EQ(c.step, kDefaultStep);
+  const cases::CaseDefinition c = read_text(join(lines));
+  EXPECT_DOUBLE_EQ(c.step, cases::kDefaultStep);
   EXPECT_DOUBLE_EQ(c.suction, 0.0);
 }
 
@@ -131,12 +131,12 @@ TEST(CaseFile, ReadsADirectShearCase) {
       "normal: {type: cns, stress: 34 kPa, stiffness: 30 kPa/mm}\n"
       "protocol: {type: cyclic, amplitude: 1 mm, cycles: 3}\n"
       "step: 0.01 mm\n";
-  const CaseDefinition c = read_text(yaml);
-  EXPECT_EQ(c.kind, CaseKind::direct_shear);
+  const cases::CaseDefinition c = read_text(yaml);
+  EXPECT_EQ(c.kind, cases::CaseKind::direct_shear);
   EXPECT_DOUBLE_EQ(c.normal_stress, 34e3);
   EXPECT_EQ(c.normal.kind, interface::NormalCondition::Kind::constant_stiffness);
   EXPECT_DOUBLE_EQ(c.normal.stiffness, 30e6);
-  const DirectShearSetup setup = make_direct_shear_setup(c);
+  const drivers::DirectShearSetup setup = cases::make_direct_shear_setup(c);
   EXPECT_DOUBLE_EQ(setup.sigma_n0, 34e3);
   EXPECT_EQ(setup.protocol.cycles, 3);
 }
@@ -242,7 +242,7 @@ std::string cyclic(const std::string& amplitude, const std::string& cycles,
 }
 
 TEST(CaseFile, ReadsACyclicProtocol) {
-  const CaseDefinition c = read_text(cyclic("2.5 mm", "20", "20 mm"));
+  const cases::CaseDefinition c = read_text(cyclic("2.5 mm", "20", "20 mm"));
   EXPECT_EQ(c.protocol.cycles, 20);
   EXPECT_DOUBLE_EQ(c.protocol.amplitude, 2.5e-3);
   EXPECT_DOUBLE_EQ(c.protocol.post_cyclic_displacement, 20e-3);
@@ -291,7 +291,7 @@ TEST(CaseFileBadInput, NotesAreText) {
 }
 
 TEST(CaseFileBadInput, MissingFile) {
-  EXPECT_THROW(read_case_file("/nonexistent/case.yaml"), InputError);
+  EXPECT_THROW(cases::read_case_file("/nonexistent/case.yaml"), InputError);
 }
 
 // Every case of the thesis programme reads (the models they name exist and are valid).
@@ -300,8 +300,8 @@ TEST(CaseFile, EveryThesisCaseReads) {
   for (const auto& entry : fs::directory_iterator(kSource + "/cases/thesis")) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
-    const CaseDefinition c = read_case_file(entry.path());
-    EXPECT_EQ(c.kind, CaseKind::pullout);
+    const cases::CaseDefinition c = cases::read_case_file(entry.path());
+    EXPECT_EQ(c.kind, cases::CaseKind::pullout);
     EXPECT_FALSE(c.ala_coating.empty());
     EXPECT_TRUE(c.measured.peak_resistance || c.measured.critical_displacement ||
                 c.measured.degradation_factor || c.measured.post_cyclic_factor ||
@@ -312,4 +312,4 @@ TEST(CaseFile, EveryThesisCaseReads) {
 }
 
 }  // namespace
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline_case_outputs.hpp"
+#include "cases/pipeline_case_outputs.hpp"
 #include "io/input_node.hpp"
 #include "pipeline/pipeline_setup.hpp"
 
-namespace aspi::app {
+namespace aspi::cases {
 
 /// One soil zone as read, kept for the summary and the log (SI).
 struct PipelineSoilZone {
@@ -83,4 +83,4 @@ PipelineCase read_pipeline_case_file(const std::filesystem::path& file);
 /// the need is measured per element (pipeline_case.cpp).
 void check_pipeline_memory(const io::InputNode& root, const PipelineCase& c, double machine_bytes);
 
-}  // namespace aspi::app
+}  // namespace aspi::cases
