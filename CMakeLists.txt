@@ -46,6 +46,7 @@ add_subdirectory(src/cases)
 # The DEM engine builds on its own; calibration runs its virtual tests.
 add_subdirectory(dem_reference)
 add_subdirectory(src/calibration)
+add_subdirectory(src/report)
 add_subdirectory(src/app)
 
 # --- install: the two commands under bin/, their data under share/aspi ------------------------

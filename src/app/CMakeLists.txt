@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 add_library(aspi_app STATIC ${_app_src})
 target_include_directories(aspi_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(aspi_app PUBLIC aspi::core aspi::io aspi::soil aspi::interface
-  aspi::guidelines aspi::drivers aspi::pipeline aspi::pipeline_results aspi::cases aspi::calibration aspi::uq nlohmann_json::nlohmann_json
+  aspi::guidelines aspi::drivers aspi::pipeline aspi::pipeline_results aspi::cases aspi::calibration aspi::report aspi::uq nlohmann_json::nlohmann_json
   Threads::Threads)
 if(TARGET CLI11::CLI11)
   target_link_libraries(aspi_app PUBLIC CLI11::CLI11)

@@ -7,8 +7,6 @@
 #include <optional>
 
 #include "app/data_root.hpp"
-#include "app/report_calibration.hpp"
-#include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "calibration/calibration_run.hpp"
 #include "calibration/calibration_spec.hpp"
@@ -20,6 +18,8 @@
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_manifest.hpp"
+#include "report/report_calibration.hpp"
+#include "report/report_page.hpp"
 
 namespace aspi::app {
 
@@ -96,8 +96,8 @@ int calibrate_command(const CalibrateOptions& options) {
     const std::string text = calibration::model_file_text(*spec, *result, model_file);
     const io::RunDirectory model_dir(fs::absolute(model_file).parent_path());
     model_dir.write(model_file.filename().string(), text);
-    write_calibration_report(dir, *spec, *result, model_file.string());
-    if (options.report) report_file = write_report(options.out).string();
+    report::write_calibration_report(dir, *spec, *result, model_file.string());
+    if (options.report) report_file = report::write_report(options.out).string();
     if (fs::absolute(model_file).parent_path() == fs::absolute(options.out))
       dir.record(model_file.filename().string());
     if (options.report) dir.record("report.html");

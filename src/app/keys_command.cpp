@@ -8,11 +8,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/input_reference.hpp"
 #include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
+#include "report/input_reference.hpp"
 
 namespace aspi::app {
 
@@ -40,7 +40,7 @@ int keys_command(const KeysOptions& options) {
   core::set_log_level(options.quiet ? core::LogLevel::quiet : core::LogLevel::normal);
   std::string reference;
   try {
-    reference = input_reference_markdown(options.kinds);
+    reference = report::input_reference_markdown(options.kinds);
   } catch (const std::invalid_argument& e) {
     core::log_error(std::string("key 'kind': ") + e.what());
     return core::kExitInput;
@@ -59,7 +59,7 @@ int keys_command(const KeysOptions& options) {
   text << in.rdbuf();
   std::string updated;
   try {
-    updated = with_generated_reference(text.str(), reference);
+    updated = report::with_generated_reference(text.str(), reference);
   } catch (const std::invalid_argument& e) {
     core::log_error("key '--doc': " + options.readme + ": " + e.what());
     return core::kExitInput;

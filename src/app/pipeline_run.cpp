@@ -12,8 +12,6 @@
 #include <vector>
 
 #include "app/petsc_session.hpp"
-#include "app/pipeline_outputs.hpp"
-#include "app/report_command.hpp"
 #include "app/stop_signals.hpp"
 #include "cases/pipeline_case.hpp"
 #include "core/error_report.hpp"
@@ -26,6 +24,8 @@
 #include "io/run_directory.hpp"
 #include "io/run_manifest.hpp"
 #include "pipeline/pipeline_analysis.hpp"
+#include "report/pipeline_outputs.hpp"
+#include "report/report_page.hpp"
 
 namespace aspi::app {
 
@@ -88,7 +88,7 @@ cases::PipelineCase read_input(const RunOptions& options) {
   cases::PipelineCase c = cases::read_pipeline_case_file(options.case_file);
   // A checkpoint resumes only the same inputs: the case text, the files it included and what
   // was read from them.
-  c.setup.input_digest = c.text + c.included_text + pipeline_inputs_json(c).dump();
+  c.setup.input_digest = c.text + c.included_text + report::pipeline_inputs_json(c).dump();
   check_out_folder(options.out);
   if (options.resume && !std::filesystem::exists(checkpoint_file(options)))
     throw core::InputError({}, "--resume",
@@ -151,8 +151,8 @@ void log_case(const cases::PipelineCase& c) {
 /// 2. The solve: every converged increment goes to the outputs and the progress report. The
 /// analysis checkpoints to DIR/checkpoint.bin (with the outputs' accumulators as its caller
 /// block) every --checkpoint-interval seconds, at the end and on SIGINT/SIGTERM.
-void solve(pipeline::PipelineAnalysis& analysis, PipelineOutputs& outputs, RunProgress* progress,
-           const cases::PipelineCase& c, const RunOptions& options) {
+void solve(pipeline::PipelineAnalysis& analysis, report::PipelineOutputs& outputs,
+           RunProgress* progress, const cases::PipelineCase& c, const RunOptions& options) {
   analysis.set_observer(
       [&outputs, progress](const pipeline::StepRecord& r, const pipeline::Profile& p) {
         outputs.observe(r, p);
@@ -187,14 +187,15 @@ struct PipelineDocuments {
   nlohmann::json inputs, summary;
 };
 
-PipelineDocuments build_documents(const cases::PipelineCase& c, const PipelineOutputs& outputs,
+PipelineDocuments build_documents(const cases::PipelineCase& c,
+                                  const report::PipelineOutputs& outputs,
                                   const std::vector<pipeline::StepRecord>& history, double wall_s) {
   PipelineDocuments d;
-  d.history = pipeline_history_csv(history);
+  d.history = report::pipeline_history_csv(history);
   d.envelopes = outputs.envelopes_csv();
   if (outputs.vtu_files() > 0) d.pvd = outputs.pvd();
   d.case_text = c.text;
-  d.inputs = pipeline_inputs_json(c);
+  d.inputs = report::pipeline_inputs_json(c);
   io::require_finite(d.inputs, "inputs");
   d.summary = outputs.summary(history, wall_s);
   io::require_finite(d.summary, "summary");
@@ -204,7 +205,7 @@ PipelineDocuments build_documents(const cases::PipelineCase& c, const PipelineOu
 /// 3. Output: summary.json last, so its presence means the run is complete. profiles.csv was
 /// streamed during the run: its part file is renamed into place.
 void write_documents(const io::RunDirectory& directory, const PipelineDocuments& d,
-                     PipelineOutputs& outputs) {
+                     report::PipelineOutputs& outputs) {
   directory.write("history.csv", d.history);
   outputs.finish_profiles();
   directory.write("envelopes.csv", d.envelopes);
@@ -261,7 +262,8 @@ int run_pipeline_command(const RunOptions& options) {
     }
     const bool root = analysis->rank() == 0;
     const io::RunDirectory directory(options.out);
-    PipelineOutputs outputs(*c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
+    report::PipelineOutputs outputs(
+        *c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
     outputs.set_clock(
         [start] { return std::chrono::duration<double>(Clock::now() - start).count(); });
     std::optional<RunProgress> progress;
@@ -312,7 +314,7 @@ int run_pipeline_command(const RunOptions& options) {
     }
     try {
       write_documents(directory, documents, outputs);
-      if (options.report) report_file = write_report(options.out).string();
+      if (options.report) report_file = report::write_report(options.out).string();
       for (const char* name : {"checkpoint.bin", "profiles.csv"}) directory.record(name);
       if (options.report) directory.record("report.html");
       io::update_manifest(options.out, directory.written(), options.resume);

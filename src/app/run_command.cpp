@@ -10,11 +10,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "app/direct_shear_outputs.hpp"
 #include "app/pipeline_run.hpp"
-#include "app/pullout_outputs.hpp"
-#include "app/report_command.hpp"
-#include "app/report_inputs.hpp"
 #include "cases/case_runner.hpp"
 #include "cases/pipeline_case.hpp"
 #include "core/error_report.hpp"
@@ -23,6 +19,10 @@
 #include "io/json_number.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_manifest.hpp"
+#include "report/direct_shear_outputs.hpp"
+#include "report/pullout_outputs.hpp"
+#include "report/report_inputs.hpp"
+#include "report/report_page.hpp"
 
 namespace aspi::app {
 
@@ -128,8 +128,9 @@ int run_command(const RunOptions& options) {
   std::string history;
   nlohmann::json summary;
   try {
-    history = pullout ? pullout_history_csv(*result) : direct_shear_history_csv(*result);
-    summary = pullout ? pullout_summary(*result) : direct_shear_summary(*result);
+    history =
+        pullout ? report::pullout_history_csv(*result) : report::direct_shear_history_csv(*result);
+    summary = pullout ? report::pullout_summary(*result) : report::direct_shear_summary(*result);
     io::require_finite(summary, "summary");
   } catch (...) {
     return core::report_failure(std::current_exception(), core::Phase::computation);
@@ -137,7 +138,7 @@ int run_command(const RunOptions& options) {
   const io::RunDirectory directory(options.out);
   try {
     directory.write("history.csv", history);
-    write_run_inputs(directory, *prepared);
+    report::write_run_inputs(directory, *prepared);
     directory.write_json("summary.json", summary);
   } catch (...) {
     return core::report_failure(std::current_exception(), core::Phase::output);
@@ -155,7 +156,7 @@ int run_command(const RunOptions& options) {
   core::log_verbose("  " + std::to_string(result->seconds) + " s");
   std::string report_file;
   try {
-    if (options.report) report_file = write_report(options.out).string();
+    if (options.report) report_file = report::write_report(options.out).string();
     // The directory's manifest: this run's files; an earlier run's others go (io::run_manifest).
     if (options.report) directory.record("report.html");
     io::update_manifest(options.out, directory.written(), false);

@@ -7,16 +7,17 @@
 #include <cstdio>
 #include <optional>
 
-#include "app/pipeline_outputs.hpp"
 #include "cases/pipeline_case.hpp"
 #include "core/errors.hpp"
 #include "core/quantity.hpp"
 #include "pipeline/pipeline_analysis.hpp"
+#include "report/pipeline_outputs.hpp"
 
 namespace aspi::app {
 
 using cases::PipelineCase;
 using cases::read_pipeline_case;
+using report::PipelineOutputs;
 
 const std::vector<std::string>& result_columns() {
   static const std::vector<std::string> c = {"max_tensile_strain", "max_compressive_strain",

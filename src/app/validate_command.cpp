@@ -6,13 +6,13 @@
 #include <filesystem>
 
 #include "app/data_root.hpp"
-#include "app/validation_document.hpp"
-#include "app/validation_table.hpp"
 #include "cases/case_runner.hpp"
 #include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
+#include "report/validation_document.hpp"
+#include "report/validation_table.hpp"
 
 namespace aspi::app {
 
@@ -53,8 +53,9 @@ int write_validation_document(const ValidateOptions& options) {
   const fs::path data = data_root();
   std::string text;
   try {
-    text = validation_document(options.cases, data / "cases" / "calibration",
-                               data / "dem_reference" / "results" / "calibration", options.threads);
+    text = report::validation_document(options.cases, data / "cases" / "calibration",
+                                       data / "dem_reference" / "results" / "calibration",
+                                       options.threads);
   } catch (...) {
     core::log_error(core::one_line_message(std::current_exception()));
     return core::exit_code_for(std::current_exception(), core::Phase::input);
@@ -82,7 +83,7 @@ int validate_command(const ValidateOptions& options) {
       core::log_error("key '--cases': '" + options.cases + "' is not a folder");
       return core::kExitInput;
     }
-    files = validation_case_files(options.cases);
+    files = report::validation_case_files(options.cases);
   }
   if (!options.doc.empty()) return write_validation_document(options);
   if (files.empty()) {
@@ -103,19 +104,19 @@ int validate_command(const ValidateOptions& options) {
     core::log_error(o.message);
     if (o.exit_code == core::kExitInput || code == core::kExitOk) code = o.exit_code;
   }
-  ValidationTable table;
+  report::ValidationTable table;
   try {
-    table = build_validation_table(results);
+    table = report::build_validation_table(results);
   } catch (...) {
     core::log_error(core::one_line_message(std::current_exception()));
     return core::exit_code_for(std::current_exception(), core::Phase::input);
   }
-  if (!options.quiet) std::fputs(validation_text(table).c_str(), stdout);
+  if (!options.quiet) std::fputs(report::validation_text(table).c_str(), stdout);
   if (!options.json.empty()) {
     try {
       const fs::path file = fs::absolute(options.json);
       io::RunDirectory(file.parent_path())
-          .write_json(file.filename().string(), validation_json(table));
+          .write_json(file.filename().string(), report::validation_json(table));
       if (!options.quiet) std::printf("\ntable written to %s\n", options.json.c_str());
     } catch (...) {
       core::log_error(core::one_line_message(std::current_exception()));

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "app/cli_fixture.hpp"
-#include "app/input_reference.hpp"
 #include "core/logger.hpp"
+#include "report/input_reference.hpp"
 
 namespace aspi::app {
 namespace {
@@ -348,14 +348,15 @@ TEST_F(Cli, CalibrationAtSuctionReportsTheRetentionFit) {
 }
 
 TEST_F(Cli, KeysRewritesTheReadmeBlockAndRejectsUnknownKinds) {
-  const fs::path readme = write("README.md", std::string("# title\n\n") + kReferenceBegin +
-                                                 "\nstale\n" + kReferenceEnd + "\nafter\n");
+  const fs::path readme = write("README.md", std::string("# title\n\n") + report::kReferenceBegin +
+                                                 "\nstale\n" + report::kReferenceEnd + "\nafter\n");
   ASSERT_EQ(aspi({"keys", "--readme", readme.string(), "--quiet"}), 0) << log();
   std::ifstream in(readme);
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_EQ(text.str(), std::string("# title\n\n") + kReferenceBegin + "\n" +
-                            input_reference_markdown() + kReferenceEnd + "\nafter\n");
+  EXPECT_EQ(text.str(), std::string("# title\n\n") + report::kReferenceBegin + "\n" +
+                            report::input_reference_markdown() + report::kReferenceEnd +
+                            "\nafter\n");
   EXPECT_EQ(aspi({"keys", "--readme", write("plain.md", "no markers\n").string()}), 2);
   EXPECT_NE(log().find("no lines"), std::string::npos) << log();
   EXPECT_EQ(aspi({"keys", "pipe"}), 2);

@@ -15,9 +15,10 @@
 
 #include "app/cli.hpp"
 #include "app/cli_fixture.hpp"
-#include "app/report_run_data.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
+#include "report/report_page.hpp"
+#include "report/report_run_data.hpp"
 
 namespace aspi::app {
 namespace {
@@ -136,8 +137,8 @@ TEST_F(Report, AnOlderRunDirectoryWithoutInputsStillGetsItsPlots) {
   ASSERT_EQ(aspi({"run", file.string(), "--out", out.string(), "--quiet"}), 0);
   fs::remove(out / "inputs.json");
   fs::remove(out / "case.yaml");
-  const RunData run = read_run_data(out);
-  const std::string html = report_html(run);
+  const report::RunData run = report::read_run_data(out);
+  const std::string html = report::report_html(run);
   EXPECT_NE(html.find("has no inputs.json"), std::string::npos);
   EXPECT_NE(html.find("id=\"plot-stress-path\""), std::string::npos);
   EXPECT_EQ(html.find("peak envelope"), std::string::npos);
@@ -160,21 +161,22 @@ TEST_F(Report, BadRunDirectoriesAreInputErrors) {
 }
 
 TEST_F(Report, HistoryTablesAreReadStrictly) {
-  const HistoryTable t = HistoryTable::parse("a_mm,b_kPa\n0,1.5\n2e-3,-4\n", "h.csv");
+  const report::HistoryTable t =
+      report::HistoryTable::parse("a_mm,b_kPa\n0,1.5\n2e-3,-4\n", "h.csv");
   EXPECT_EQ(t.rows(), 2u);
   EXPECT_EQ(t.column("b_kPa"), (std::vector<double>{1.5, -4.0}));
   EXPECT_TRUE(t.has("a_mm"));
   EXPECT_FALSE(t.has("c"));
   EXPECT_THROW(t.column("c"), core::InputError);
   try {
-    HistoryTable::parse("a,b\n0,1\n1,x\n", "h.csv");
+    report::HistoryTable::parse("a,b\n0,1\n1,x\n", "h.csv");
     FAIL() << "a bad number must throw";
   } catch (const core::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "h.csv:3:1: key 'b': 'x' is not a finite number");
   }
-  EXPECT_THROW(HistoryTable::parse("a,b\n0\n", "h.csv"), core::InputError);
-  EXPECT_THROW(HistoryTable::parse("a,b\n0,nan\n", "h.csv"), core::InputError);
-  EXPECT_THROW(HistoryTable::parse("", "h.csv"), core::InputError);
+  EXPECT_THROW(report::HistoryTable::parse("a,b\n0\n", "h.csv"), core::InputError);
+  EXPECT_THROW(report::HistoryTable::parse("a,b\n0,nan\n", "h.csv"), core::InputError);
+  EXPECT_THROW(report::HistoryTable::parse("", "h.csv"), core::InputError);
 }
 
 TEST_F(Report, EveryCommandHasHelpWithAnExample) {

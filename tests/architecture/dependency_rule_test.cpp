@@ -29,9 +29,12 @@ const std::map<std::string, std::set<std::string>> kAllowedModules = {
       "uq"}},
     {"calibration", {"core", "io", "interface", "drivers", "cases", "dem"}},
     {"uq", {"core", "io"}},
+    {"report",
+     {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "pipeline/results",
+      "cases", "calibration", "uq"}},
     {"app",
      {"core", "io", "soil", "interface", "guidelines", "drivers", "pipeline", "pipeline/results",
-      "cases", "calibration", "uq", "app", "dem"}},
+      "cases", "calibration", "uq", "report", "app", "dem"}},
 };
 
 // Third-party headers reserved to some modules (prefix of the <...> include).

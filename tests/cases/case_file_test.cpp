@@ -1,4 +1,4 @@
-// Unit tests of drivers/case_file.hpp: valid cases in SI, and every kind of bad input located.
+// Unit tests of cases/case_file.hpp: valid cases in SI, and every kind of bad input located.
 #include "cases/case_file.hpp"
 
 #include <gtest/gtest.h>

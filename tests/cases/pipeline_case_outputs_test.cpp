@@ -1,4 +1,4 @@
-// Unit tests of app/pipeline_case_outputs.hpp: the `output:` and `strain_limits:` keys and where
+// Unit tests of cases/pipeline_case_outputs.hpp: the `output:` and `strain_limits:` keys and where
 // an increment sits in the load programme.
 #include "cases/pipeline_case_outputs.hpp"
 

@@ -1,4 +1,4 @@
-// Unit tests of app/error_report.hpp: exception to exit-code mapping and one-line messages.
+// Unit tests of core/error_report.hpp: exception to exit-code mapping and one-line messages.
 #include "core/error_report.hpp"
 // Before gtest: <signal.h> (through gtest) defines a macro `si_value`, a parameter name there.
 #include "core/quantity.hpp"
