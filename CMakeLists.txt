@@ -40,10 +40,13 @@ add_subdirectory(src/interface)
 add_subdirectory(src/guidelines)
 add_subdirectory(src/drivers)
 add_subdirectory(src/pipeline)
+add_subdirectory(src/pipeline/results)
 add_subdirectory(src/uq)
+add_subdirectory(src/cases)
 # The DEM engine builds on its own; calibration runs its virtual tests.
 add_subdirectory(dem_reference)
 add_subdirectory(src/calibration)
+add_subdirectory(src/report)
 add_subdirectory(src/app)
 
 # --- install: the two commands under bin/, their data under share/aspi ------------------------

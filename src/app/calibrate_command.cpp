@@ -7,19 +7,19 @@
 #include <optional>
 
 #include "app/data_root.hpp"
-#include "app/error_report.hpp"
-#include "app/report_calibration.hpp"
-#include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "calibration/calibration_run.hpp"
 #include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
 #include "calibration/model_file_writer.hpp"
 #include "calibration/model_parameters.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_manifest.hpp"
+#include "report/report_calibration.hpp"
+#include "report/report_page.hpp"
 
 namespace aspi::app {
 
@@ -74,7 +74,7 @@ int calibrate_command(const CalibrateOptions& options) {
     spec = calibration::read_calibration_spec(options.spec, default_calibration_store());
     check_out_folder(options.out);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::input);
+    return core::report_failure(std::current_exception(), core::Phase::input);
   }
   const auto t0 = std::chrono::steady_clock::now();
   const calibration::DemTestStore store(spec->store, calibration::engine_commit(ASPI_SOURCE_DIR));
@@ -83,8 +83,8 @@ int calibrate_command(const CalibrateOptions& options) {
     result = calibration::run_calibration(*spec, store, !options.no_run, options.threads,
                                           [](const std::string& m) { core::log_info(m); });
   } catch (...) {
-    return report_failure(std::current_exception(),
-                          options.no_run ? Phase::input : Phase::computation);
+    return core::report_failure(std::current_exception(),
+                                options.no_run ? core::Phase::input : core::Phase::computation);
   }
   std::string report_file;
   const fs::path model_file = !options.model_out.empty() ? fs::path(options.model_out)
@@ -96,14 +96,14 @@ int calibrate_command(const CalibrateOptions& options) {
     const std::string text = calibration::model_file_text(*spec, *result, model_file);
     const io::RunDirectory model_dir(fs::absolute(model_file).parent_path());
     model_dir.write(model_file.filename().string(), text);
-    write_calibration_report(dir, *spec, *result, model_file.string());
-    if (options.report) report_file = write_report(options.out).string();
+    report::write_calibration_report(dir, *spec, *result, model_file.string());
+    if (options.report) report_file = report::write_report(options.out).string();
     if (fs::absolute(model_file).parent_path() == fs::absolute(options.out))
       dir.record(model_file.filename().string());
     if (options.report) dir.record("report.html");
     io::update_manifest(options.out, dir.written(), false);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::output);
+    return core::report_failure(std::current_exception(), core::Phase::output);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

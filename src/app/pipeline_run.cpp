@@ -11,12 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "app/error_report.hpp"
 #include "app/petsc_session.hpp"
-#include "app/pipeline_case.hpp"
-#include "app/pipeline_outputs.hpp"
-#include "app/report_command.hpp"
-#include "io/stop_signals.hpp"
+#include "cases/pipeline_case.hpp"
+#include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
 #include "core/progress.hpp"
@@ -25,7 +22,10 @@
 #include "io/json_number.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_manifest.hpp"
+#include "io/stop_signals.hpp"
 #include "pipeline/pipeline_analysis.hpp"
+#include "report/pipeline_outputs.hpp"
+#include "report/report_page.hpp"
 
 namespace aspi::app {
 
@@ -40,7 +40,7 @@ constexpr int kExitPaused = 75;
 /// step does not move it back), the cycle k/N inside cycles.
 class RunProgress {
  public:
-  RunProgress(const PipelineCase& c, bool quiet)
+  RunProgress(const cases::PipelineCase& c, bool quiet)
       : stages_(c.setup.stages), progress_(core::Progress::mode_for(quiet)), start_(Clock::now()) {
     double sum = 0.0;
     for (const pipeline::LoadStage& s : stages_) {
@@ -84,11 +84,11 @@ std::filesystem::path checkpoint_file(const RunOptions& options) {
 
 /// 1. Input: the whole case (interface models included) and the output folder; --resume needs
 /// the folder's checkpoint.
-PipelineCase read_input(const RunOptions& options) {
-  PipelineCase c = read_pipeline_case_file(options.case_file);
+cases::PipelineCase read_input(const RunOptions& options) {
+  cases::PipelineCase c = cases::read_pipeline_case_file(options.case_file);
   // A checkpoint resumes only the same inputs: the case text, the files it included and what
   // was read from them.
-  c.setup.input_digest = c.text + c.included_text + pipeline_inputs_json(c).dump();
+  c.setup.input_digest = c.text + c.included_text + report::pipeline_inputs_json(c).dump();
   check_out_folder(options.out);
   if (options.resume && !std::filesystem::exists(checkpoint_file(options)))
     throw core::InputError({}, "--resume",
@@ -100,7 +100,7 @@ PipelineCase read_input(const RunOptions& options) {
 /// The solver options PETSc refused, as bad input at their key in the case: the first option
 /// nothing reads, or the one whose value PETSc's message names (an unknown type), else the
 /// `petsc_options` mapping; options of the environment (PETSC_OPTIONS) without a location.
-core::InputError bad_petsc_options(const PipelineCase& c,
+core::InputError bad_petsc_options(const cases::PipelineCase& c,
                                    const pipeline::PipelineAnalysis::BadOptions& e) {
   const std::string what = e.what();
   const io::InputNode root = io::InputNode::load_file(c.file);  // read before: reads again
@@ -132,13 +132,13 @@ void warn_unused_petsc_options() {
   if (!list.empty()) core::log_warning("PETSc options that nothing read (typos?): " + list);
 }
 
-void log_case(const PipelineCase& c) {
+void log_case(const cases::PipelineCase& c) {
   core::log_info("running " + c.name + ": " + c.title);
   core::log_verbose("  " + std::to_string(c.setup.elements) + " elements of " +
                     core::format_quantity(c.setup.length / c.setup.elements, "m", 4) + ", " +
                     std::to_string(c.setup.stages.size()) + " load stages, " +
                     std::to_string(c.zones.size()) + " soil zones");
-  for (const PipelineSoilZone& z : c.zones) {
+  for (const cases::PipelineSoilZone& z : c.zones) {
     std::string line =
         "  zone from " + core::format_quantity(z.from, "m", 6) + ": axial " + z.axial_law;
     if (z.axial_capacity > 0.0)
@@ -151,8 +151,8 @@ void log_case(const PipelineCase& c) {
 /// 2. The solve: every converged increment goes to the outputs and the progress report. The
 /// analysis checkpoints to DIR/checkpoint.bin (with the outputs' accumulators as its caller
 /// block) every --checkpoint-interval seconds, at the end and on SIGINT/SIGTERM.
-void solve(pipeline::PipelineAnalysis& analysis, PipelineOutputs& outputs, RunProgress* progress,
-           const PipelineCase& c, const RunOptions& options) {
+void solve(pipeline::PipelineAnalysis& analysis, report::PipelineOutputs& outputs,
+           RunProgress* progress, const cases::PipelineCase& c, const RunOptions& options) {
   analysis.set_observer(
       [&outputs, progress](const pipeline::StepRecord& r, const pipeline::Profile& p) {
         outputs.observe(r, p);
@@ -187,14 +187,15 @@ struct PipelineDocuments {
   nlohmann::json inputs, summary;
 };
 
-PipelineDocuments build_documents(const PipelineCase& c, const PipelineOutputs& outputs,
+PipelineDocuments build_documents(const cases::PipelineCase& c,
+                                  const report::PipelineOutputs& outputs,
                                   const std::vector<pipeline::StepRecord>& history, double wall_s) {
   PipelineDocuments d;
-  d.history = pipeline_history_csv(history);
+  d.history = report::pipeline_history_csv(history);
   d.envelopes = outputs.envelopes_csv();
   if (outputs.vtu_files() > 0) d.pvd = outputs.pvd();
   d.case_text = c.text;
-  d.inputs = pipeline_inputs_json(c);
+  d.inputs = report::pipeline_inputs_json(c);
   io::require_finite(d.inputs, "inputs");
   d.summary = outputs.summary(history, wall_s);
   io::require_finite(d.summary, "summary");
@@ -204,7 +205,7 @@ PipelineDocuments build_documents(const PipelineCase& c, const PipelineOutputs& 
 /// 3. Output: summary.json last, so its presence means the run is complete. profiles.csv was
 /// streamed during the run: its part file is renamed into place.
 void write_documents(const io::RunDirectory& directory, const PipelineDocuments& d,
-                     PipelineOutputs& outputs) {
+                     report::PipelineOutputs& outputs) {
   directory.write("history.csv", d.history);
   outputs.finish_profiles();
   directory.write("envelopes.csv", d.envelopes);
@@ -237,11 +238,11 @@ void log_results(const nlohmann::json& s, double wall_s) {
 }  // namespace
 
 int run_pipeline_command(const RunOptions& options) {
-  std::optional<PipelineCase> c;
+  std::optional<cases::PipelineCase> c;
   try {
     c = read_input(options);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::input);
+    return core::report_failure(std::current_exception(), core::Phase::input);
   }
   log_case(*c);
 
@@ -261,7 +262,8 @@ int run_pipeline_command(const RunOptions& options) {
     }
     const bool root = analysis->rank() == 0;
     const io::RunDirectory directory(options.out);
-    PipelineOutputs outputs(*c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
+    report::PipelineOutputs outputs(
+        *c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
     outputs.set_clock(
         [start] { return std::chrono::duration<double>(Clock::now() - start).count(); });
     std::optional<RunProgress> progress;
@@ -308,20 +310,20 @@ int run_pipeline_command(const RunOptions& options) {
     try {
       documents = build_documents(*c, outputs, analysis->history(), wall_s);
     } catch (...) {
-      return report_failure(std::current_exception(), Phase::computation);
+      return core::report_failure(std::current_exception(), core::Phase::computation);
     }
     try {
       write_documents(directory, documents, outputs);
-      if (options.report) report_file = write_report(options.out).string();
+      if (options.report) report_file = report::write_report(options.out).string();
       for (const char* name : {"checkpoint.bin", "profiles.csv"}) directory.record(name);
       if (options.report) directory.record("report.html");
       io::update_manifest(options.out, directory.written(), options.resume);
     } catch (...) {
-      return report_failure(std::current_exception(), Phase::output);
+      return core::report_failure(std::current_exception(), core::Phase::output);
     }
     log_results(documents.summary, wall_s);
   } catch (...) {
-    return report_failure(std::current_exception(), Phase::computation);
+    return core::report_failure(std::current_exception(), core::Phase::computation);
   }
   if (!options.quiet) {
     const std::filesystem::path dir(options.out);
