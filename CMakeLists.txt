@@ -58,7 +58,6 @@ install(DIRECTORY dem_reference/results/calibration
 install(FILES README.md DESTINATION ${ASPI_INSTALL_DATA})
 if(ASPI_FUZZ)
   add_subdirectory(fuzz)
-  target_compile_definitions(fuzz_element_case PRIVATE ASPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 if(ASPI_BUILD_TESTS)

@@ -182,7 +182,8 @@ class PipelineAnalysis {
   void impose_held_dofs();  ///< the held dofs of the owned end nodes to their values in X_
   void output_results(int stage, int step, double lambda, int iterations, int cuts);
   void write_checkpoint(const LoopState& at);
-  LoopState read_checkpoint();
+  LoopState read_checkpoint();          ///< every rank refuses the file if any rank does
+  LoopState read_checkpoint_content();  ///< this rank's part: reads, checks and restores
   /// After a converged increment: checkpoint when due or asked; true when the run must stop.
   bool checkpoint_after_step(const LoopState& at);
   void set_loads(int stage, double lambda);

@@ -1,6 +1,7 @@
 // Checkpoints of a pipeline analysis: the committed state in global node order, written
 // atomically on rank 0 and read back by any number of ranks for a restart.
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -113,6 +114,54 @@ Fingerprint fingerprint(const PipelineSetup& s) {
   return f;
 }
 
+/// A block length stored as a double: a whole number in [0, limit], else the file is refused.
+std::size_t block_length(double stored, std::size_t limit, const Reader& r) {
+  if (!(stored >= 0.0 && stored <= static_cast<double>(limit)) || stored != std::floor(stored))
+    r.fail("soil or element states of another model (a block length of " + std::to_string(stored) +
+           ")");
+  return static_cast<std::size_t>(stored);
+}
+
+void require_finite(const std::vector<double>& values, const char* what, const Reader& r) {
+  for (const double v : values)
+    if (!std::isfinite(v)) r.fail(std::string("a value that is not finite in the ") + what);
+}
+
+/// The load-programme position a checkpoint may hold: a stage of this analysis (or the end),
+/// load factors within [0, 1], increments that are not negative.
+void check_position(const PipelineAnalysis::LoopState& at, std::size_t stages, const Reader& r) {
+  const bool within = at.stage >= 0 && static_cast<std::size_t>(at.stage) <= stages &&
+                      at.step >= 0 && at.lambda >= 0.0 && at.lambda <= 1.0 && at.dl >= 0.0 &&
+                      at.dl <= 1.0 && at.dl_last >= 0.0 && at.dl_last <= 1.0;
+  if (!within) r.fail("a load-programme position outside this analysis's stages");
+}
+
+void check_record(const StepRecord& h, std::size_t stages, const Reader& r) {
+  const double values[] = {h.lambda,
+                           h.dT,
+                           h.pressure,
+                           h.ground_factor,
+                           h.N_max,
+                           h.N_min,
+                           h.eps_max,
+                           h.eps_min,
+                           h.ux_start,
+                           h.ux_end,
+                           h.sigma_vm_max,
+                           h.eps_bending_max,
+                           h.reaction_start[0],
+                           h.reaction_start[1],
+                           h.reaction_start[2],
+                           h.reaction_end[0],
+                           h.reaction_end[1],
+                           h.reaction_end[2]};
+  for (const double v : values)
+    if (!std::isfinite(v)) r.fail("a value that is not finite in the step history");
+  if (h.stage < 0 || static_cast<std::size_t>(h.stage) >= stages || h.step < 0 || h.cycle < 0 ||
+      h.newton_iterations < 0 || h.cuts < 0)
+    r.fail("a step history record outside this analysis's stages");
+}
+
 }  // namespace
 
 void PipelineAnalysis::set_checkpoint(std::string file, double interval_s) {
@@ -195,6 +244,29 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
 }
 
 PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
+  // Some checks concern the states a rank holds; a file refused on one rank is refused on all
+  // (none may go on into the collective solve), with the message of the lowest rank refusing it.
+  std::string why;
+  LoopState at;
+  try {
+    at = read_checkpoint_content();
+  } catch (const CheckpointRefused& e) {
+    why = e.what();
+  }
+  int size = 1;
+  MPI_Comm_size(comm_, &size);
+  const int mine = why.empty() ? size : rank_;
+  int first = size;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm_);
+  if (first == size) return at;
+  int length = static_cast<int>(why.size());
+  MPI_Bcast(&length, 1, MPI_INT, first, comm_);
+  why.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(why.data(), length, MPI_CHAR, first, comm_);
+  throw CheckpointRefused(why);
+}
+
+PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint_content() {
   std::ifstream in(resume_file_, std::ios::binary);
   if (!in) throw CheckpointRefused("cannot open checkpoint " + resume_file_);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -221,15 +293,33 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
     r.fail(
         "written for other inputs (case file, the files it includes, mesh, pipe, loads, ground "
         "movement or ends)");
+  // The checksum shows that aspi wrote the content; what follows also checks that the content
+  // is one this analysis can continue from (positions, sizes, finite values), so that nothing
+  // is read past its block and no NaN enters a result.
   const LoopState at = r.get<LoopState>();
+  check_position(at, setup_.stages.size(), r);
   const std::vector<double> x = r.get_array<double>();
   const std::vector<double> x_prev = r.get_array<double>();
   const std::vector<double> springs = r.get_array<double>();
-  history_ = r.get_array<StepRecord>();
+  std::vector<StepRecord> history = r.get_array<StepRecord>();
   const std::vector<char> extra = r.get_array<char>();
   const PetscInt n_nodes = setup_.elements + 1;
   if (static_cast<PetscInt>(x.size()) != n_nodes * kDofsPerNode || x_prev.size() != x.size())
     r.fail("wrong solution size");
+  require_finite(x, "solution", r);
+  require_finite(x_prev, "previous solution", r);
+  require_finite(springs, "soil or element states", r);
+  for (const StepRecord& h : history) check_record(h, setup_.stages.size(), r);
+  // Every node block must have the length this model's states take (a block of another length
+  // would be read past its end); the freshly built states give the lengths.
+  std::vector<std::size_t> spring_lengths(static_cast<std::size_t>(xm_));
+  for (PetscInt k = 0; k < xm_; ++k) {
+    std::vector<double> scratch;
+    for (const auto* s : {axial_[k].get(), lateral_[k].get(), vertical_[k].get()})
+      if (s) s->save_state(scratch);
+    spring_lengths[static_cast<std::size_t>(k)] = scratch.size();
+  }
+  history_ = std::move(history);
 
   // The owned part of the solution.
   NodeDofs* xa;
@@ -247,11 +337,16 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
   std::size_t pos = 0;
   for (PetscInt i = 0; i < n_nodes; ++i) {
     if (pos >= springs.size()) r.fail("truncated soil states");
-    const auto n = static_cast<std::size_t>(springs[pos++]);
-    if (n > springs.size() - pos) r.fail("truncated soil states");
+    const double stored = springs[pos++];
+    const std::size_t n = block_length(stored, springs.size() - pos, r);
     const double* p = springs.data() + pos;
+    const std::size_t element_length =
+        element_states && i < setup_.elements ? static_cast<std::size_t>(element_state_size()) : 0;
+    if (element_length > n) r.fail("element states missing");
+    if (i >= xs_ && i < xs_ + xm_ &&
+        n != element_length + spring_lengths[static_cast<std::size_t>(i - xs_)])
+      r.fail("soil or element states of another model");
     if (element_states && i < setup_.elements) {
-      if (static_cast<std::size_t>(element_state_size()) > n) r.fail("element states missing");
       if (i >= e_begin_ && i < e_end_) {  // held here: owned or ghost
         restore_element(i, p);
       } else {
@@ -266,7 +361,17 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint() {
     }
     pos += n;
   }
-  if (extra_load_) extra_load_(std::string(extra.begin(), extra.end()));
+  // The caller's block (the run's output accumulators): whatever its reader throws means a
+  // checkpoint that cannot be continued from.
+  if (extra_load_) {
+    try {
+      extra_load_(std::string(extra.begin(), extra.end()));
+    } catch (const CheckpointRefused&) {
+      throw;
+    } catch (const std::exception& e) {
+      r.fail(std::string("its run record cannot be read (") + e.what() + ")");
+    }
+  }
   trial_valid_ = false;
   resumed_ = true;
   last_checkpoint_s_ = wall_seconds();

@@ -2,12 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/content_hash.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "interface_section_spring.hpp"
 #include "pipeline/pipeline_analysis.hpp"
@@ -211,6 +217,62 @@ TEST(PipelineCheckpoint, RefusesACheckpointOfAnotherProgramme) {
       ADD_FAILURE() << "change " << k << " was resumed";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find("other inputs"), std::string::npos) << e.what();
+    }
+  }
+  std::remove(file.c_str());
+}
+
+/// The checkpoint's bytes with one value changed and the checksum sealed anew: content that
+/// only a crafted file can hold (aspi never writes it) must still be refused, not read.
+std::vector<char> resealed(std::vector<char> bytes, std::size_t offset, const void* value,
+                           std::size_t size) {
+  const std::size_t body = bytes.size() - sizeof(std::uint64_t);
+  std::memcpy(bytes.data() + offset, value, size);
+  const std::uint64_t sum = aspi::core::fnv1a64_bytes(bytes.data(), body);
+  std::memcpy(bytes.data() + body, &sum, sizeof sum);
+  return bytes;
+}
+
+TEST(PipelineCheckpoint, RefusesSealedContentThatNoRunCouldHaveWritten) {
+  const std::string file = temp_file("aspi_pipeline_sealed");
+  {
+    PipelineAnalysis first(cyclic_setup());
+    first.set_checkpoint(file, 1e9);
+    int steps = 0;
+    first.set_stop_request([&steps] { return ++steps == 4; });
+    EXPECT_THROW(first.run(), PipelineAnalysis::Interrupted);
+  }
+  std::ifstream in(file, std::ios::binary);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  // Layout (format 3): magic (8 bytes), the inputs' fingerprint (4 x 8), the loop state, then
+  // the solution as a count (8) and its values.
+  const std::size_t at = 8 + 32;
+  const std::size_t solution = at + sizeof(PipelineAnalysis::LoopState) + 8;
+  const int stage = 7;  // the programme has 3 stages
+  const double nan = std::nan("");
+  const double block = 1e300;  // the first node block's length
+  const std::size_t n_x = 6 * 21;
+  const std::size_t springs = solution + 8 * n_x + 8 + 8 * n_x + 8;
+  struct Case {
+    std::size_t offset;
+    const void* value;
+    std::size_t size;
+    const char* message;
+  };
+  for (const Case& c : {Case{at, &stage, sizeof stage, "outside this analysis's stages"},
+                        Case{solution + 8 * 5, &nan, sizeof nan, "not finite in the solution"},
+                        Case{springs, &block, sizeof block, "a block length of"}}) {
+    const std::vector<char> crafted = resealed(bytes, c.offset, c.value, c.size);
+    std::ofstream(file, std::ios::binary | std::ios::trunc)
+        .write(crafted.data(), static_cast<std::streamsize>(crafted.size()));
+    PipelineAnalysis resumed(cyclic_setup());
+    resumed.resume_from(file);
+    try {
+      resumed.run();
+      ADD_FAILURE() << "resumed from a checkpoint with " << c.message;
+    } catch (const PipelineAnalysis::CheckpointRefused& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
   }
   std::remove(file.c_str());
