@@ -44,6 +44,15 @@ std::string scratch_file(const char* name) {
 
 }  // namespace
 
+// OpenMPI's initialisation keeps allocations it never frees; these hooks, read only by the
+// sanitizer runtime, suppress exactly those (as the PETSc test main does).
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:PetscInitialize\nleak:ompi_mpi_init\nleak:PMPI_Init\nleak:libmpi.so\n"
+         "leak:libopen-pal.so\nleak:libopen-rte.so\nleak:libpmix.so\nleak:libhwloc.so\n"
+         "leak:libevent\n";
+}
+
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr);
   PetscInitialize(argc, argv, nullptr, nullptr);

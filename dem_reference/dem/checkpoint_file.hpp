@@ -39,7 +39,10 @@ template <class Record, class Extra>
 void get_history(std::istream& in, std::vector<Record>& rows, Extra& extra) {
   std::uint64_t n = 0;
   in.read(reinterpret_cast<char*>(&n), sizeof n);
-  if (!in || n > (1ULL << 30)) throw std::runtime_error("checkpoint: corrupt history");
+  // No more rows than what is left to read (the checkpoint is read from memory).
+  const std::streamsize left = in ? in.rdbuf()->in_avail() : -1;
+  if (left < 0 || n > static_cast<std::uint64_t>(left) / sizeof(Record))
+    throw std::runtime_error("checkpoint: corrupt history");
   rows.resize(n);
   in.read(reinterpret_cast<char*>(rows.data()), static_cast<std::streamsize>(n * sizeof(Record)));
   in.read(reinterpret_cast<char*>(&extra), sizeof extra);

@@ -1,4 +1,5 @@
 // Bitwise checkpoint and restart of a DEM simulation (all state that the next step reads).
+#include <cmath>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -42,7 +43,10 @@ template <class T>
 void get_vec(std::istream& in, std::vector<T>& v) {
   std::uint64_t n = 0;
   get(in, n);
-  if (n > (1ULL << 34)) throw std::runtime_error("checkpoint: corrupt array size");
+  // No array is longer than what is left to read (the checkpoint is read from memory).
+  const std::streamsize left = in.rdbuf()->in_avail();
+  if (left < 0 || n > static_cast<std::uint64_t>(left) / sizeof(T))
+    throw std::runtime_error("checkpoint: corrupt array size");
   v.resize(n);
   if (n) in.read(reinterpret_cast<char*>(v.data()), sizeof(T) * n);
   if (!in) throw std::runtime_error("checkpoint: truncated file");
@@ -56,6 +60,91 @@ std::string get_str(std::istream& in) {
   if (!in) throw std::runtime_error("checkpoint: truncated file");
   return s;
 }
+[[noreturn]] void inconsistent(const std::string& what) {
+  throw std::runtime_error("checkpoint: inconsistent content (" + what + ")");
+}
+
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+/// The checksum shows that aspi-dem wrote a checkpoint, not that its content is one specimen:
+/// before anything indexes it, every per-sphere, per-clump, per-wall and per-pair array must
+/// have its count, every index must point inside its table and every state must be finite.
+void check_layout(const Particles& P, const Clumps& C, const std::vector<double>& q,
+                  const std::vector<Wall>& walls, const PairList& pl, std::size_t materials,
+                  std::size_t wall_history) {
+  const std::size_t n = P.size();
+  for (const std::size_t size :
+       {P.v.size(), P.w.size(), P.f.size(), P.t.size(), P.r.size(), P.m.size(), P.inertia.size(),
+        P.material.size(), P.clump.size(), P.motion.size(), P.zone.size()})
+    if (size != n) inconsistent("per-sphere arrays of different lengths");
+  const std::size_t nc = C.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (P.material[a] < 0 || static_cast<std::size_t>(P.material[a]) >= materials)
+      inconsistent("a sphere of an unknown material");
+    if (P.clump[a] < -1 || P.clump[a] >= static_cast<int>(nc)) inconsistent("an unknown clump");
+    if (static_cast<int>(P.motion[a]) > static_cast<int>(Motion::member))
+      inconsistent("an unknown motion");
+    if (!finite(P.x[a]) || !finite(P.v[a]) || !finite(P.w[a]) || !(P.r[a] > 0.0) ||
+        !std::isfinite(P.r[a]) || !(P.m[a] >= 0.0) || !std::isfinite(P.m[a]) ||
+        !(P.inertia[a] >= 0.0) || !std::isfinite(P.inertia[a]))
+      inconsistent("a sphere state that is not finite or a radius that is not positive");
+  }
+  for (const std::size_t size :
+       {C.v.size(), C.w.size(), C.L.size(), C.m.size(), C.inertia.size(), C.motion.size()})
+    if (size != nc) inconsistent("per-clump arrays of different lengths");
+  if (q.size() != 4 * nc) inconsistent("clump orientations");
+  const bool first_size = nc == 0 ? C.member_first.size() <= 1 : C.member_first.size() == nc + 1;
+  if (!first_size || C.offset.size() != C.members.size()) inconsistent("clump member tables");
+  int previous = 0;
+  for (const int k : C.member_first) {
+    if (k < previous || static_cast<std::size_t>(k) > C.members.size())
+      inconsistent("clump member tables");
+    previous = k;
+  }
+  if (nc > 0 && (C.member_first.front() != 0 ||
+                 static_cast<std::size_t>(C.member_first.back()) != C.members.size()))
+    inconsistent("clump member tables");
+  for (const int a : C.members)
+    if (a < 0 || static_cast<std::size_t>(a) >= n) inconsistent("a clump member out of range");
+  for (std::size_t c = 0; c < nc; ++c)
+    if (!finite(C.x[c]) || !finite(C.v[c]) || !finite(C.w[c]) || !finite(C.L[c]) ||
+        !std::isfinite(C.m[c]) || !finite(C.inertia[c]) ||
+        static_cast<int>(C.motion[c]) > static_cast<int>(Motion::member))
+      inconsistent("a clump state that is not finite");
+  for (const double v : q)
+    if (!std::isfinite(v)) inconsistent("a clump orientation that is not finite");
+  for (const Wall& w : walls) {
+    if (w.material < 0 || static_cast<std::size_t>(w.material) >= materials)
+      inconsistent("a wall of an unknown material");
+    if (static_cast<int>(w.control) < 0 || static_cast<int>(w.control) > 2)
+      inconsistent("an unknown wall control");
+    if (!finite(w.n) || norm(w.n) == 0.0 || !finite(w.point) || !finite(w.velocity))
+      inconsistent("a wall that is not finite");
+  }
+  const std::size_t np = pl.i.size();
+  if (pl.j.size() != np || pl.shift.size() != np || pl.stride < 0 ||
+      pl.history.size() != np * static_cast<std::size_t>(pl.stride))
+    inconsistent("pair arrays of different lengths");
+  for (std::size_t k = 0; k < np; ++k)
+    if (pl.i[k] < 0 || pl.j[k] < 0 || static_cast<std::size_t>(pl.i[k]) >= n ||
+        static_cast<std::size_t>(pl.j[k]) >= n)
+      inconsistent("a pair of unknown spheres");
+  if (!pl.first.empty() && pl.first.size() != n + 1) inconsistent("the pair gather table");
+  previous = 0;
+  for (const int k : pl.first) {
+    if (k < previous || static_cast<std::size_t>(k) > pl.gather.size())
+      inconsistent("the pair gather table");
+    previous = k;
+  }
+  for (const int g : pl.gather)
+    if (g < 0 || static_cast<std::size_t>(g) >= 2 * np) inconsistent("the pair gather table");
+  if (!pl.x_build.empty() && pl.x_build.size() != n) inconsistent("the pair list's positions");
+  if (wall_history != 0 && wall_history != n * walls.size() * static_cast<std::size_t>(pl.stride))
+    inconsistent("the wall contact history");
+}
+
 std::string law_signature(const ContactLawSpec& s) {
   return s.normal + "/" + s.tangential + "/" + s.rolling + "/" + s.capillary;
 }
@@ -232,6 +321,8 @@ void Simulation::load(std::istream& in) {
   get(in, pl.builds);
   std::vector<double> wh;
   get_vec(in, wh);
+  check_layout(P, C, q, walls, pl, materials.size(), wh.size());
+  if (!std::isfinite(time_) || !std::isfinite(settings.dt)) inconsistent("time or time step");
   const Energy ledger = ledger_;
   initialise();  // mixing tables and checks on the restored setup (resets pairs and ledger)
   ledger_ = ledger;

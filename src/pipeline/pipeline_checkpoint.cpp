@@ -70,6 +70,7 @@ class Reader {
  private:
   void take(void* out, std::size_t n) {
     if (n > bytes_.size() - pos_) fail("truncated");
+    if (n == 0) return;  // an empty array: nothing to copy (and no pointer to copy to)
     std::memcpy(out, bytes_.data() + pos_, n);
     pos_ += n;
   }

@@ -4,9 +4,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <new>
 #include <random>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "dem/simulation.hpp"
 
@@ -205,6 +209,31 @@ TEST(Determinism, CheckpointBytesDoNotDependOnPadding) {
     return out.str();
   };
   EXPECT_EQ(saved(0x00), saved(0xff));
+}
+
+// What the checksum cannot catch: content aspi-dem never writes (arrays of different lengths,
+// an index outside its table, a state that is not finite) is refused before anything indexes
+// it. Each is made by saving a simulation whose arrays were changed by hand.
+TEST(Determinism, CheckpointOfAnInconsistentSpecimenIsRefused) {
+  const std::vector<std::function<void(Simulation&)>> damage = {
+      [](Simulation& s) { s.particles.material.pop_back(); },
+      [](Simulation& s) { s.particles.material[3] = 7; },
+      [](Simulation& s) { s.particles.x[2].y = std::nan(""); },
+      [](Simulation& s) { s.particles.clump[4] = 2; }};
+  for (std::size_t k = 0; k < damage.size(); ++k) {
+    Simulation a = make_gas(9, 0.2);
+    a.run(10);
+    damage[k](a);
+    std::stringstream buf;
+    a.save(buf);
+    Simulation b(full_law(), {frictional()}, Domain{}, Settings{});
+    try {
+      b.load(buf);
+      ADD_FAILURE() << "damage " << k << " was loaded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("inconsistent content"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
