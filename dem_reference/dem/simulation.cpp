@@ -97,6 +97,7 @@ void Simulation::initialise() {
   }
   clumps.update_members(particles);
   pairs_ = PairList{};
+  slices_.clear();
   wall_list_ = WallList{};
   pairs_.stride = law_->history_size();
   with_kernel(*law_, [&](auto kernel) {
@@ -161,6 +162,7 @@ void Simulation::step() {
     };
     const PairRange range = [&](int a, int b) { return range_of(a, b); };
     build_pair_list(pairs_, particles, domain, skin_, max_range_, filter, range);
+    slices_.clear();
     rebuild_wall_list();
   } else if (wall_list_stale(wall_list_, walls)) {
     rebuild_wall_list();
@@ -186,7 +188,7 @@ void Simulation::integrate() {
     v_prev_ = P.v;
     w_prev_ = P.w;
   }
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+#pragma omp parallel for schedule(dynamic, 4096) num_threads(threads) if (threads > 1)
   for (int a = 0; a < n; ++a) {
     if (P.motion[a] == Motion::member) continue;
     if (P.motion[a] == Motion::prescribed) {

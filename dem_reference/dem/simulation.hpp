@@ -23,7 +23,7 @@ struct Settings {
   double local_damping = 0.0;  ///< [-] Cundall's non-viscous damping coefficient (0.2 thesis)
   double skin = 0.0;           ///< [m] Verlet skin (<= 0: skin_ratio of the largest radius)
   double skin_ratio = 0.2;     ///< [-] automatic skin / largest radius (set at each initialise)
-  int threads = 1;             ///< OpenMP threads (results are bitwise identical on one)
+  int threads = 1;             ///< OpenMP threads (results bitwise the same for any count)
   bool track_energy = false;   ///< accumulate dissipation and boundary work
 };                             // struct Settings
 
@@ -109,16 +109,35 @@ class Simulation {
   std::vector<PairConstants> mix_;         // [material_a * n + material_b]
   std::vector<PairConstants> mix_wall_;    // [material * n + wall material]
   PairList pairs_;
-  WallList wall_list_;                     // candidate spheres per wall
+  WallList wall_list_;  // candidate spheres per wall
+  /// One slice of the force loop: the spheres [lo, hi) and the pairs [k0, k1) whose first
+  /// sphere is among them; [c0, c1) its cross pairs (second sphere beyond hi, in a later
+  /// slice) in the cross arrays, `incoming` the cross pairs of earlier slices onto its spheres.
+  struct Slice {
+    int lo = 0, hi = 0;
+    std::size_t k0 = 0, k1 = 0;
+    std::size_t c0 = 0, c1 = 0;
+    std::vector<int> incoming;  // indices into the cross arrays, increasing pair index
+    std::vector<int> active;    // own pairs within reach this step
+    std::vector<int> dead;      // own pairs out of reach this step
+    long touching = 0;          // touching pairs of [k0, k1) this step
+    long bridges = 0;           // live bridges of [k0, k1) this step
+    long touching_walls = 0;    // sphere-wall contacts of [lo, hi) this step
+  };                            // struct Slice
+  /// Splits spheres and pairs into `n` slices of about equal pair counts.
+  void partition(int n);
+
   std::vector<Vec3> pair_f_;               // [N] force on i per pair (read where touching)
-  std::vector<Vec3> pair_ti_;              // [N m] torque on i (threaded gather only)
-  std::vector<Vec3> pair_tj_;              // [N m] torque on j (threaded gather only)
+  std::vector<Slice> slices_;              // cleared whenever the pair list changes
+  std::vector<int> cross_k_;               // pairs whose spheres lie in two slices, increasing
+  std::vector<unsigned char> cross_live_;  // the cross pair exerted a force this step
+  std::vector<Vec3> cross_ti_;             // [N m] torque on i of each cross pair
+  std::vector<Vec3> cross_tj_;             // [N m] torque on j of each cross pair
   std::vector<double> pair_cap_;           // [N] capillary attraction per pair (0 when none)
   std::vector<double> pair_diss_;          // [J] contact dissipation of the step per pair
   std::vector<unsigned char> pair_touch_;  // 1 when touching
-  std::vector<int> active_;                // pairs within reach this step (one thread)
-  std::vector<int> dead_;                  // pairs out of reach this step (one thread)
   std::vector<double> wall_history_;       // [particle][wall] slices of the law's stride
+  std::vector<unsigned char> wall_live_;   // per wall candidate: it exerted a force
   std::vector<Vec3> wall_f_;               // [N] per particle per wall force on the particle
   std::vector<double> wall_diss_;          // [J] per particle per wall dissipation
   std::vector<int> wall_touch_;            // per particle number of wall contacts

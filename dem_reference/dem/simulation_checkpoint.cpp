@@ -240,6 +240,7 @@ void Simulation::load(std::istream& in) {
   if (pairs_.stride != law_->history_size())
     throw std::runtime_error("checkpoint: history layout differs");
   n_contacts_.assign(P.size(), 0);
+  slices_.clear();  // the thread slices of the loaded pair list are made at the next step
 }
 
 }  // namespace aspi::dem

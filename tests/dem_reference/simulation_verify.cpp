@@ -1,5 +1,6 @@
 // Verify engine invariants: periodic images feel the same forces, momentum balance, energy
-// bookkeeping, bitwise-identical single-thread runs, identical results after checkpoint/restart.
+// bookkeeping, bitwise-identical runs on any thread count, identical results after
+// checkpoint/restart.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,8 @@
 #include <new>
 #include <random>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "dem/simulation.hpp"
 
@@ -166,6 +169,96 @@ TEST(Determinism, TwoSingleThreadRunsAreBitwiseIdentical) {
   EXPECT_TRUE(same_state(a, b));
   Simulation c = make_gas(6, 0.2);  // a different seed must differ (the check can fail)
   c.run(3000);
+  EXPECT_FALSE(same_state(a, c));
+}
+
+/// A walled bin, periodic along x, under a strong gravity (the spheres settle within the run)
+/// and a servo top wall, two radius classes (a
+/// factor 2 apart), a driven three-sphere clump dragged along x through the packing (the
+/// pull-out's ingredients); optionally with Willett bridges (every pair to the law).
+Simulation make_bin(int threads, bool bridges) {
+  const double r = 1e-3;
+  const double a = 3.8 * r;  // [m] lattice spacing: large neighbours may start in contact
+  const int nx = 6, ny = 4, nz = 8;
+  Domain dom{{0, 0, 0}, {nx * a, ny * a, nz * a + 4 * r}, {true, false, false}};
+  Settings set;
+  set.local_damping = 0.2;
+  set.gravity = {0.0, 0.0, -2000.0};  // [m/s^2] a settled bin within 2,000 steps
+  set.threads = threads;
+  ContactLawSpec law = full_law();
+  Material m = frictional();
+  if (bridges) {
+    law.capillary = "willett";
+    law.options["bridge_volume"] = 1e-11;
+    m.surface_tension = 0.073;
+  }
+  Simulation sim(law, {m}, dom, set);
+  std::mt19937_64 rng(11);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double rad = (uniform(rng) < 0.5 ? 1.0 : 2.0) * r * (0.8 + 0.2 * uniform(rng));
+        const int id =
+            sim.particles.add({(i + 0.5) * a + 0.3 * r * (uniform(rng) - 0.5),
+                               (j + 0.5) * a + 0.3 * r * (uniform(rng) - 0.5), (k + 0.5) * a},
+                              rad, 0, 2650.0);
+        sim.particles.v[id] = {0.5 * (uniform(rng) - 0.5), 0.5 * (uniform(rng) - 0.5),
+                               0.5 * (uniform(rng) - 0.5)};
+      }
+  const double zc = 0.5 * nz * a;
+  sim.clumps.add(sim.particles, {{0.0, 2 * a, zc}, {1.5 * r, 2 * a, zc}, {3 * r, 2 * a, zc}},
+                 {1.5 * r, 1.5 * r, 1.5 * r}, 0, 7930.0, Motion::prescribed);
+  sim.clumps.v[0] = {0.05, 0.0, 0.0};
+  Wall bottom = Wall::axis_plane(2, 1, 0.0);
+  Wall top = Wall::axis_plane(2, -1, dom.hi.z);
+  top.control = WallControl::servo;
+  top.sigma_0 = 2e3;
+  top.gain = 1e-4;
+  top.max_speed = 1.0;
+  sim.walls = {Wall::axis_plane(1, 1, 0.0), Wall::axis_plane(1, -1, dom.hi.y), bottom, top};
+  sim.settings.dt = sim.critical_time_step();
+  sim.initialise();
+  return sim;
+}
+
+std::string saved(Simulation& sim) {
+  const int threads = sim.settings.threads;
+  sim.settings.threads = 1;  // the checkpoint holds the settings: compare the state alone
+  std::ostringstream out;
+  sim.save(out);
+  sim.settings.threads = threads;
+  return out.str();
+}
+
+// Each sphere sums its pairs in pair order whatever the thread count, so runs on 1, 2 and 3
+// threads (2 with bridges) are bitwise the same: positions, velocities, forces and the whole
+// checkpoint (contact history, walls, clump), with and without bridges. A run from another seed
+// must differ.
+TEST(Determinism, AnyThreadCountGivesBitwiseTheSameRun) {
+  for (const bool bridges : {false, true}) {
+    Simulation one = make_bin(1, bridges);
+    one.run(2000);
+    const std::string ref = saved(one);
+    EXPECT_GT(one.contacts(), 100) << "the bin must be packed (bridges " << bridges << ")";
+    EXPECT_GT(one.pairs().size(), 300u);
+    for (const int threads : bridges ? std::vector<int>{2} : std::vector<int>{2, 3}) {
+      Simulation many = make_bin(threads, bridges);
+      many.run(2000);
+      EXPECT_TRUE(same_state(one, many)) << threads << " threads, bridges " << bridges;
+      EXPECT_TRUE(saved(many) == ref) << threads << " threads, bridges " << bridges;
+      EXPECT_EQ(one.walls[3].force.z, many.walls[3].force.z);
+      EXPECT_EQ(one.clumps.f[0].x, many.clumps.f[0].x);
+    }
+  }
+  Simulation a = make_gas(5, 0.2);
+  Simulation b = make_gas(5, 0.2);
+  b.settings.threads = 2;
+  a.run(1000);
+  b.run(1000);
+  EXPECT_TRUE(same_state(a, b));
+  Simulation c = make_gas(6, 0.2);
+  c.settings.threads = 2;
+  c.run(1000);
   EXPECT_FALSE(same_state(a, c));
 }
 
