@@ -39,10 +39,16 @@ template <class Record, class Extra>
 void get_history(std::istream& in, std::vector<Record>& rows, Extra& extra) {
   std::uint64_t n = 0;
   in.read(reinterpret_cast<char*>(&n), sizeof n);
-  // No more rows than what is left to read (the checkpoint is read from memory).
-  const std::streamsize left = in ? in.rdbuf()->in_avail() : -1;
-  if (left < 0 || n > static_cast<std::uint64_t>(left) / sizeof(Record))
-    throw std::runtime_error("checkpoint: corrupt history");
+  // No more rows than what is left to read.
+  const std::streampos here = in ? in.tellg() : std::streampos(-1);
+  std::uint64_t left = 0;
+  if (here >= 0) {
+    in.seekg(0, std::ios::end);
+    const std::streampos end = in.tellg();
+    in.seekg(here);
+    left = end > here ? static_cast<std::uint64_t>(end - here) : 0;
+  }
+  if (n > left / sizeof(Record)) throw std::runtime_error("checkpoint: corrupt history");
   rows.resize(n);
   in.read(reinterpret_cast<char*>(rows.data()), static_cast<std::streamsize>(n * sizeof(Record)));
   in.read(reinterpret_cast<char*>(&extra), sizeof extra);

@@ -39,14 +39,23 @@ void get(std::istream& in, T& v) {
   in.read(reinterpret_cast<char*>(&v), sizeof(T));
   if (!in) throw std::runtime_error("checkpoint: truncated file");
 }
+/// Bytes from the read position to the end of `in` (0 when it cannot be positioned).
+std::uint64_t bytes_left(std::istream& in) {
+  const std::streampos here = in.tellg();
+  if (here < 0) return 0;
+  in.seekg(0, std::ios::end);
+  const std::streampos end = in.tellg();
+  in.seekg(here);
+  return end > here ? static_cast<std::uint64_t>(end - here) : 0;
+}
+
 template <class T>
 void get_vec(std::istream& in, std::vector<T>& v) {
   std::uint64_t n = 0;
   get(in, n);
-  // No array is longer than what is left to read (the checkpoint is read from memory).
-  const std::streamsize left = in.rdbuf()->in_avail();
-  if (left < 0 || n > static_cast<std::uint64_t>(left) / sizeof(T))
-    throw std::runtime_error("checkpoint: corrupt array size");
+  // No array is longer than what is left to read.
+  const std::uint64_t left = bytes_left(in);
+  if (n > left / sizeof(T)) throw std::runtime_error("checkpoint: corrupt array size");
   v.resize(n);
   if (n) in.read(reinterpret_cast<char*>(v.data()), sizeof(T) * n);
   if (!in) throw std::runtime_error("checkpoint: truncated file");

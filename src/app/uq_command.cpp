@@ -21,6 +21,7 @@
 #include "core/logger.hpp"
 #include "core/quantity.hpp"
 #include "io/run_directory.hpp"
+#include "report/report_page.hpp"
 
 namespace aspi::app {
 
@@ -254,7 +255,7 @@ int uq_command(const UqOptions& options) {
     std::string report_file;
     if (options.report) {
       try {
-        report_file = write_report(dir).string();
+        report_file = report::write_report(dir).string();
       } catch (...) {
         return report_failure(std::current_exception(), Phase::output);
       }
