@@ -1,25 +1,20 @@
 // Implicit integration and consistent tangent of the CNS interface model (docs/theory.md section
 // 2).
 #include "interface/cns_interface_model.hpp"
-#include "interface/small_lu.hpp"
+#include "interface/cns_residual.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <unsupported/Eigen/AutoDiff>
 
 namespace aspi::interface {
 
 namespace {
 
-constexpr int kUnknowns = 6;  // tau1, sigma1, dlambda, e1, alpha1, zeta1
-// Derivatives with respect to the unknowns only: the end-of-step gradients u1 and v1 enter the
-// residual linearly (R0 through -K_t du, R1 through K_n dv), so dR/d[u1, v1] is written out.
-using Derivs = Eigen::Matrix<double, kUnknowns, 1>;
+constexpr int kUnknowns = kCnsUnknowns;  // tau1, sigma1, dlambda, e1, alpha1, zeta1
 // Scaled residual below which one more Newton update is final (its successor is ~1e-14).
 constexpr double kQuadratic = 1e-7;
-using Ad = Eigen::AutoDiffScalar<Derivs>;
 
 std::string fmt_sci(double x) {
   char buf[32];
@@ -27,57 +22,7 @@ std::string fmt_sci(double x) {
   return buf;
 }
 
-struct StepInput {
-  double tau0, sigma0, e0, alpha0, zeta0;
-  double u0, v0, u1, v1;
-  double s;      // slip direction
-  bool plastic;  // false: dlambda is held at zero
-};
-
-/// Plastic opening (m) over a plastic step of length dl: its stress-dilatancy part from the
-/// end-of-step state and the reversal contraction over the slip `against` the back-stress
-/// (slip_against_back_stress), both limited by the room left to compact.
-template <class T>
-T plastic_opening(const CnsInterfaceParameters& p, const CnsRates<T>& r, const T& dl,
-                  const T& against) {
-  return r.d_stress * dl - p.A_z * r.room * against;
-}
-
-/// Backward-Euler residual of the rate equations; all moduli at the end of the step. Also gives
-/// dR/d[u1, v1] (the only places the gradients enter).
-void residual(const CnsInterfaceParameters& p, const CnsStepConstants& c, const StepInput& in,
-              const Eigen::Matrix<Ad, kUnknowns, 1>& x, Eigen::Matrix<Ad, kUnknowns, 1>& R,
-              Eigen::Matrix<double, kUnknowns, 2>& dR_dq) {
-  const Ad& tau = x(0);
-  const Ad& sigma = x(1);
-  const Ad& dl = x(2);
-  const Ad& e = x(3);
-  const Ad& alpha = x(4);
-  const Ad& zeta = x(5);
-  const CnsRates<Ad> r = cns_rates<Ad>(p, c, in.s, tau, sigma, e, alpha, zeta);
-  const double du = in.u1 - in.u0;
-  const double dv = in.v1 - in.v0;
-  const double scale = std::max(in.sigma0 + c.bishop_shift + c.attraction, 1.0);
-  dR_dq.setZero();
-  dR_dq(0, 0) = -r.K_t.value() / scale;
-  dR_dq(1, 1) = r.K_n.value() / scale;
-  // Fabric terms over the step: the back-stress relaxes exactly, and the reversal contraction
-  // and band memory follow the slip against it integrated along the step (docs/theory.md
-  // section 2); the stress-dilatancy and hardening use the end-of-step state (backward Euler).
-  const Ad against = slip_against_back_stress<Ad>(p, in.s, in.alpha0, dl);
-  const Ad opening = plastic_opening(p, r, dl, against);
-  R(0) = (tau - in.tau0 - r.K_t * (du - in.s * dl)) / scale;
-  R(1) = (sigma - in.sigma0 + r.K_n * (dv - opening)) / scale;
-  if (in.plastic) {
-    R(2) = (r.K_p * dl - in.s * ((tau - in.tau0) - r.eta * (sigma - in.sigma0))) / scale;
-  } else {
-    R(2) = dl * c.h;
-  }
-  R(3) = e - in.e0 - (1.0 + e) * opening / c.t_s;
-  R(4) = alpha - back_stress_after<Ad>(p, in.s, in.alpha0, dl);
-  using std::exp;
-  R(5) = (1.0 - zeta) - (1.0 - in.zeta0) * exp(-p.c_zeta * p.A_z * r.room * r.formed * against);
-}
+using StepInput = CnsStepInput;
 
 struct Solution {
   Eigen::Matrix<double, kUnknowns, 1> x;
@@ -97,18 +42,16 @@ Solution solve(const CnsInterfaceParameters& p, const CnsStepConstants& c, const
     x = *guess;
     if (!in.plastic) x(2) = 0.0;
   }
+  CnsResidual res;
   auto evaluate = [&](const Eigen::Matrix<double, kUnknowns, 1>& xv,
                       Eigen::Matrix<double, kUnknowns, 1>& Rv) -> bool {
-    Eigen::Matrix<Ad, kUnknowns, 1> xa;
-    for (int i = 0; i < kUnknowns; ++i) xa(i) = Ad(xv(i), kUnknowns, i);
     if (xv(1) + c.bishop_shift + c.attraction <= 0.0) return false;  // loss of contact
-    Eigen::Matrix<Ad, kUnknowns, 1> Ra;
-    residual(p, c, in, xa, Ra, sol.Jq);
-    for (int i = 0; i < kUnknowns; ++i) {
-      Rv(i) = Ra(i).value();
-      if (!std::isfinite(Rv(i))) return false;
-      sol.J.row(i) = Ra(i).derivatives().transpose();
-    }
+    cns_residual(p, c, in, xv, res);
+    for (int i = 0; i < kUnknowns; ++i)
+      if (!std::isfinite(res.R(i))) return false;
+    Rv = res.R;
+    sol.J = res.J;
+    sol.Jq = res.Jq;
     return true;
   };
   Eigen::Matrix<double, kUnknowns, 1> R;
@@ -124,7 +67,7 @@ Solution solve(const CnsInterfaceParameters& p, const CnsStepConstants& c, const
       return sol;
     }
     const Eigen::Matrix<double, kUnknowns, 1> dx =
-        SmallLu<kUnknowns>(sol.J).solve(Eigen::Matrix<double, kUnknowns, 1>(-R));
+        cns_solve<1>(sol.J, Eigen::Matrix<double, kUnknowns, 1>(-R));
     if (!dx.allFinite()) break;
     // Newton converges quadratically here: after this update the residual is far below the
     // tolerance, so it is taken without another evaluation (J and dR/dq stay those at x, a
@@ -276,7 +219,7 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   if (data.tangent_request == TangentRequest::consistent) {
     // Implicit function theorem: dx/dq = -J^{-1} dR/dq, q = [u1, v1].
     const Eigen::Matrix<double, kUnknowns, 2> dxdq =
-        SmallLu<kUnknowns>(sol.J).solve(Eigen::Matrix<double, kUnknowns, 2>(-sol.Jq));
+        cns_solve<2>(sol.J, Eigen::Matrix<double, kUnknowns, 2>(-sol.Jq));
     data.tangent = {dxdq(0, 0), dxdq(0, 1), dxdq(1, 0), dxdq(1, 1)};
   }
   // A step much longer than the hardening length 1/h is integrated but not vouched for.
