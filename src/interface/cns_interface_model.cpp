@@ -15,6 +15,8 @@ namespace {
 constexpr int kUnknowns = kCnsUnknowns;  // tau1, sigma1, dlambda, e1, alpha1, zeta1
 // Scaled residual below which one more Newton update is final (its successor is ~1e-14).
 constexpr double kQuadratic = 1e-7;
+// StepData::memory: the slip direction, [u1, v1] and dx/d[u1, v1] (row-major) of the last step.
+constexpr int kMemory = 3 + 2 * kUnknowns;
 
 std::string fmt_sci(double x) {
   char buf[32];
@@ -163,19 +165,34 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   in.s = du > 0.0 ? 1.0 : du < 0.0 ? -1.0 : (in.tau0 >= 0.0 ? 1.0 : -1.0);
 
   // A repeated trial from the same start (a section's equilibrium iterations) starts at the
-  // last solution; the plastic multiplier is recovered from the plastic slip.
+  // last solution; the plastic multiplier is recovered from the plastic slip. With the last
+  // integration's derivatives dx/d[u1, v1] kept (memory), the start moves along them to the new
+  // gradients (a first-order predictor: the Newton iterations then start a second-order distance
+  // from the solution). A first trial from a start always starts there, so that a substep's
+  // result does not depend on which trials came before it.
   Eigen::Matrix<double, kUnknowns, 1> guess;
   const bool warm = data.warm_start && s1.internal.size() == static_cast<std::size_t>(kCount);
-  if (warm)
+  bool use_guess = warm;
+  if (warm) {
     guess << s1.forces[0], s1.forces[1],
         std::max(0.0, in.s * (s1.internal[kPlasticSlip] - s0.internal[kPlasticSlip])),
         s1.internal[kVoidRatio], s1.internal[kBackStress], s1.internal[kBandMemory];
+    if (data.memory_size == kMemory && data.memory[0] == in.s) {
+      const double dq[2] = {in.u1 - data.memory[1], in.v1 - data.memory[2]};
+      Eigen::Matrix<double, kUnknowns, 1> predicted = guess;
+      for (int i = 0; i < kUnknowns; ++i)
+        predicted(i) += data.memory[3 + 2 * i] * dq[0] + data.memory[4 + 2 * i] * dq[1];
+      predicted(2) = std::max(0.0, predicted(2));
+      if (predicted(1) + c.bishop_shift + c.attraction > 0.0) guess = predicted;  // in contact
+    }
+  }
+  data.memory_size = 0;
   // Plastic first; an elastic step shows as a negative multiplier, or as a plastic solution
   // that does not exist. A warm start that fails is retried from the start of the step.
   const StepInput given = in;
   Solution sol;
   for (const Eigen::Matrix<double, kUnknowns, 1>* start :
-       {warm ? &guess : nullptr, static_cast<decltype(&guess)>(nullptr)}) {
+       {use_guess ? &guess : nullptr, static_cast<decltype(&guess)>(nullptr)}) {
     in = given;
     in.plastic = true;
     sol = solve(p_, c, in, start);
@@ -221,6 +238,14 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
     const Eigen::Matrix<double, kUnknowns, 2> dxdq =
         cns_solve<2>(sol.J, Eigen::Matrix<double, kUnknowns, 2>(-sol.Jq));
     data.tangent = {dxdq(0, 0), dxdq(0, 1), dxdq(1, 0), dxdq(1, 1)};
+    data.memory[0] = in.s;
+    data.memory[1] = in.u1;
+    data.memory[2] = in.v1;
+    for (int i = 0; i < kUnknowns; ++i) {
+      data.memory[3 + 2 * i] = dxdq(i, 0);
+      data.memory[4 + 2 * i] = dxdq(i, 1);
+    }
+    data.memory_size = kMemory;
   }
   // A step much longer than the hardening length 1/h is integrated but not vouched for.
   data.rdt = std::min(10.0, 0.5 / std::max(c.h * dl, 1e-30));

@@ -42,6 +42,11 @@ struct StepData {
   /// s1's forces and internal state hold a guess of the solution (the result of a trial from
   /// the same s0 to nearby gradients): a model may start its iterations there.
   bool warm_start = false;
+  /// What the model keeps of its last integration for the next warm start (the CNS model: the
+  /// slip direction, the gradients, and the derivatives of its unknowns with respect to them).
+  /// Callers keep it with the point and never read it; memory_size = 0: none.
+  std::array<double, 16> memory{};
+  int memory_size = 0;
   /// d[tau, sigma_n]/d[u, v] at the end of the step, row-major (Pa/m).
   std::array<double, 4> tangent{};
   /// Ratio of the largest step the model would like to the one it was given (>= 1 is fine).
