@@ -172,7 +172,6 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   // result does not depend on which trials came before it.
   Eigen::Matrix<double, kUnknowns, 1> guess;
   const bool warm = data.warm_start && s1.internal.size() == static_cast<std::size_t>(kCount);
-  bool use_guess = warm;
   if (warm) {
     guess << s1.forces[0], s1.forces[1],
         std::max(0.0, in.s * (s1.internal[kPlasticSlip] - s0.internal[kPlasticSlip])),
@@ -192,7 +191,7 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   const StepInput given = in;
   Solution sol;
   for (const Eigen::Matrix<double, kUnknowns, 1>* start :
-       {use_guess ? &guess : nullptr, static_cast<decltype(&guess)>(nullptr)}) {
+       {warm ? &guess : nullptr, static_cast<decltype(&guess)>(nullptr)}) {
     in = given;
     in.plastic = true;
     sol = solve(p_, c, in, start);
