@@ -1,25 +1,22 @@
 // Implicit integration and consistent tangent of the CNS interface model (docs/theory.md section
 // 2).
 #include "interface/cns_interface_model.hpp"
-#include "interface/small_lu.hpp"
+#include "interface/cns_residual.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <unsupported/Eigen/AutoDiff>
 
 namespace aspi::interface {
 
 namespace {
 
-constexpr int kUnknowns = 6;  // tau1, sigma1, dlambda, e1, alpha1, zeta1
-// Derivatives with respect to the unknowns only: the end-of-step gradients u1 and v1 enter the
-// residual linearly (R0 through -K_t du, R1 through K_n dv), so dR/d[u1, v1] is written out.
-using Derivs = Eigen::Matrix<double, kUnknowns, 1>;
+constexpr int kUnknowns = kCnsUnknowns;  // tau1, sigma1, dlambda, e1, alpha1, zeta1
 // Scaled residual below which one more Newton update is final (its successor is ~1e-14).
 constexpr double kQuadratic = 1e-7;
-using Ad = Eigen::AutoDiffScalar<Derivs>;
+// StepData::memory: the slip direction, [u1, v1] and dx/d[u1, v1] (row-major) of the last step.
+constexpr int kMemory = 3 + 2 * kUnknowns;
 
 std::string fmt_sci(double x) {
   char buf[32];
@@ -27,57 +24,7 @@ std::string fmt_sci(double x) {
   return buf;
 }
 
-struct StepInput {
-  double tau0, sigma0, e0, alpha0, zeta0;
-  double u0, v0, u1, v1;
-  double s;      // slip direction
-  bool plastic;  // false: dlambda is held at zero
-};
-
-/// Plastic opening (m) over a plastic step of length dl: its stress-dilatancy part from the
-/// end-of-step state and the reversal contraction over the slip `against` the back-stress
-/// (slip_against_back_stress), both limited by the room left to compact.
-template <class T>
-T plastic_opening(const CnsInterfaceParameters& p, const CnsRates<T>& r, const T& dl,
-                  const T& against) {
-  return r.d_stress * dl - p.A_z * r.room * against;
-}
-
-/// Backward-Euler residual of the rate equations; all moduli at the end of the step. Also gives
-/// dR/d[u1, v1] (the only places the gradients enter).
-void residual(const CnsInterfaceParameters& p, const CnsStepConstants& c, const StepInput& in,
-              const Eigen::Matrix<Ad, kUnknowns, 1>& x, Eigen::Matrix<Ad, kUnknowns, 1>& R,
-              Eigen::Matrix<double, kUnknowns, 2>& dR_dq) {
-  const Ad& tau = x(0);
-  const Ad& sigma = x(1);
-  const Ad& dl = x(2);
-  const Ad& e = x(3);
-  const Ad& alpha = x(4);
-  const Ad& zeta = x(5);
-  const CnsRates<Ad> r = cns_rates<Ad>(p, c, in.s, tau, sigma, e, alpha, zeta);
-  const double du = in.u1 - in.u0;
-  const double dv = in.v1 - in.v0;
-  const double scale = std::max(in.sigma0 + c.bishop_shift + c.attraction, 1.0);
-  dR_dq.setZero();
-  dR_dq(0, 0) = -r.K_t.value() / scale;
-  dR_dq(1, 1) = r.K_n.value() / scale;
-  // Fabric terms over the step: the back-stress relaxes exactly, and the reversal contraction
-  // and band memory follow the slip against it integrated along the step (docs/theory.md
-  // section 2); the stress-dilatancy and hardening use the end-of-step state (backward Euler).
-  const Ad against = slip_against_back_stress<Ad>(p, in.s, in.alpha0, dl);
-  const Ad opening = plastic_opening(p, r, dl, against);
-  R(0) = (tau - in.tau0 - r.K_t * (du - in.s * dl)) / scale;
-  R(1) = (sigma - in.sigma0 + r.K_n * (dv - opening)) / scale;
-  if (in.plastic) {
-    R(2) = (r.K_p * dl - in.s * ((tau - in.tau0) - r.eta * (sigma - in.sigma0))) / scale;
-  } else {
-    R(2) = dl * c.h;
-  }
-  R(3) = e - in.e0 - (1.0 + e) * opening / c.t_s;
-  R(4) = alpha - back_stress_after<Ad>(p, in.s, in.alpha0, dl);
-  using std::exp;
-  R(5) = (1.0 - zeta) - (1.0 - in.zeta0) * exp(-p.c_zeta * p.A_z * r.room * r.formed * against);
-}
+using StepInput = CnsStepInput;
 
 struct Solution {
   Eigen::Matrix<double, kUnknowns, 1> x;
@@ -97,18 +44,16 @@ Solution solve(const CnsInterfaceParameters& p, const CnsStepConstants& c, const
     x = *guess;
     if (!in.plastic) x(2) = 0.0;
   }
+  CnsResidual res;
   auto evaluate = [&](const Eigen::Matrix<double, kUnknowns, 1>& xv,
                       Eigen::Matrix<double, kUnknowns, 1>& Rv) -> bool {
-    Eigen::Matrix<Ad, kUnknowns, 1> xa;
-    for (int i = 0; i < kUnknowns; ++i) xa(i) = Ad(xv(i), kUnknowns, i);
     if (xv(1) + c.bishop_shift + c.attraction <= 0.0) return false;  // loss of contact
-    Eigen::Matrix<Ad, kUnknowns, 1> Ra;
-    residual(p, c, in, xa, Ra, sol.Jq);
-    for (int i = 0; i < kUnknowns; ++i) {
-      Rv(i) = Ra(i).value();
-      if (!std::isfinite(Rv(i))) return false;
-      sol.J.row(i) = Ra(i).derivatives().transpose();
-    }
+    cns_residual(p, c, in, xv, res);
+    for (int i = 0; i < kUnknowns; ++i)
+      if (!std::isfinite(res.R(i))) return false;
+    Rv = res.R;
+    sol.J = res.J;
+    sol.Jq = res.Jq;
     return true;
   };
   Eigen::Matrix<double, kUnknowns, 1> R;
@@ -124,7 +69,7 @@ Solution solve(const CnsInterfaceParameters& p, const CnsStepConstants& c, const
       return sol;
     }
     const Eigen::Matrix<double, kUnknowns, 1> dx =
-        SmallLu<kUnknowns>(sol.J).solve(Eigen::Matrix<double, kUnknowns, 1>(-R));
+        cns_solve<1>(sol.J, Eigen::Matrix<double, kUnknowns, 1>(-R));
     if (!dx.allFinite()) break;
     // Newton converges quadratically here: after this update the residual is far below the
     // tolerance, so it is taken without another evaluation (J and dR/dq stay those at x, a
@@ -220,13 +165,27 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   in.s = du > 0.0 ? 1.0 : du < 0.0 ? -1.0 : (in.tau0 >= 0.0 ? 1.0 : -1.0);
 
   // A repeated trial from the same start (a section's equilibrium iterations) starts at the
-  // last solution; the plastic multiplier is recovered from the plastic slip.
+  // last solution; the plastic multiplier is recovered from the plastic slip. With the last
+  // integration's derivatives dx/d[u1, v1] kept (memory), the start moves along them to the new
+  // gradients (a first-order predictor: the Newton iterations then start a second-order distance
+  // from the solution). A first trial from a start always starts there, so that a substep's
+  // result does not depend on which trials came before it.
   Eigen::Matrix<double, kUnknowns, 1> guess;
   const bool warm = data.warm_start && s1.internal.size() == static_cast<std::size_t>(kCount);
-  if (warm)
+  if (warm) {
     guess << s1.forces[0], s1.forces[1],
         std::max(0.0, in.s * (s1.internal[kPlasticSlip] - s0.internal[kPlasticSlip])),
         s1.internal[kVoidRatio], s1.internal[kBackStress], s1.internal[kBandMemory];
+    if (data.memory_size == kMemory && data.memory[0] == in.s) {
+      const double dq[2] = {in.u1 - data.memory[1], in.v1 - data.memory[2]};
+      Eigen::Matrix<double, kUnknowns, 1> predicted = guess;
+      for (int i = 0; i < kUnknowns; ++i)
+        predicted(i) += data.memory[3 + 2 * i] * dq[0] + data.memory[4 + 2 * i] * dq[1];
+      predicted(2) = std::max(0.0, predicted(2));
+      if (predicted(1) + c.bishop_shift + c.attraction > 0.0) guess = predicted;  // in contact
+    }
+  }
+  data.memory_size = 0;
   // Plastic first; an elastic step shows as a negative multiplier, or as a plastic solution
   // that does not exist. A warm start that fails is retried from the start of the step.
   const StepInput given = in;
@@ -276,8 +235,16 @@ IntegrationStatus CnsInterfaceModel::integrate(StepData& data) const {
   if (data.tangent_request == TangentRequest::consistent) {
     // Implicit function theorem: dx/dq = -J^{-1} dR/dq, q = [u1, v1].
     const Eigen::Matrix<double, kUnknowns, 2> dxdq =
-        SmallLu<kUnknowns>(sol.J).solve(Eigen::Matrix<double, kUnknowns, 2>(-sol.Jq));
+        cns_solve<2>(sol.J, Eigen::Matrix<double, kUnknowns, 2>(-sol.Jq));
     data.tangent = {dxdq(0, 0), dxdq(0, 1), dxdq(1, 0), dxdq(1, 1)};
+    data.memory[0] = in.s;
+    data.memory[1] = in.u1;
+    data.memory[2] = in.v1;
+    for (int i = 0; i < kUnknowns; ++i) {
+      data.memory[3 + 2 * i] = dxdq(i, 0);
+      data.memory[4 + 2 * i] = dxdq(i, 1);
+    }
+    data.memory_size = kMemory;
   }
   // A step much longer than the hardening length 1/h is integrated but not vouched for.
   data.rdt = std::min(10.0, 0.5 / std::max(c.h * dl, 1e-30));
