@@ -11,46 +11,22 @@
 #include <vector>
 
 #include "dem/case_run.hpp"
+#include "run_files.hpp"
 
 namespace aspi::dem {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::read_history;
+using testing::slurp;
+using testing::summary_value;
 
 const std::string kSrc = ASPI_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return s.replace(at, from.size(), to);
-}
-
-/// history.csv rows as numbers (header skipped).
-std::vector<std::vector<double>> read_history(const fs::path& p) {
-  std::ifstream f(p);
-  std::string line;
-  std::getline(f, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(f, line)) {
-    std::vector<double> r;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) r.push_back(std::stod(cell));
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-double summary_value(const fs::path& p, const std::string& key) {
-  const std::string s = slurp(p);
-  const auto at = s.find("\"" + key + "\":");
-  EXPECT_NE(at, std::string::npos) << key;
-  return std::stod(s.substr(at + key.size() + 3));
 }
 
 /// Runs the reduced case with edits; returns the output folder.

@@ -10,17 +10,14 @@
 
 #include "dem/case_run.hpp"
 #include "dem/pullout.hpp"
+#include "run_files.hpp"
 
 namespace aspi::dem {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::slurp;
 constexpr double kDeg = M_PI / 180.0;
-
-std::string slurp(const std::string& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
 
 TEST(PulloutGeometry, AxialSpacingInvertsTheRoughnessFormula) {
   // Thesis rough pipe: d = 4.5 mm, R_n 1.01 by d50 of zone A = 1.5 mm:

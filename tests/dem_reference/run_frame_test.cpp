@@ -10,16 +10,13 @@
 #include <string>
 
 #include "dem/case_run.hpp"
+#include "run_files.hpp"
 
 namespace aspi::dem {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
+using testing::slurp;
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
