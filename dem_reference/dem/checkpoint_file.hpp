@@ -23,6 +23,17 @@ void write_checked_checkpoint(const std::filesystem::path& file, const std::stri
 /// or cut short) or does not match it (damaged): bad input, to be run again without --resume.
 std::string read_checked_checkpoint(const std::filesystem::path& file);
 
+/// Bytes from the read position of `in` to its end (0 when it cannot be positioned): no array
+/// a checkpoint announces may be longer.
+inline std::uint64_t bytes_left(std::istream& in) {
+  const std::streampos here = in.tellg();
+  if (here < 0) return 0;
+  in.seekg(0, std::ios::end);
+  const std::streampos end = in.tellg();
+  in.seekg(here);
+  return end > here ? static_cast<std::uint64_t>(end - here) : 0;
+}
+
 /// The history rows of a run (trivially copyable records) and one trailing value after the
 /// engine's state: a count, the rows, the value.
 template <class Record, class Extra>
@@ -40,15 +51,8 @@ void get_history(std::istream& in, std::vector<Record>& rows, Extra& extra) {
   std::uint64_t n = 0;
   in.read(reinterpret_cast<char*>(&n), sizeof n);
   // No more rows than what is left to read.
-  const std::streampos here = in ? in.tellg() : std::streampos(-1);
-  std::uint64_t left = 0;
-  if (here >= 0) {
-    in.seekg(0, std::ios::end);
-    const std::streampos end = in.tellg();
-    in.seekg(here);
-    left = end > here ? static_cast<std::uint64_t>(end - here) : 0;
-  }
-  if (n > left / sizeof(Record)) throw std::runtime_error("checkpoint: corrupt history");
+  if (!in || n > bytes_left(in) / sizeof(Record))
+    throw std::runtime_error("checkpoint: corrupt history");
   rows.resize(n);
   in.read(reinterpret_cast<char*>(rows.data()), static_cast<std::streamsize>(n * sizeof(Record)));
   in.read(reinterpret_cast<char*>(&extra), sizeof extra);

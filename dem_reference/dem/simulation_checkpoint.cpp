@@ -7,6 +7,7 @@
 #include <string>
 #include <type_traits>
 
+#include "dem/checkpoint_file.hpp"
 #include "dem/simulation.hpp"
 
 namespace aspi::dem {
@@ -39,16 +40,6 @@ void get(std::istream& in, T& v) {
   in.read(reinterpret_cast<char*>(&v), sizeof(T));
   if (!in) throw std::runtime_error("checkpoint: truncated file");
 }
-/// Bytes from the read position to the end of `in` (0 when it cannot be positioned).
-std::uint64_t bytes_left(std::istream& in) {
-  const std::streampos here = in.tellg();
-  if (here < 0) return 0;
-  in.seekg(0, std::ios::end);
-  const std::streampos end = in.tellg();
-  in.seekg(here);
-  return end > here ? static_cast<std::uint64_t>(end - here) : 0;
-}
-
 template <class T>
 void get_vec(std::istream& in, std::vector<T>& v) {
   std::uint64_t n = 0;
