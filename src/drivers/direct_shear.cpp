@@ -54,7 +54,11 @@ std::vector<ShearRecord> run_direct_shear(const interface::InterfaceModel& model
   std::vector<ShearRecord> history;
   auto record = [&]() {
     const auto& st = point.committed();
-    history.push_back({st.gradients[0], st.gradients[1], st.forces[0], st.forces[1], st.internal});
+    history.push_back({st.gradients[0],
+                       st.gradients[1],
+                       st.forces[0],
+                       st.forces[1],
+                       {st.internal.begin(), st.internal.end()}});
   };
   record();
   double u = 0.0;

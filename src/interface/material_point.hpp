@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,35 @@ enum class IntegrationStatus : int {
 /// Which tangent the caller wants from integrate().
 enum class TangentRequest { none, consistent };
 
+/// The internal state variables of a point, held inline (a point state is copied several times
+/// per integration: no allocation, one contiguous block). A model has at most kCapacity of them.
+class InternalVariables {
+ public:
+  static constexpr std::size_t kCapacity = 8;
+  /// n variables, all `value`; more than kCapacity is a model's programming error.
+  void assign(std::size_t n, double value) {
+    if (n > kCapacity)
+      throw std::length_error("an interface model has at most 8 internal variables");
+    n_ = n;
+    for (std::size_t i = 0; i < n; ++i) v_[i] = value;
+  }
+  std::size_t size() const { return n_; }
+  double& operator[](std::size_t i) { return v_[i]; }
+  double operator[](std::size_t i) const { return v_[i]; }
+  double at(std::size_t i) const {
+    if (i >= n_) throw std::out_of_range("no internal variable " + std::to_string(i));
+    return v_[i];
+  }
+  double* begin() { return v_.data(); }
+  double* end() { return v_.data() + n_; }
+  const double* begin() const { return v_.data(); }
+  const double* end() const { return v_.data() + n_; }
+
+ private:
+  std::array<double, kCapacity> v_{};
+  std::size_t n_ = 0;
+};
+
 /// Kinematic and static variables of an interface point. Gradients are the displacement jumps,
 /// forces their work-conjugate stresses.
 struct PointState {
@@ -24,7 +55,7 @@ struct PointState {
                                       ///<  (m, dilation +)]
   std::array<double, 2> forces{};     ///< [tau shear stress (Pa, + resisting + slip), sigma_n net
                                       ///<  normal contact stress (Pa, compression +)]
-  std::vector<double> internal;       ///< internal state variables, named by ModelInfo
+  InternalVariables internal;         ///< internal state variables, named by ModelInfo
 };
 
 /// Conditions set from outside the model for the whole step.

@@ -1,6 +1,8 @@
 // A material point that owns its committed and trial states (integrate, then update or revert).
 #pragma once
 
+#include <array>
+#include <string>
 #include <vector>
 
 #include "interface/material_point.hpp"
@@ -23,14 +25,23 @@ class MaterialPointState {
   /// Integrates from the base state to the gradients [u, v]; the result and tangent stay in the
   /// trial state.
   IntegrationStatus trial(double u, double v, TangentRequest request = TangentRequest::consistent) {
-    data_.s0 = base_;
-    data_.s1 = warm_ ? trial_ : base_;  // a repeated trial from the same base starts at the last
-    data_.s1.gradients = {u, v};
-    data_.external = external_;
-    data_.tangent_request = request;
-    data_.warm_start = warm_;
-    const IntegrationStatus status = model_->integrate(data_);
-    trial_ = data_.s1;
+    // The step's data live on the stack: a point keeps only what outlives the integration.
+    StepData data;
+    data.s0 = base_;
+    data.s1 = warm_ ? trial_ : base_;  // a repeated trial from the same base starts at the last
+    data.s1.gradients = {u, v};
+    data.external = external_;
+    data.tangent_request = request;
+    data.warm_start = warm_;
+    data.memory = memory_;
+    data.memory_size = memory_size_;
+    data.tangent = tangent_;
+    const IntegrationStatus status = model_->integrate(data);
+    trial_ = data.s1;
+    tangent_ = data.tangent;
+    memory_ = data.memory;
+    memory_size_ = data.memory_size;
+    message_ = std::move(data.message);
     warm_ = status != IntegrationStatus::failed;
     return status;
   }
@@ -71,8 +82,8 @@ class MaterialPointState {
   const PointState& committed() const { return committed_; }
   const PointState& trial_state() const { return trial_; }
   const PointState& base() const { return base_; }
-  const std::array<double, 4>& tangent() const { return data_.tangent; }
-  const std::string& message() const { return data_.message; }
+  const std::array<double, 4>& tangent() const { return tangent_; }
+  const std::string& message() const { return message_; }
   const InterfaceModel& model() const { return *model_; }
 
  private:
@@ -82,7 +93,10 @@ class MaterialPointState {
   PointState base_;    // start of the next trial: committed_, or the end of the last substep
   bool warm_ = false;  // trial_ came from base_: the next trial may start its iterations there
   ExternalState external_;
-  StepData data_;
+  std::array<double, 4> tangent_{};  // d[tau, sigma_n]/d[u, v] of the last trial (Pa/m)
+  std::array<double, 16> memory_{};  // the model's warm-start memory (StepData::memory)
+  int memory_size_ = 0;
+  std::string message_;  // why the last trial failed or was unreliable
 };
 
 }  // namespace aspi::interface

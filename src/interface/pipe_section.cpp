@@ -53,6 +53,7 @@ PipeSection::PipeSection(const InterfaceModel& model, const PipeSectionSetup& se
     points_.emplace_back(model, initial_pressure(i), setup.external);
   w_ = w_committed_ = setup.vertical.displacement_for(setup.weight);
   scratch_ = points_[0].committed();
+  u_committed_ = scratch_.gradients[0];
   n_internal_ = scratch_.internal.size();
   substep_committed_ = substep_trial_ = setup.min_substep;
 }
@@ -73,12 +74,17 @@ double PipeSection::surroundings(double v, double v_max, double& slope) const {
   return k * v_max - slope * (v_max - v);
 }
 
+void PipeSection::restart_points() {
+  for (auto& p : points_) p.restart();
+  points_at_committed_ = true;
+}
+
 bool PipeSection::trial(double u, std::string& why) {
-  const double du = u - points_[0].committed().gradients[0];
+  const double du = u - u_committed_;
   if (linearisable_ && std::abs(du) <= setup_.linear_slip) {
     // A slip increment far below every length of the model: the committed consistent tangent
     // answers it to second order, and the points stay at their committed state.
-    for (auto& p : points_) p.restart();
+    if (!points_at_committed_) restart_points();
     w_ = w_committed_;
     linear_ = true;
     T_linear_ = T_committed_ + dT_du_committed_ * du;
@@ -86,6 +92,7 @@ bool PipeSection::trial(double u, std::string& why) {
     return true;
   }
   linear_ = false;
+  points_at_committed_ = false;
   if (grid_substeps(u, why)) return true;
   // A failed grid substep: equal substeps four times finer, and finer again.
   const double pieces = std::ceil(std::abs(du) / setup_.min_substep - 1e-9);
@@ -96,7 +103,7 @@ bool PipeSection::trial(double u, std::string& why) {
     n = std::min(4 * n, kMaxSubsteps);
   }
   why += " (in " + std::to_string(n) + " substeps)";
-  for (auto& p : points_) p.restart();
+  restart_points();
   w_ = w_committed_;
   return false;
 }
@@ -362,6 +369,8 @@ void PipeSection::update() {
     points_[i].update();
     v_max_[i] = std::max(v_max_trial_[i], points_[i].committed().gradients[1]);
   }
+  points_at_committed_ = true;
+  u_committed_ = points_[0].committed().gradients[0];
   v_max_trial_ = v_max_;
   w_committed_ = w_;
   dv_du_committed_ = dv_du_;
@@ -372,6 +381,7 @@ void PipeSection::update() {
 void PipeSection::revert() {
   linear_ = false;
   for (auto& p : points_) p.revert();
+  points_at_committed_ = true;
   v_max_trial_ = v_max_;
   w_ = w_committed_;
 }
@@ -390,6 +400,8 @@ void PipeSection::save(std::vector<double>& out) const {
 
 void PipeSection::restore(const double*& in) {
   for (auto& p : points_) p.restore(in);
+  points_at_committed_ = true;
+  u_committed_ = points_[0].committed().gradients[0];
   for (double& v : v_max_) v = *in++;
   v_max_trial_ = v_max_;
   w_committed_ = *in++;

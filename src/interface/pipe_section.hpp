@@ -176,6 +176,12 @@ class PipeSection {
   double T_committed_ = 0.0;      // N/m
   double dT_du_committed_ = 0.0;  // N/m^2
   double T_linear_ = 0.0;         // N/m
+  // The points' committed slip (m, + in the pull direction), kept here so that a linearised
+  // trial reads nothing of its points; and whether every point already sits at its committed
+  // state (base = trial = committed, cold), so that a linearised trial need not restart them.
+  double u_committed_ = 0.0;
+  bool points_at_committed_ = true;
+  void restart_points();  // every point back to its committed state
 };
 
 }  // namespace aspi::interface

@@ -529,7 +529,7 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
     std::vector<int> count(n, 0);
     for (int e = 0; e < setup_.elements; ++e) {
       ElementResult r;
-      std::memcpy(&r, ez + kElementResults * e, sizeof(ElementResult));
+      std::memcpy(static_cast<void*>(&r), ez + kElementResults * e, sizeof(ElementResult));
       p.x_element.push_back((e + 0.5) * h_);
       p.N_element.push_back(r.N_mid);
       p.eps_element.push_back(r.eps_mid);

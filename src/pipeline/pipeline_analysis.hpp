@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "pipeline/beam_element.hpp"
@@ -231,6 +232,9 @@ class PipelineAnalysis {
   /// node's slot).
   void element_results();
   static constexpr int kElementResults = sizeof(ElementResult) / sizeof(double);
+  static_assert(std::is_trivially_copyable_v<ElementResult> &&
+                    sizeof(ElementResult) == kElementResults * sizeof(double),
+                "ElementResult travels through PETSc as plain doubles");
   static constexpr int kStepExtremes = sizeof(StepExtremes) / sizeof(double);
 
   // Element state for checkpoints: committed fibre states of element e (global index) while e
