@@ -49,6 +49,7 @@ PipeSection::PipeSection(const InterfaceModel& model, const PipeSectionSetup& se
   // Upward soil force F distributed as the translation mode -cos(theta) of the contact pressure:
   // sum_i omega_i pi D phi_i (-cos theta_i) = 1, so the invert carries it and the crown unloads.
   for (int i = 0; i < kPoints; ++i) phi_[i] = -cos_theta_[i] / (core::pi * setup.D * sum_cos2);
+  points_.reserve(kPoints);
   for (int i = 0; i < kPoints; ++i)
     points_.emplace_back(model, initial_pressure(i), setup.external);
   w_ = w_committed_ = setup.vertical.displacement_for(setup.weight);
