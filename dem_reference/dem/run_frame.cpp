@@ -46,6 +46,7 @@ void Snapshots::write(const Simulation& sim) const {
 int run_virtual_test(VirtualTest& test, const CaseSpec& c, const RunRequest& request) {
   const io::StopSignals signals;  // SIGINT, SIGTERM: stop at the end of the chunk of steps
   const io::RunDirectory out(request.out_dir);
+  out.journal();  // snapshots and checkpoints of a killed run stay listed (and in the .pvd)
   const Snapshots snapshots(out);
   auto checkpoint = [&]() {
     std::ostringstream body;

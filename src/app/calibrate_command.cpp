@@ -93,6 +93,7 @@ int calibrate_command(const CalibrateOptions& options) {
                                   : spec->model_out;
   try {
     const io::RunDirectory dir(options.out);
+    dir.journal();  // a killed run's files stay listed (io::RunDirectory::journal)
     const std::string text = calibration::model_file_text(*spec, *result, model_file);
     const io::RunDirectory model_dir(fs::absolute(model_file).parent_path());
     model_dir.write(model_file.filename().string(), text);

@@ -262,6 +262,7 @@ int run_pipeline_command(const RunOptions& options) {
     }
     const bool root = analysis->rank() == 0;
     const io::RunDirectory directory(options.out);
+    directory.journal();  // a killed run's files stay listed (io::RunDirectory::journal)
     report::PipelineOutputs outputs(
         *c, root ? std::optional<io::RunDirectory>(directory) : std::nullopt);
     outputs.set_clock(
@@ -276,12 +277,16 @@ int run_pipeline_command(const RunOptions& options) {
         throw core::InputError({}, "--out",
                                "cannot create '" + options.out + "': " + error.message());
     }
+    if (root) {  // the files the solver and the profile stream write themselves
+      directory.expect("checkpoint.bin");
+      directory.expect("profiles.csv.part");
+    }
     MPI_Barrier(PETSC_COMM_WORLD);
     try {
       solve(*analysis, outputs, progress ? &*progress : nullptr, *c, options);
     } catch (const pipeline::PipelineAnalysis::BadOptions& e) {
       // Refused as the solver was built, before any output: the folder this run made goes.
-      if (root && !existed) std::filesystem::remove(options.out, error);
+      if (root && !existed) std::filesystem::remove_all(options.out, error);
       throw bad_petsc_options(*c, e);
     } catch (const pipeline::PipelineAnalysis::Interrupted& e) {
       if (progress) progress->finish();

@@ -136,6 +136,7 @@ int run_command(const RunOptions& options) {
     return core::report_failure(std::current_exception(), core::Phase::computation);
   }
   const io::RunDirectory directory(options.out);
+  directory.journal();  // a killed run's files stay listed (io::RunDirectory::journal)
   try {
     directory.write("history.csv", history);
     report::write_run_inputs(directory, *prepared);

@@ -1,5 +1,6 @@
 // RunDirectory: create-on-first-write, write to .name.tmp, then rename into place.
 #include "io/run_directory.hpp"
+#include "io/run_manifest.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -24,10 +25,27 @@ namespace fs = std::filesystem;
 }  // namespace
 
 RunDirectory::RunDirectory(std::filesystem::path directory)
-    : directory_(std::move(directory)), written_(std::make_shared<std::set<std::string>>()) {}
+    : directory_(std::move(directory)),
+      written_(std::make_shared<std::set<std::string>>()),
+      listed_(std::make_shared<std::set<std::string>>()),
+      journal_(std::make_shared<bool>(false)) {}
+
+void RunDirectory::list(const fs::path& relative) const {
+  if (!*journal_ || relative == kManifestName || !listed_->insert(relative.string()).second) return;
+  add_to_manifest(directory_, relative.string());
+}
 
 void RunDirectory::record(const std::string& name) const {
-  written_->insert(fs::path(name).lexically_normal().string());
+  const fs::path relative = fs::path(name).lexically_normal();
+  list(relative);
+  written_->insert(relative.string());
+}
+
+void RunDirectory::expect(const std::string& name) const {
+  std::error_code error;
+  fs::create_directories(directory_, error);
+  if (error) fail(directory_, "cannot create directory: " + error.message());
+  list(fs::path(name).lexically_normal());
 }
 
 std::set<std::string> RunDirectory::written() const { return *written_; }
@@ -53,6 +71,7 @@ void RunDirectory::write(const std::string& name, const std::string& content) co
       fail(target.parent_path(), "cannot create directory: " + error.message());
     }
   }
+  list(relative);  // in the manifest before the file exists
 
   {
     std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);

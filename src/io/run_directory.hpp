@@ -40,9 +40,21 @@ class RunDirectory {
   /// record), relative to the directory: what io::update_manifest lists.
   std::set<std::string> written() const;
 
+  /// From now on (for this object and its copies) every new name is listed in the directory's
+  /// manifest before its file is made: the manifest then holds the earlier run's files and this
+  /// run's so far, so a run killed outright (SIGKILL, power loss) leaves no file that the next
+  /// run's io::update_manifest does not know about. Runs that keep a manifest turn it on first.
+  void journal() const { *journal_ = true; }
+  /// Lists `name` in the manifest (when journalling) for a file another writer is about to make
+  /// (the solver's checkpoint, a streamed part file), without recording it as written.
+  void expect(const std::string& name) const;
+
  private:
+  void list(const std::filesystem::path& relative) const;  // journal one new name
   std::filesystem::path directory_;
   std::shared_ptr<std::set<std::string>> written_;
+  std::shared_ptr<std::set<std::string>> listed_;  // names this run journalled already
+  std::shared_ptr<bool> journal_;
 };
 
 }  // namespace aspi::io

@@ -32,6 +32,24 @@ std::set<std::string> read_manifest(const std::filesystem::path& directory) {
   return names;
 }
 
+namespace {
+
+void write_manifest(const std::filesystem::path& directory, const std::set<std::string>& owned) {
+  std::ostringstream text;
+  text << "# files written here by the last aspi run (a new run removes those it does not write "
+          "again)\n";
+  for (const std::string& name : owned) text << name << "\n";
+  RunDirectory(directory).write(kManifestName, text.str());
+}
+
+}  // namespace
+
+void add_to_manifest(const std::filesystem::path& directory, const std::string& name) {
+  if (!plain_relative(name)) return;
+  std::set<std::string> owned = read_manifest(directory);
+  if (owned.insert(name).second) write_manifest(directory, owned);
+}
+
 void update_manifest(const std::filesystem::path& directory, const std::set<std::string>& written,
                      bool continued) {
   std::set<std::string> owned = read_manifest(directory);
@@ -50,11 +68,7 @@ void update_manifest(const std::filesystem::path& directory, const std::set<std:
   }
   for (const std::string& name : written)
     if (plain_relative(name)) owned.insert(name);
-  std::ostringstream text;
-  text << "# files written here by the last aspi run (a new run removes those it does not write "
-          "again)\n";
-  for (const std::string& name : owned) text << name << "\n";
-  RunDirectory(directory).write(kManifestName, text.str());
+  write_manifest(directory, owned);
 }
 
 }  // namespace aspi::io

@@ -24,4 +24,8 @@ std::set<std::string> read_manifest(const std::filesystem::path& directory);
 void update_manifest(const std::filesystem::path& directory, const std::set<std::string>& written,
                      bool continued);
 
+/// Adds `name` to the manifest of `directory` (which must exist), keeping every name listed
+/// already: RunDirectory's journal, written atomically before the file itself.
+void add_to_manifest(const std::filesystem::path& directory, const std::string& name);
+
 }  // namespace aspi::io

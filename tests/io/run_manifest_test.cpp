@@ -1,5 +1,6 @@
 // Unit tests of io/run_manifest.hpp: a rerun removes the earlier run's files it does not write
-// again, a resumed run adds to the list, and files no manifest names are left alone.
+// again, a resumed run adds to the list, a journalling run lists each file before making it (so
+// a killed run's files are known to the next), and files no manifest names are left alone.
 #include "io/run_manifest.hpp"
 
 #include <gtest/gtest.h>
@@ -57,6 +58,40 @@ TEST_F(RunManifest, AResumedRunKeepsWhatTheInterruptedRunWrote) {
   update_manifest(dir_, resumed.written(), true);
   EXPECT_TRUE(fs::exists(dir_ / "vtu/step_0001.vtu"));
   EXPECT_EQ(read_manifest(dir_), (std::set<std::string>{"vtu/step_0001.vtu", "vtu/step_0002.vtu"}));
+}
+
+TEST_F(RunManifest, AKilledRunsFilesAreListedAsTheyAreMadeAndTheNextRunRemovesThem) {
+  const RunDirectory earlier(dir_);
+  earlier.write("summary.json", "{}\n");
+  earlier.write("profiles.csv", "a\n");
+  update_manifest(dir_, earlier.written(), false);
+
+  // A run killed outright: it never reaches update_manifest.
+  const RunDirectory killed(dir_);
+  killed.journal();
+  killed.write("vtu/step_0001.vtu", "v\n");
+  EXPECT_EQ(read_manifest(dir_),
+            (std::set<std::string>{"profiles.csv", "summary.json", "vtu/step_0001.vtu"}))
+      << "listed with the earlier run's files as soon as it was made";
+  killed.expect("checkpoint.bin");
+  std::ofstream(dir_ / "checkpoint.bin") << "solver's own write\n";
+  EXPECT_EQ(read_manifest(dir_).count("checkpoint.bin"), 1u);
+  EXPECT_EQ(killed.written().count("checkpoint.bin"), 0u) << "expected, not written by it";
+
+  const RunDirectory next(dir_);
+  next.journal();
+  next.write("summary.json", "{\"next\": true}\n");
+  update_manifest(dir_, next.written(), false);
+  EXPECT_FALSE(fs::exists(dir_ / "vtu")) << "the killed run's snapshot goes";
+  EXPECT_FALSE(fs::exists(dir_ / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(dir_ / "profiles.csv"));
+  EXPECT_EQ(read_manifest(dir_), (std::set<std::string>{"summary.json"}));
+}
+
+TEST_F(RunManifest, WithoutAJournalNothingIsListedBeforeTheEnd) {
+  const RunDirectory plain(dir_);
+  plain.write("summary.json", "{}\n");
+  EXPECT_FALSE(fs::exists(dir_ / kManifestName));
 }
 
 TEST_F(RunManifest, NamesOutsideTheDirectoryAreIgnored) {
