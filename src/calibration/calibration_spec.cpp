@@ -25,13 +25,14 @@ const io::InputSection& schema(const std::string& path) {
 
 /// `section`: the schema path of `m` ("dem.soil" or "dem.surface.material").
 void read_material(const io::InputNode& m, const std::string& section, dem::Material& out) {
-  schema(section).expect_keys(m);
-  out.density = m.quantity_or("density", dim::density, out.density);
-  out.kn_over_r = m.quantity_in("kn_over_r", dim::pressure, 0.0, 1e13, false, true);
-  out.ks_over_kn = m.number_or("ks_over_kn", out.ks_over_kn);
-  out.friction_angle = m.quantity_in("friction", dim::angle, 0.0, M_PI / 2, true, false);
-  out.rolling_stiffness = m.number_or("rolling_stiffness", out.rolling_stiffness);
-  out.rolling_strength = m.number_or("rolling_strength", out.rolling_strength);
+  const io::InputSection& keys = schema(section);
+  keys.expect_keys(m);
+  out.density = keys.read_or(m, "density", out.density);
+  out.kn_over_r = keys.read(m, "kn_over_r");
+  out.ks_over_kn = keys.read_or(m, "ks_over_kn", out.ks_over_kn);
+  out.friction_angle = keys.read(m, "friction");
+  out.rolling_stiffness = keys.read_or(m, "rolling_stiffness", out.rolling_stiffness);
+  out.rolling_strength = keys.read_or(m, "rolling_strength", out.rolling_strength);
   // No surface_tension here: the tests with suction set it from dem.capillary (scaling law),
   // and a dry test keeps the engine's default so that its content hash stays the stored one.
   try {
@@ -46,24 +47,25 @@ DemSettings read_dem(const io::InputNode& d) {
   DemSettings s;
   dem::DirectShearSpec& b = s.base;
   const io::InputNode g = d.at("specimen");
-  schema("dem.specimen").expect_keys(g);
-  b.length = g.quantity_in("length", dim::length, 0.0, 1.0, false, true);
-  b.width = g.quantity_in("width", dim::length, 0.0, 1.0, false, true);
-  b.height = g.quantity_in("height", dim::length, 0.0, 1.0, false, true);
-  b.d_min = g.quantity_in("d_min", dim::length, 0.0, 0.1, false, true);
-  b.d_max = g.quantity_in("d_max", dim::length, b.d_min, 0.1, true, true);
-  if (g.has("porosity")) b.porosity = g.number_in("porosity", 0.2, 0.9);
+  const io::InputSection& specimen = schema("dem.specimen");
+  specimen.expect_keys(g);
+  b.length = specimen.read(g, "length");
+  b.width = specimen.read(g, "width");
+  b.height = specimen.read(g, "height");
+  b.d_min = specimen.read(g, "d_min");
+  b.d_max = specimen.read_in(g, "d_max", {b.d_min, specimen.range("d_min").hi});
+  b.porosity = specimen.read_or(g, "porosity", b.porosity);
   b.soil.name = "soil";
   b.soil.friction_angle = 22.0 * M_PI / 180.0;
   b.soil.rolling_stiffness = 0.8;
   b.soil.rolling_strength = 0.8;
   read_material(d.at("soil"), "dem.soil", b.soil);
   const io::InputNode f = d.at("surface");
-  schema("dem.surface").expect_keys(f);
-  b.sphere_diameter = f.quantity_in("sphere_diameter", dim::length, 0.0, 0.1, false, true);
-  b.roughness = f.number_in("roughness", 0.0, 10.0, false, true);
-  if (f.has("across_spacing"))
-    b.across_spacing = f.quantity_in("across_spacing", dim::length, 0.0, 0.1, false, true);
+  const io::InputSection& surface = schema("dem.surface");
+  surface.expect_keys(f);
+  b.sphere_diameter = surface.read(f, "sphere_diameter");
+  b.roughness = surface.read(f, "roughness");
+  b.across_spacing = surface.read_or(f, "across_spacing", b.across_spacing);
   b.surface.name = "surface";
   b.surface.kn_over_r = 300e6;
   b.surface.friction_angle = 20.0 * M_PI / 180.0;
@@ -71,17 +73,19 @@ DemSettings read_dem(const io::InputNode& d) {
   b.surface.rolling_strength = 0.8;
   read_material(f.at("material"), "dem.surface.material", b.surface);
   if (auto l = d.find("loading")) {
-    schema("dem.loading").expect_keys(*l);
-    b.velocity = l->quantity_or("velocity", dim::velocity, b.velocity);
-    b.displacement = l->quantity_or("displacement", dim::length, b.displacement);
+    const io::InputSection& loading = schema("dem.loading");
+    loading.expect_keys(*l);
+    b.velocity = loading.read_or(*l, "velocity", b.velocity);
+    b.displacement = loading.read_or(*l, "displacement", b.displacement);
     if (!(b.velocity > 0.0)) l->fail("velocity", "must be > 0");
     if (!(b.displacement > 0.0)) l->fail("displacement", "must be > 0");
   }
   if (auto n = d.find("numerics")) {
-    schema("dem.numerics").expect_keys(*n);
-    b.damping = n->number_or("damping", b.damping);
-    b.gravity = n->quantity_or("gravity", dim::acceleration, b.gravity);
-    b.time_step_factor = n->number_or("time_step_factor", b.time_step_factor);
+    const io::InputSection& numerics = schema("dem.numerics");
+    numerics.expect_keys(*n);
+    b.damping = numerics.read_or(*n, "damping", b.damping);
+    b.gravity = numerics.read_or(*n, "gravity", b.gravity);
+    b.time_step_factor = numerics.read_or(*n, "time_step_factor", b.time_step_factor);
   }
   if (auto q = d.find("seeds")) {
     if (!q->is_sequence() || q->size() == 0) d.fail("seeds", "must be a list of integers");
@@ -93,41 +97,39 @@ DemSettings read_dem(const io::InputNode& d) {
     }
   }
   s.history_every = d.integer_or("history_every", 500);
-  if (d.has("length_scale")) s.length_scale = d.number_in("length_scale", 0.0, 1e4, false, true);
+  s.length_scale = schema("dem").read_or(d, "length_scale", s.length_scale);
   if (s.history_every < 1) d.fail("history_every", "must be >= 1");
   s.capillary.f_s = s.length_scale;
   if (auto c = d.find("capillary")) {
-    schema("dem.capillary").expect_keys(*c);
-    if (c->has("model")) schema("dem.capillary").choice(*c, "model");  // laplace_young only
-    if (c->has("surface_tension"))
-      s.capillary.surface_tension =
-          c->quantity_in("surface_tension", dim::surface_tension, 0.0, 10.0, false, true);
-    if (c->has("contact_angle"))
-      s.capillary.contact_angle =
-          c->quantity_in("contact_angle", dim::angle, 0.0, M_PI / 2, true, false);
-    if (c->has("f_s")) s.capillary.f_s = c->number_in("f_s", 0.0, 1e4, false, true);
+    const io::InputSection& capillary = schema("dem.capillary");
+    capillary.expect_keys(*c);
+    if (c->has("model")) capillary.choice(*c, "model");  // laplace_young only
+    s.capillary.surface_tension =
+        capillary.read_or(*c, "surface_tension", s.capillary.surface_tension);
+    s.capillary.contact_angle = capillary.read_or(*c, "contact_angle", s.capillary.contact_angle);
+    s.capillary.f_s = capillary.read_or(*c, "f_s", s.capillary.f_s);
   }
   return s;
 }
 
 VirtualTest read_test(const io::InputNode& t, const dem::DirectShearSpec& base) {
-  schema("tests[]").expect_keys(t);
+  const io::InputSection& keys = schema("tests[]");
+  keys.expect_keys(t);
   VirtualTest v;
   v.name = t.text("name");
-  v.sigma_n = t.quantity_in("normal_stress", dim::pressure, 0.0, 1e8, false, true);
-  v.cns = t.has("control") && schema("tests[]").choice(t, "control") == "cns";
-  if (v.cns) v.k_cns = t.quantity_in("cns_stiffness", dim::stiffness_per_area, 0.0, 1e13);
+  v.sigma_n = keys.read(t, "normal_stress");
+  v.cns = t.has("control") && keys.choice(t, "control") == "cns";
+  if (v.cns) v.k_cns = keys.read(t, "cns_stiffness");
   if (!v.cns && t.has("cns_stiffness")) t.fail("cns_stiffness", "only for control: cns");
-  v.roughness =
-      t.has("roughness") ? t.number_in("roughness", 0.0, 10.0, false, true) : base.roughness;
-  v.suction = t.quantity_or("suction", dim::pressure, 0.0);
+  v.roughness = keys.read_or(t, "roughness", base.roughness);
+  v.suction = keys.read_or(t, "suction", 0.0);
   if (!(v.suction >= 0.0 && v.suction <= 1e8)) t.fail("suction", "must be in [0, 100 MPa]");
-  v.displacement = t.quantity_or("displacement", dim::length, base.displacement);
+  v.displacement = keys.read_or(t, "displacement", base.displacement);
   if (!(v.displacement > 0.0)) t.fail("displacement", "must be > 0");
   v.cycles = t.integer_or("cycles", 0);
   if (v.cycles < 0) t.fail("cycles", "must be >= 0");
-  if (v.cycles > 0) v.amplitude = t.quantity_in("amplitude", dim::length, 0.0, 0.1, false, true);
-  v.weight = t.has("weight") ? t.number_in("weight", 0.0, 1e6) : 1.0;
+  if (v.cycles > 0) v.amplitude = keys.read(t, "amplitude");
+  v.weight = keys.read_or(t, "weight", 1.0);
   return v;
 }
 
@@ -147,12 +149,13 @@ FitParameter read_parameter(const io::InputNode& p) {
 }
 
 LabTarget read_lab_target(const io::InputNode& t) {
-  schema("fit.lab_targets[]").expect_keys(t);
+  const io::InputSection& keys = schema("fit.lab_targets[]");
+  keys.expect_keys(t);
   LabTarget l;
-  l.quantity = schema("fit.lab_targets[]").choice(t, "quantity");
-  l.sigma_n = t.quantity_in("normal_stress", dim::pressure, 0.0, 1e8, false, true);
-  l.value = t.quantity_in("value", dim::angle, 0.0, M_PI / 2, false, false);
-  l.weight = t.has("weight") ? t.number_in("weight", 0.0, 1e6) : 1.0;
+  l.quantity = keys.choice(t, "quantity");
+  l.sigma_n = keys.read(t, "normal_stress");
+  l.value = keys.read(t, "value");
+  l.weight = keys.read_or(t, "weight", 1.0);
   l.source = t.text_or("source", "");
   return l;
 }
@@ -173,7 +176,7 @@ PulloutTarget read_pullout_target(const io::InputNode& t) {
   if (p.quantity == "post_cyclic_factor" && !(pr.post_cyclic_displacement > 0.0))
     t.fail("quantity", "post_cyclic_factor needs a case with a post-cyclic pull");
   p.value = *v;
-  p.weight = t.has("weight") ? t.number_in("weight", 0.0, 1e6) : 1.0;
+  p.weight = schema("fit.pullout_targets[]").read_or(t, "weight", 1.0);
   return p;
 }
 
@@ -192,7 +195,7 @@ FitSettings read_fit(const io::InputNode& f) {
     auto weight = [&](const std::string& key, CurveWeight& w) {
       if (auto n = c->find(key)) {
         schema("fit.curves." + key).expect_keys(*n);
-        w.weight = n->number_in("weight", 0.0, 1e6);
+        w.weight = schema("fit.curves." + key).read(*n, "weight");
         if (n->has("compare"))
           w.shape_only = schema("fit.curves." + key).choice(*n, "compare") == "shape";
       }
@@ -217,7 +220,7 @@ FitSettings read_fit(const io::InputNode& f) {
   if (s.starts < 1 || s.starts > 50) f.fail("starts", "must be in [1, 50]");
   s.max_iterations = f.integer_or("max_iterations", s.max_iterations);
   if (s.max_iterations < 1) f.fail("max_iterations", "must be >= 1");
-  s.model_step = f.quantity_or("model_step", dim::length, s.model_step);
+  s.model_step = schema("fit").read_or(f, "model_step", s.model_step);
   if (!(s.model_step > 0.0 && s.model_step <= 1e-4)) f.fail("model_step", "must be in (0, 0.1 mm]");
   return s;
 }

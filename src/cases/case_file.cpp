@@ -2,52 +2,32 @@
 #include "cases/case_file.hpp"
 
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 
 #include "cases/case_file_schema.hpp"
-#include "core/constants.hpp"
-#include "core/dimension.hpp"
 #include "core/quantity.hpp"
 
 namespace aspi::cases {
 
-namespace dim = core::dim;
-
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A section of the case-file schema (case_file_schema.cpp): its keys and choices.
 const io::InputSection& schema(const std::string& path) {
   return element_case_schema().section(path);
 }
 
-/// An optional quantity checked against [lo, hi] (SI).
-std::optional<double> optional_quantity(const io::InputNode& node, const std::string& key,
-                                        const core::Dimension& dimension, double lo, double hi,
-                                        bool lo_inclusive = true, bool hi_inclusive = true) {
-  if (!node.has(key)) return std::nullopt;
-  return node.quantity_in(key, dimension, lo, hi, lo_inclusive, hi_inclusive);
-}
-
-std::optional<double> optional_number(const io::InputNode& node, const std::string& key, double lo,
-                                      double hi, bool lo_inclusive = true,
-                                      bool hi_inclusive = true) {
-  if (!node.has(key)) return std::nullopt;
-  return node.number_in(key, lo, hi, lo_inclusive, hi_inclusive);
-}
-
 /// Reads `protocol:`; `step` (m) is the displacement increment already read.
 drivers::ShearProtocol read_protocol(const io::InputNode& root, double step) {
   const io::InputNode p = root.at("protocol");
-  const std::string type = schema("protocol").choice(p, "type");
-  schema("protocol").expect_keys(p, type);
+  const io::InputSection& section = schema("protocol");
+  const std::string type = section.choice(p, "type");
+  section.expect_keys(p, type);
+  // The longest pull is also the limit of the protocol's whole travel (the section's note).
+  const double max_travel = section.range("displacement").hi;
   drivers::ShearProtocol protocol;
   if (type == "monotonic") {
-    protocol.monotonic_displacement =
-        p.quantity_in("displacement", dim::length, 0.0, kMaxProtocolTravel, false, true);
+    protocol.monotonic_displacement = section.read(p, "displacement");
     if (protocol.monotonic_displacement < step)
       p.fail("displacement", "must be at least one step (" + core::format_quantity(step, "mm") +
                                  "); got " + p.text("displacement"));
@@ -55,10 +35,9 @@ drivers::ShearProtocol read_protocol(const io::InputNode& root, double step) {
   }
   protocol.cycles = p.integer("cycles");
   if (protocol.cycles < 0) p.fail("cycles", "must be an integer >= 0; got " + p.text("cycles"));
-  protocol.amplitude = p.quantity_in("amplitude", dim::length, 0.0, kInf, true, true);
-  if (p.has("post_cyclic_displacement"))
-    protocol.post_cyclic_displacement = p.quantity_in("post_cyclic_displacement", dim::length, 0.0,
-                                                      kMaxProtocolTravel, false, true);
+  protocol.amplitude = section.read(p, "amplitude");
+  protocol.post_cyclic_displacement =
+      section.read_or(p, "post_cyclic_displacement", protocol.post_cyclic_displacement);
   if (protocol.cycles == 0) {
     // No cycles: the protocol is the post-cyclic pull alone (a monotonic test).
     if (protocol.post_cyclic_displacement <= 0.0)
@@ -71,19 +50,19 @@ drivers::ShearProtocol read_protocol(const io::InputNode& root, double step) {
     return protocol;
   }
   // "More cycles than fit the displacement protocol": a cycle needs travel (A > 0) and all of
-  // them together must stay within kMaxProtocolTravel.
+  // them together must stay within max_travel.
   if (protocol.amplitude <= 0.0)
     p.fail("cycles", std::to_string(protocol.cycles) +
                          " cycles do not fit a displacement protocol of amplitude " +
                          p.text("amplitude") + " (the amplitude must be > 0)");
   const double travel =
       4.0 * protocol.amplitude * protocol.cycles + protocol.post_cyclic_displacement;
-  if (travel > kMaxProtocolTravel)
-    p.fail("cycles",
-           std::to_string(protocol.cycles) + " cycles of amplitude " + p.text("amplitude") +
-               " do not fit the displacement protocol: total travel " +
-               "4*A*cycles + post-cyclic = " + core::format_quantity(travel, "m", 4) +
-               " exceeds the limit of " + core::format_quantity(kMaxProtocolTravel, "m") + "");
+  if (travel > max_travel)
+    p.fail("cycles", std::to_string(protocol.cycles) + " cycles of amplitude " +
+                         p.text("amplitude") +
+                         " do not fit the displacement protocol: total travel " +
+                         "4*A*cycles + post-cyclic = " + core::format_quantity(travel, "m", 4) +
+                         " exceeds the limit of " + core::format_quantity(max_travel, "m") + "");
   if (protocol.amplitude < step)
     p.fail("amplitude", "must be at least one step (" + core::format_quantity(step, "mm") +
                             "); got " + p.text("amplitude"));
@@ -92,13 +71,13 @@ drivers::ShearProtocol read_protocol(const io::InputNode& root, double step) {
 
 drivers::PipeGeometry read_pipe(const io::InputNode& root) {
   const io::InputNode p = root.at("pipe");
-  schema("pipe").expect_keys(p);
+  const io::InputSection& section = schema("pipe");
+  section.expect_keys(p);
   drivers::PipeGeometry pipe;
-  pipe.D = p.quantity_in("diameter", dim::length, 0.0, 10.0, false, true);
-  pipe.wall = p.quantity_in("wall_thickness", dim::length, 0.0, 0.5 * pipe.D, false, false);
-  pipe.density = p.quantity_in("density", dim::density, 0.0, 1e5, false, true);
-  pipe.contents_weight =
-      optional_quantity(p, "contents_weight", dim::force_per_length, 0.0, kInf).value_or(0.0);
+  pipe.D = section.read(p, "diameter");
+  pipe.wall = section.read_in(p, "wall_thickness", {0.0, 0.5 * pipe.D, false, false});
+  pipe.density = section.read(p, "density");
+  pipe.contents_weight = section.read_or(p, "contents_weight", 0.0);
   return pipe;
 }
 
@@ -107,23 +86,20 @@ MeasuredResults read_measured(const io::InputNode& root, CaseKind kind) {
   const auto node = root.find("measured");
   if (!node) return m;
   const io::InputNode& n = *node;
-  schema("measured").expect_keys(n, case_kind_name(kind));
-  m.peak_resistance =
-      optional_quantity(n, "peak_resistance", dim::force_per_length, 0.0, kInf, false);
-  m.critical_displacement =
-      optional_quantity(n, "critical_displacement", dim::length, 0.0, 1.0, false);
-  m.peak_displacement = optional_quantity(n, "peak_displacement", dim::length, 0.0, 1.0, false);
-  m.residual_resistance =
-      optional_quantity(n, "residual_resistance", dim::force_per_length, 0.0, kInf);
-  m.degradation_factor = optional_number(n, "degradation_factor", 0.0, 10.0, false);
-  m.post_cyclic_factor = optional_number(n, "post_cyclic_factor", 0.0, 10.0, false);
-  m.settlement = optional_quantity(n, "settlement", dim::length, -1.0, 1.0);
-  m.dgamma = optional_quantity(n, "dgamma", dim::unit_weight, -1e5, 1e5);
-  m.psi_max = optional_quantity(n, "psi_max", dim::angle, 0.0, core::pi / 2, true, false);
-  m.degree_of_saturation = optional_number(n, "degree_of_saturation", 0.0, 1.0);
-  m.peak_shear_stress = optional_quantity(n, "peak_shear_stress", dim::pressure, 0.0, kInf, false);
-  m.peak_friction_angle =
-      optional_quantity(n, "peak_friction_angle", dim::angle, 0.0, core::pi / 2, false, false);
+  const io::InputSection& section = schema("measured");
+  section.expect_keys(n, case_kind_name(kind));
+  m.peak_resistance = section.read_optional(n, "peak_resistance");
+  m.critical_displacement = section.read_optional(n, "critical_displacement");
+  m.peak_displacement = section.read_optional(n, "peak_displacement");
+  m.residual_resistance = section.read_optional(n, "residual_resistance");
+  m.degradation_factor = section.read_optional(n, "degradation_factor");
+  m.post_cyclic_factor = section.read_optional(n, "post_cyclic_factor");
+  m.settlement = section.read_optional(n, "settlement");
+  m.dgamma = section.read_optional(n, "dgamma");
+  m.psi_max = section.read_optional(n, "psi_max");
+  m.degree_of_saturation = section.read_optional(n, "degree_of_saturation");
+  m.peak_shear_stress = section.read_optional(n, "peak_shear_stress");
+  m.peak_friction_angle = section.read_optional(n, "peak_friction_angle");
   return m;
 }
 
@@ -157,8 +133,7 @@ CaseDefinition read_case(const io::InputNode& root) {
   c.kind = kind == "pullout" ? CaseKind::pullout : CaseKind::direct_shear;
   schema("").expect_keys(root, kind);
   c.title = root.text("title");
-  c.step = root.has("step") ? root.quantity_in("step", dim::length, 0.0, kMaxStep, false, true)
-                            : kDefaultStep;
+  c.step = schema("").read_or(root, "step", kDefaultStep);
 
   // Everything of the case itself first, so that a typo there is reported before the (slower)
   // interface model is read and calibrated.
@@ -168,17 +143,17 @@ CaseDefinition read_case(const io::InputNode& root) {
     if (pipe.has("ala_coating")) c.ala_coating = schema("pipe").choice(pipe, "ala_coating");
     const io::InputNode box = root.at("box");
     schema("box").expect_keys(box);
-    c.nominal_pressure = box.quantity_in("nominal_pressure", dim::pressure, 0.0, 1e8, false, true);
+    c.nominal_pressure = schema("box").read(box, "nominal_pressure");
   } else {
     const io::InputNode normal = root.at("normal");
-    const std::string type = schema("normal").choice(normal, "type");
-    schema("normal").expect_keys(normal, type);
-    c.normal_stress = normal.quantity_in("stress", dim::pressure, 0.0, 1e8, false, true);
-    c.normal = type == "cns" ? interface::NormalCondition::cns(normal.quantity_in(
-                                   "stiffness", dim::stiffness_per_area, 0.0, 1e15, false, true))
+    const io::InputSection& section = schema("normal");
+    const std::string type = section.choice(normal, "type");
+    section.expect_keys(normal, type);
+    c.normal_stress = section.read(normal, "stress");
+    c.normal = type == "cns" ? interface::NormalCondition::cns(section.read(normal, "stiffness"))
                              : interface::NormalCondition::cnl();
   }
-  c.suction = root.has("suction") ? root.quantity_in("suction", dim::pressure, 0.0, 1e8) : 0.0;
+  c.suction = schema("").read_or(root, "suction", 0.0);
   c.protocol = read_protocol(root, c.step);
   check_step_count(root, c.protocol, c.step);
   c.measured = read_measured(root, c.kind);

@@ -22,17 +22,6 @@ enum class CaseKind {
 /// Name of a case kind as written in the file ("pullout", "direct_shear").
 const char* case_kind_name(CaseKind kind);
 
-/// Largest total slip a displacement protocol may travel (m): 4*A per two-way cycle
-/// (0 -> +A -> -A -> 0) plus the post-cyclic pull, or the monotonic displacement. 2 m is more
-/// than twice the longest protocol of the thesis programme (R-34-A10: 0.82 m; the test box is
-/// 1 m long); a protocol beyond it is taken for a unit slip ("20 m" for "20 mm") or for more
-/// cycles than fit the displacement protocol.
-inline constexpr double kMaxProtocolTravel = 2.0;
-
-/// Largest displacement increment a case may ask for (m): 0.1 mm keeps the Audibert-Nyman
-/// u_c of the smoothest surface (0.77 mm) resolved by several steps.
-inline constexpr double kMaxStep = 1e-4;
-
 /// Default displacement increment (m).
 inline constexpr double kDefaultStep = 1e-5;
 
@@ -62,7 +51,8 @@ struct CaseDefinition {
   drivers::InterfaceDefinition interface;  ///< the interface model (soil, surface, CNS constants)
   double suction = 0.0;             ///< matric suction s around the pipe / in the box (Pa), >= 0
   drivers::ShearProtocol protocol;  ///< displacement protocol (m)
-  double step = kDefaultStep;       ///< nominal displacement increment (m), (0, kMaxStep]
+  double step =
+      kDefaultStep;  ///< nominal displacement increment (m), (0, 0.1 mm] (the schema's `step`)
 
   // --- pullout -------------------------------------------------------------------------------
   drivers::PipeGeometry pipe;  ///< diameter, wall, density, contents (SI)
@@ -83,8 +73,8 @@ struct CaseDefinition {
 /// - box.nominal_pressure > 0; suction >= 0, and > 0 only for a soil with a retention curve;
 /// - protocol: displacements > 0; cycles an integer >= 0; a cyclic protocol with cycles > 0 needs
 ///   an amplitude > 0 and a total travel 4*A*cycles + post_cyclic_displacement of at most
-///   kMaxProtocolTravel ("more cycles than fit the displacement protocol"), and the amplitude
-///   must be at least one step;
+///   the bound of protocol.displacement, 2 m ("more cycles than fit the displacement protocol"),
+///   and the amplitude must be at least one step;
 /// - step in (0, 0.1 mm];
 /// - measured: positive resistances and displacements, factors > 0, psi_max in [0, 90) deg,
 ///   degree_of_saturation in [0, 1].

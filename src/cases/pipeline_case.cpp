@@ -38,8 +38,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxElements = 1e6;
-constexpr double kMaxPhi = 45.0 * core::pi / 180.0;  // range of the ALA transverse charts
-constexpr double kMaxUndrainedStrength = 230e3;      // ALA alpha(c_u) reaches 0 near 234 kPa
 
 // Mobilisation of the ALA uplift spring as a fraction of H: dense sand and stiff clay.
 constexpr double kUpliftFractionGranular = 0.01;
@@ -97,7 +95,7 @@ pipeline::SpringFactory read_transverse(const io::InputNode& zone, const std::st
   law = section.choice(n, "law");
   section.expect_keys(n, law);
   if (law == "linear") {
-    return linear_factory(n.quantity_in("stiffness", dim::pressure, 0.0, 1e13, false, true));
+    return linear_factory(section.read(n, "stiffness"));
   }
   if (!soil.has_phi && !(soil.c_u > 0.0))
     zone.fail(key, "ala_bilinear needs the zone's friction_angle or undrained_strength");
@@ -129,15 +127,15 @@ pipeline::SpringFactory read_transverse(const io::InputNode& zone, const std::st
 
 ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, PipelineSoilZone& out,
                         ModelCache& cache) {
-  schema("soil_zones[]").expect_keys(zone);
+  const io::InputSection& section = schema("soil_zones[]");
+  section.expect_keys(zone);
   const double D = pipe.properties.D;
   ZoneSoil soil;
-  soil.H = zone.quantity_in("cover", dim::length, 0.0, 1e3, false, true);
-  soil.gamma = zone.quantity_in("unit_weight", dim::unit_weight, 0.0, 1e5, false, true);
+  soil.H = section.read(zone, "cover");
+  soil.gamma = section.read(zone, "unit_weight");
   soil.has_phi = zone.has("friction_angle");
-  if (soil.has_phi) soil.phi = zone.quantity_in("friction_angle", dim::angle, 0.0, kMaxPhi);
-  if (zone.has("undrained_strength"))
-    soil.c_u = zone.quantity_in("undrained_strength", dim::pressure, 0.0, kMaxUndrainedStrength);
+  if (soil.has_phi) soil.phi = section.read(zone, "friction_angle");
+  if (zone.has("undrained_strength")) soil.c_u = section.read(zone, "undrained_strength");
   out.cover = soil.H;
   out.unit_weight = soil.gamma;
   const double sigma_c = soil.gamma * soil.H;  // vertical stress at the centreline
@@ -154,7 +152,7 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     guidelines::Ala2001AxialInput in{};
     in.D = D;
     in.sigma_c = sigma_c;
-    in.K0 = a.has("K0") ? a.number_in("K0", 0.0, 5.0, false, true) : 1.0 - std::sin(soil.phi);
+    in.K0 = axial.read_or(a, "K0", 1.0 - std::sin(soil.phi));
     in.phi = soil.phi;
     in.f = guidelines::coating_factor(axial.choice(a, "coating"));
     in.c_u = soil.c_u;
@@ -163,10 +161,10 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     return T_u;
   };
   if (out.axial_law == "linear") {
-    f.axial = linear_factory(a.quantity_in("stiffness", dim::pressure, 0.0, 1e13, false, true));
+    f.axial = linear_factory(axial.read(a, "stiffness"));
   } else if (out.axial_law == "ala_bilinear") {
     const double T_u = ala_T_u();
-    const double slip = a.quantity_in("slip_displacement", dim::length, 0.0, 1.0, false, true);
+    const double slip = axial.read(a, "slip_displacement");
     out.axial_capacity = T_u;
     f.axial = bilinear_factory(T_u, slip, T_u);
   } else if (out.axial_law == "tz_simple1") {
@@ -181,17 +179,16 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
       if (a.has("coating") || a.has("K0"))
         a.fail(a.has("coating") ? "coating" : "K0",
                "give either t_ult or the ALA coating (and K0), not both");
-      b.t_ult = a.quantity_in("t_ult", dim::force_per_length, 0.0, 1e9, false, true);
+      b.t_ult = axial.read(a, "t_ult");
     } else {
       if (!a.has("coating")) a.fail("", "tz_simple1 needs t_ult or the ALA coating that sets T_u");
       b.t_ult = ala_T_u();
     }
-    b.z50 = a.quantity_in("z50", dim::length, 0.0, 1.0, false, true);
+    b.z50 = axial.read(a, "z50");
     out.axial_capacity = b.t_ult;
     f.axial = [b](double) { return std::make_unique<pipeline::TzSimple1Spring>(b); };
   } else {
-    const double suction =
-        a.has("suction") ? a.quantity_in("suction", dim::pressure, 0.0, 1e8) : 0.0;
+    const double suction = axial.read_or(a, "suction", 0.0);
     const std::string key = a.path("model").lexically_normal().string();
     auto it = cache.find(key);
     if (it == cache.end()) {
@@ -211,15 +208,11 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     // committed tangent for increments below 1 nm.
     // Bounded below so that a node's slip takes at most 1e5 substeps per metre once the
     // substeps have grown (a 1e-12 m max_substep would take 1e12).
-    section.min_substep =
-        a.has("min_substep") ? a.quantity_in("min_substep", dim::length, 1e-7, 1e-2) : 1e-5;
-    section.max_substep = a.has("max_substep")
-                              ? a.quantity_in("max_substep", dim::length, 1e-5, 0.1)
-                              : std::max(2e-3, section.min_substep);
+    section.min_substep = axial.read_or(a, "min_substep", 1e-5);
+    section.max_substep = axial.read_or(a, "max_substep", std::max(2e-3, section.min_substep));
     if (section.max_substep < section.min_substep)
       a.fail("max_substep", "must be at least min_substep");
-    section.substep_tolerance =
-        a.has("substep_tolerance") ? a.number_in("substep_tolerance", 0.0, 0.1, false, true) : 2e-3;
+    section.substep_tolerance = axial.read_or(a, "substep_tolerance", 2e-3);
     section.linear_slip = 1e-9;
     std::shared_ptr<const interface::InterfaceModel> model = it->second.second;
     out.interface_model = def.name;
@@ -264,8 +257,7 @@ void read_end(const io::InputNode& ends, const std::string& key, std::array<bool
       continue;
     }
     fixed[c] = true;
-    prescribed[c] = c < 3 ? n.quantity_in(dofs[c], dim::length, -100.0, 100.0)
-                          : n.quantity_in(dofs[c], dim::angle, -1.0, 1.0);
+    prescribed[c] = schema("ends." + key).read(n, dofs[c]);
   }
 }
 
@@ -303,7 +295,7 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   s.fibres = pipe.fibres;
   read_alignment(root, s);                         // alignment: and geometry: (pipeline_case_pipe)
   s.length = read_pipe_length(root, s.alignment);  // length: or the alignment's
-  c.element_size = root.quantity_in("element_size", dim::length, 0.0, s.length, false, true);
+  c.element_size = schema("").read_in(root, "element_size", {0.0, s.length, false, true});
   const double n = std::round(s.length / c.element_size);
   if (n > kMaxElements)
     root.fail("element_size", "gives " + core::format_number(n, 3) + " elements; at most " +
@@ -328,7 +320,7 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
     const io::InputNode z = zones[i];
     if (!z.is_map()) z.fail("", "a soil zone must be a mapping");
     PipelineSoilZone zone;
-    zone.from = z.quantity_in("from", dim::length, 0.0, s.length, true, false);
+    zone.from = schema("soil_zones[]").read_in(z, "from", {0.0, s.length, true, false});
     if (i == 0 && zone.from != 0.0)
       z.fail("from", "the first zone must start at 0 m; got " + z.text("from"));
     if (i > 0 && !(zone.from > c.zones.back().from))

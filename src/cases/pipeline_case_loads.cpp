@@ -34,8 +34,9 @@ int direction_of(const io::InputNode& n, const std::vector<std::string>& allowed
 /// `start` and `length` (or `width`) of a zone inside the pipe.
 void read_zone_extent(const io::InputNode& n, const std::string& extent, double length,
                       pipeline::GroundPattern& g) {
-  g.x_start = n.quantity_in("start", dim::length, 0.0, length, true, false);
-  const double l = n.quantity_in(extent, dim::length, 0.0, length, false, true);
+  const io::InputSection& section = schema("loads.ground_movement");
+  g.x_start = section.read_in(n, "start", {0.0, length, true, false});
+  const double l = section.read_in(n, extent, {0.0, length, false, true});
   g.x_end = g.x_start + l;
   if (g.x_end > length * (1.0 + 1e-12))
     n.fail(extent, "the zone ends at " + core::format_quantity(g.x_end, "m") +
@@ -119,14 +120,13 @@ pipeline::GroundPattern read_pattern(const io::InputNode& n, double length) {
     g.x_start = n.quantity_in("chainage", dim::length, 0.0, length, false, false);
     g.delta = read_displacement(n, "displacement");
   } else if (type == "fault_crossing") {
+    const io::InputSection& section = schema("loads.ground_movement");
     g.kind = Kind::fault;
     g.x_start = n.quantity_in("chainage", dim::length, 0.0, length, false, false);
-    g.delta = n.quantity_in("offset", dim::length, -100.0, 100.0);
-    g.angle = n.quantity_in("crossing_angle", dim::angle, 0.0, M_PI, false, false);
-    g.width = n.quantity_in("width", dim::length, 0.0, length, false, true);
-    g.vertical = n.has("vertical_offset")
-                     ? n.quantity_in("vertical_offset", dim::length, -100.0, 100.0)
-                     : 0.0;
+    g.delta = section.read(n, "offset");
+    g.angle = section.read(n, "crossing_angle");
+    g.width = section.read_in(n, "width", {0.0, length, false, true});
+    g.vertical = section.read_or(n, "vertical_offset", 0.0);
     if (g.delta == 0.0 && g.vertical == 0.0)
       n.fail("offset", "the fault needs an offset (or a vertical_offset) other than 0");
     if (g.x_start - 0.5 * g.width < 0.0 || g.x_start + 0.5 * g.width > length * (1.0 + 1e-12))
@@ -249,29 +249,24 @@ void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
   std::vector<pipeline::LoadStage> more;
   if (h.has("cycles")) {
     const io::InputNode c = h.at("cycles");
-    schema("loads.history.cycles").expect_keys(c);
+    const io::InputSection& section = schema("loads.history.cycles");
+    section.expect_keys(c);
     pipeline::ThermalCycles tc;
     tc.count = c.integer("count");
     if (tc.count < 1 || tc.count > 1000000)
       c.fail("count", "must be an integer in [1, 1000000]; got " + c.text("count"));
-    tc.dT_low = c.has("temperature_low")
-                    ? c.quantity_in("temperature_low", dim::temperature_difference, -500.0, 500.0)
-                    : 0.0;
-    tc.dT_high = c.quantity_in("temperature_high", dim::temperature_difference, -500.0, 500.0);
+    tc.dT_low = section.read_or(c, "temperature_low", 0.0);
+    tc.dT_high = section.read(c, "temperature_high");
     if (!(tc.dT_high > tc.dT_low))
       c.fail("temperature_high",
              "must be above temperature_low (" + core::format_quantity(tc.dT_low, "K") + ")");
     if (c.has("pressure")) {
       if (c.has("pressure_low") || c.has("pressure_high"))
         c.fail("pressure", "give either pressure or pressure_low and pressure_high");
-      tc.pressure_low = tc.pressure_high = c.quantity_in("pressure", dim::pressure, 0.0, 1e9);
+      tc.pressure_low = tc.pressure_high = section.read(c, "pressure");
     } else {
-      tc.pressure_low = c.has("pressure_low")
-                            ? c.quantity_in("pressure_low", dim::pressure, 0.0, 1e9)
-                            : previous.pressure;
-      tc.pressure_high = c.has("pressure_high")
-                             ? c.quantity_in("pressure_high", dim::pressure, 0.0, 1e9)
-                             : tc.pressure_low;
+      tc.pressure_low = section.read_or(c, "pressure_low", previous.pressure);
+      tc.pressure_high = section.read_or(c, "pressure_high", tc.pressure_low);
     }
     auto steps = [&](const char* key, int lo, int fallback) {
       const int v = c.integer_or(key, fallback);
@@ -330,19 +325,19 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
     for (std::size_t i = 0; i < list.size(); ++i) {
       const io::InputNode s = list[i];
       if (!s.is_map()) list[i].fail("", "a load stage must be a mapping");
-      schema("loads.stages[]").expect_keys(s);
+      const io::InputSection& section = schema("loads.stages[]");
+      section.expect_keys(s);
       if (!s.has("temperature_change") && !s.has("pressure") && !s.has("ground_factor"))
         s.fail("", "a load stage needs temperature_change, pressure or ground_factor");
       pipeline::LoadStage stage = previous;
       stage.name = s.text_or("name", "stage " + std::to_string(i + 1));
-      if (s.has("temperature_change"))
-        stage.dT = s.quantity_in("temperature_change", dim::temperature_difference, -500.0, 500.0);
-      if (s.has("pressure")) stage.pressure = s.quantity_in("pressure", dim::pressure, 0.0, 1e9);
+      if (s.has("temperature_change")) stage.dT = section.read(s, "temperature_change");
+      if (s.has("pressure")) stage.pressure = section.read(s, "pressure");
       if (s.has("ground_factor")) {
         if (ground.empty() && !moves_ends)
           s.fail("ground_factor",
                  "there is no loads.ground_movement nor prescribed end movement (ends:) to scale");
-        stage.ground_factor = s.number_in("ground_factor", -10.0, 10.0);
+        stage.ground_factor = section.read(s, "ground_factor");
       }
       stage.steps = s.integer_or("steps", 10);
       if (stage.steps < 1 || stage.steps > 100000)

@@ -74,22 +74,21 @@ const std::vector<std::string>& OutputSchedule::names() {
 PipelineOutputOptions read_pipeline_outputs(const io::InputNode& root) {
   PipelineOutputOptions o;
   if (const auto out = root.find("output")) {
-    pipeline_case_schema().section("output").expect_keys(*out);
+    const io::InputSection& section = pipeline_case_schema().section("output");
+    section.expect_keys(*out);
     o.profiles = read_schedule(*out, "profiles");
     o.vtu = read_schedule(*out, "vtu");
-    if (out->has("ratcheting_ratio"))
-      o.cyclic.ratio = out->number_in("ratcheting_ratio", 0.0, 1.0, false, true);
-    if (out->has("ratcheting_floor"))
-      o.cyclic.floor = out->quantity_in("ratcheting_floor", core::dim::length, 0.0, 1.0);
+    o.cyclic.ratio = section.read_or(*out, "ratcheting_ratio", o.cyclic.ratio);
+    o.cyclic.floor = section.read_or(*out, "ratcheting_floor", o.cyclic.floor);
   }
   if (const auto lim = root.find("strain_limits")) {
-    pipeline_case_schema().section("strain_limits").expect_keys(*lim);
+    const io::InputSection& section = pipeline_case_schema().section("strain_limits");
+    section.expect_keys(*lim);
     if (lim->has("tensile")) o.strain_limits.tensile = read_strain(*lim, "tensile");
     if (lim->has("compressive") && lim->text("compressive") != "csa_z662")
       o.strain_limits.compressive = read_strain(*lim, "compressive");
     if (lim->has("yield_strength"))
-      o.strain_limits.yield_strength =
-          lim->quantity_in("yield_strength", core::dim::pressure, 0.0, 1e10, false, true);
+      o.strain_limits.yield_strength = section.read(*lim, "yield_strength");
   }
   return o;
 }

@@ -39,16 +39,17 @@ pipeline::SteelLaw read_steel(const io::InputNode& p, const pipeline::PipeProper
     steel.kind = pipeline::SteelLaw::Kind::ramberg_osgood;
   }
   // Yield is the stress at 0.5 % total strain, so it must lie below E * 0.5 %.
-  steel.sigma_y = st.quantity_in("yield_strength", dim::pressure, 0.0, 0.005 * pp.E, false, false);
-  steel.sigma_u = st.quantity_in("ultimate_strength", dim::pressure, steel.sigma_y, kInf);
+  const io::InputSection& sec = schema("pipe.steel");
+  steel.sigma_y = sec.read_in(st, "yield_strength", {0.0, 0.005 * pp.E, false, false});
+  steel.sigma_u = sec.read_in(st, "ultimate_strength", {steel.sigma_y, kInf});
   if (steel.kind == pipeline::SteelLaw::Kind::bilinear) {
     steel.eps_u = st.has("uniform_strain")
-                      ? st.number_in("uniform_strain", steel.sigma_y / pp.E, 1.0, false, true)
+                      ? sec.read_in(st, "uniform_strain", {steel.sigma_y / pp.E, 1.0, false, true})
                       : 0.05;
     if (!(steel.eps_u > steel.sigma_y / pp.E))
       st.fail("uniform_strain", "must exceed the yield strain yield_strength / youngs_modulus");
   } else {
-    steel.n = st.number_in("exponent", 1.0, 1000.0, false, true);
+    steel.n = sec.read(st, "exponent");
   }
   if (st.has("fibres")) {
     fibres = st.integer("fibres");
@@ -70,10 +71,11 @@ pipeline::AlignmentVertex read_vertex(const io::InputNode& v, bool interior) {
   if (!v.is_map())
     v.fail("", "a vertex is [x, y, z] with units (e.g. [0 m, 0 m, -1.2 m]) or {x: , y: , z: }");
   schema("alignment[]").expect_keys(v, interior ? "interior" : "");
-  out.x = v.quantity("x", dim::length);
-  out.y = v.quantity("y", dim::length);
-  out.z = v.quantity("z", dim::length);
-  if (v.has("bend_radius")) out.bend_radius = v.quantity_in("bend_radius", dim::length, 0.0, kInf);
+  const io::InputSection& sec = schema("alignment[]");
+  out.x = sec.read(v, "x");
+  out.y = sec.read(v, "y");
+  out.z = sec.read(v, "z");
+  if (v.has("bend_radius")) out.bend_radius = sec.read(v, "bend_radius");
   return out;
 }
 
@@ -81,20 +83,19 @@ pipeline::AlignmentVertex read_vertex(const io::InputNode& v, bool interior) {
 
 PipeInput read_pipe(const io::InputNode& root) {
   const io::InputNode p = root.at("pipe");
-  schema("pipe").expect_keys(p);
+  const io::InputSection& sec = schema("pipe");
+  sec.expect_keys(p);
   PipeInput pipe;
   pipeline::PipeProperties& pp = pipe.properties;
-  pp.D = p.quantity_in("diameter", dim::length, 0.0, 10.0, false, true);
-  pp.t = p.quantity_in("wall_thickness", dim::length, 0.0, 0.5 * pp.D, false, false);
-  pp.E = p.quantity_in("youngs_modulus", dim::pressure, 0.0, 1e13, false, true);
-  pp.nu = p.number_in("poisson_ratio", 0.0, 0.5, true, false);
-  pp.alpha = p.quantity_in("thermal_expansion", dim::inverse_temperature, 0.0, 1e-3);
+  pp.D = sec.read(p, "diameter");
+  pp.t = sec.read_in(p, "wall_thickness", {0.0, 0.5 * pp.D, false, false});
+  pp.E = sec.read(p, "youngs_modulus");
+  pp.nu = sec.read(p, "poisson_ratio");
+  pp.alpha = sec.read(p, "thermal_expansion");
   pipe.geometry.D = pp.D;
   pipe.geometry.wall = pp.t;
-  pipe.geometry.density = p.quantity_in("density", dim::density, 0.0, 1e5, false, true);
-  pipe.geometry.contents_weight =
-      p.has("contents_weight") ? p.quantity_in("contents_weight", dim::force_per_length, 0.0, kInf)
-                               : 0.0;
+  pipe.geometry.density = sec.read(p, "density");
+  pipe.geometry.contents_weight = sec.read_or(p, "contents_weight", 0.0);
   pipe.steel = read_steel(p, pp, pipe.fibres);
   return pipe;
 }
@@ -124,7 +125,7 @@ void read_alignment(const io::InputNode& root, pipeline::PipelineSetup& s) {
 
 double read_pipe_length(const io::InputNode& root, const pipeline::Alignment& alignment) {
   if (!root.has("length") && !alignment.empty()) return alignment.length();
-  const double length = root.quantity_in("length", dim::length, 0.0, 1e7, false, true);
+  const double length = schema("").read(root, "length");
   if (!alignment.empty() && std::abs(length - alignment.length()) > 1e-3)
     root.fail("length", "differs from the alignment's path length " +
                             std::to_string(alignment.length()) +

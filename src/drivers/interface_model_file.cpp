@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
-#include "core/dimension.hpp"
 #include "drivers/direct_shear.hpp"
 #include "drivers/model_file_schema.hpp"
 #include "interface/cns_interface_model.hpp"
@@ -15,47 +13,49 @@
 
 namespace aspi::drivers {
 
-namespace dim = core::dim;
-
 SoilProperties read_soil(const io::InputNode& node) {
   const io::InputSchema& schema = soil_model_schema();
-  schema.section("").expect_keys(node);
+  const io::InputSection& root = schema.section("");
+  root.expect_keys(node);
   SoilProperties s;
   s.name = node.text("name");
-  s.d50 = node.quantity_in("d50", dim::length, 1e-7, 0.1, false, true);
-  s.e_max = node.number_in("e_max", 0.0, 5.0, false, true);
-  s.e_min = node.number_in("e_min", 0.0, s.e_max, false, false);
+  s.d50 = root.read(node, "d50");
+  s.e_max = root.read(node, "e_max");
+  s.e_min = root.read_in(node, "e_min", {0.0, s.e_max, false, false});
   if (node.has("void_ratio")) {
-    s.e_0 = node.number_in("void_ratio", s.e_min, s.e_max, false, true);
+    s.e_0 = root.read_in(node, "void_ratio", {s.e_min, s.e_max, false, true});
   } else {
-    const double I_D = node.number_in("relative_density", 0.0, 1.0, true, true);
+    const double I_D = root.read(node, "relative_density");
     s.e_0 = s.e_max - I_D * (s.e_max - s.e_min);
     if (!(s.e_0 > s.e_min)) node.fail("relative_density", "must be below 1 so that e_0 > e_min");
   }
-  s.unit_weight = node.quantity_in("unit_weight", dim::unit_weight, 1e3, 3e4, false, true);
-  s.phi_peak = node.quantity_in("phi_peak", dim::angle, 0.0, M_PI / 2, false, false);
-  s.phi_cs = node.quantity_in("phi_cs", dim::angle, 0.0, s.phi_peak, false, true);
-  s.K0 = node.has("K0") ? node.number_in("K0", 0.0, 3.0, false, true) : soil::k0_jaky(s.phi_peak);
-  s.K0_unsaturated_drop = node.number_or("K0_unsaturated_drop", 0.0);
+  s.unit_weight = root.read(node, "unit_weight");
+  s.phi_peak = root.read(node, "phi_peak");
+  s.phi_cs = root.read_in(node, "phi_cs", {0.0, s.phi_peak, false, true});
+  s.K0 = node.has("K0") ? root.read(node, "K0") : soil::k0_jaky(s.phi_peak);
+  s.K0_unsaturated_drop = root.read_or(node, "K0_unsaturated_drop", 0.0);
   const io::InputNode g = node.at("shear_modulus");
-  schema.section("shear_modulus").expect_keys(g);
-  s.G_A = g.number_in("A", 0.0, 1e6, false, true);
-  s.G_m = g.number_in("m", 0.0, 2.0, true, true);
-  s.G_p_ref = g.quantity_or("p_ref", dim::pressure, 100e3);
-  s.G_ref = g.quantity_or("G_ref", dim::pressure, 100e3);
-  s.kappa_G = g.number_or("kappa", 1.0);
+  const io::InputSection& modulus = schema.section("shear_modulus");
+  modulus.expect_keys(g);
+  s.G_A = modulus.read(g, "A");
+  s.G_m = modulus.read(g, "m");
+  s.G_p_ref = modulus.read_or(g, "p_ref", 100e3);
+  s.G_ref = modulus.read_or(g, "G_ref", 100e3);
+  s.kappa_G = modulus.read_or(g, "kappa", 1.0);
   if (auto r = node.find("retention")) {
-    schema.section("retention").expect_keys(*r);
-    s.retention.a = r->quantity_in("a", dim::inverse_pressure, 0.0, 1.0, false, true);
-    s.retention.n = r->number_in("n", 0.0, 20.0, false, true);
-    s.retention.m = r->number_in("m", 0.0, 20.0, false, true);
+    const io::InputSection& retention = schema.section("retention");
+    retention.expect_keys(*r);
+    s.retention.a = retention.read(*r, "a");
+    s.retention.n = retention.read(*r, "n");
+    s.retention.m = retention.read(*r, "m");
   }
   const io::InputNode cs = node.at("critical_state");
-  schema.section("critical_state").expect_keys(cs);
-  s.e_Gamma = cs.number_in("e_Gamma", s.e_min, 5.0, false, true);
-  s.lambda_c = cs.number_in("lambda", 0.0, 1.0, true, true);
-  s.xi = cs.number_in("xi", 0.0, 2.0, false, true);
-  s.de_Gamma_s = cs.number_or("rise_with_desaturation", 0.0);
+  const io::InputSection& critical = schema.section("critical_state");
+  critical.expect_keys(cs);
+  s.e_Gamma = critical.read_in(cs, "e_Gamma", {s.e_min, 5.0, false, true});
+  s.lambda_c = critical.read(cs, "lambda");
+  s.xi = critical.read(cs, "xi");
+  s.de_Gamma_s = critical.read_or(cs, "rise_with_desaturation", 0.0);
   return s;
 }
 
@@ -114,10 +114,11 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   const SoilProperties& soil = d.soil;
 
   const io::InputNode surface = node.at("surface");
-  schema.section("surface").expect_keys(surface);
+  const io::InputSection& surface_keys = schema.section("surface");
+  surface_keys.expect_keys(surface);
   d.surface = surface.text("name");
-  const double R_max = surface.quantity_in("R_max", dim::length, 0.0, 0.1, true, true);
-  d.hardness_HRA = surface.number_in("hardness_HRA", 0.0, 100.0, false, true);
+  const double R_max = surface_keys.read(surface, "R_max");
+  d.hardness_HRA = surface_keys.read(surface, "hardness_HRA");
   d.R_n = R_max / soil.d50;
   const double R_eff = soil::effective_roughness(d.R_n, d.hardness_HRA);
   const double f_R = soil::roughness_factor(R_eff);
@@ -127,9 +128,10 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
 
   // Friction: measured interface direct-shear angles where given, otherwise the f_R law.
   if (auto fr = node.find("friction")) {
-    schema.section("friction").expect_keys(*fr);
-    d.delta_peak = fr->quantity_in("delta_peak", dim::angle, 0.0, M_PI / 2, false, false);
-    d.delta_cs = fr->quantity_in("delta_cs", dim::angle, 0.0, d.delta_peak, false, true);
+    const io::InputSection& friction = schema.section("friction");
+    friction.expect_keys(*fr);
+    d.delta_peak = friction.read(*fr, "delta_peak");
+    d.delta_cs = friction.read_in(*fr, "delta_cs", {0.0, d.delta_peak, false, true});
   } else {
     d.delta_peak = f_R * soil.phi_peak;
     d.delta_cs = f_R * soil.phi_cs;
@@ -137,27 +139,29 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
 
   interface::CnsInterfaceParameters& p = d.parameters;
   const io::InputNode m = node.at("cns_model");
-  schema.section("cns_model").expect_keys(m);
+  const io::InputSection& cns = schema.section("cns_model");
+  cns.expect_keys(m);
   p.M_c = std::tan(d.delta_cs);
-  p.k_t = m.quantity_in("k_t", dim::stiffness_per_area, 0.0, 1e12, false, true);
-  p.k_n = m.quantity_in("k_n", dim::stiffness_per_area, 0.0, 1e12, false, true);
-  p.n_e = m.number_in("n_e", 0.0, 1.0);
-  p.A_d = m.number_in("A_d", 0.0, 10.0);
-  p.n_d = m.number_in("n_d", 0.0, 20.0);
-  p.c_alpha = m.quantity_in("c_alpha", dim::inverse_length, 0.0, 1e6);
-  p.A_z = m.number_in("A_z", 0.0, 10.0);
-  p.c_zeta = m.quantity_in("c_zeta", dim::inverse_length, 0.0, 1e7);
-  p.de_zeta = m.number_in("de_zeta", 0.0, 1.0);
-  p.psi_formed = m.number_in("psi_formed", 0.0, 1.0, false, true);
-  p.c_int = m.quantity_or("cohesion", dim::pressure, 0.0);
-  d.unloading_ratio = m.number_or("unloading_ratio", 1.0);
+  p.k_t = cns.read(m, "k_t");
+  p.k_n = cns.read(m, "k_n");
+  p.n_e = cns.read(m, "n_e");
+  p.A_d = cns.read(m, "A_d");
+  p.n_d = cns.read(m, "n_d");
+  p.c_alpha = cns.read(m, "c_alpha");
+  p.A_z = cns.read(m, "A_z");
+  p.c_zeta = cns.read(m, "c_zeta");
+  p.de_zeta = cns.read(m, "de_zeta");
+  p.psi_formed = cns.read(m, "psi_formed");
+  p.c_int = cns.read_or(m, "cohesion", 0.0);
+  d.unloading_ratio = cns.read_or(m, "unloading_ratio", 1.0);
   if (d.unloading_ratio < 1.0) m.fail("unloading_ratio", "must be >= 1 (unloading is stiffer)");
   const io::InputNode band = m.at("band_thickness_d50");
-  schema.section("cns_model.band_thickness_d50").expect_keys(band);
-  const double n_min = band.number_in("smooth", 0.0, 1000.0, false, true);
-  const double n_max = band.number_in("rough", n_min, 1000.0, true, true);
+  const io::InputSection& thickness = schema.section("cns_model.band_thickness_d50");
+  thickness.expect_keys(band);
+  const double n_min = thickness.read(band, "smooth");
+  const double n_max = thickness.read_in(band, "rough", {n_min, thickness.range("smooth").hi});
   p.t_s = soil.d50 * (n_min + (n_max - n_min) * d.roughness_share);
-  p.h = m.number_in("h_hat", 0.0, 1e3, false, true) / p.t_s;
+  p.h = cns.read(m, "h_hat") / p.t_s;
   p.e_Gamma = soil.e_Gamma;
   p.lambda_c = soil.lambda_c;
   p.xi = soil.xi;
@@ -166,19 +170,18 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   p.swrc = soil.retention;
   p.de_Gamma_s = soil.de_Gamma_s;
   if (auto u = node.find("unsaturated")) {
-    schema.section("unsaturated").expect_keys(*u);
-    p.kappa_int = u->number_in("kappa_int", 0.0, 10.0);
+    const io::InputSection& unsaturated = schema.section("unsaturated");
+    unsaturated.expect_keys(*u);
+    p.kappa_int = unsaturated.read(*u, "kappa_int");
     // Pendular bridges beyond the Bishop shift (CnsInterfaceParameters::c_s, h_b, t_b).
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    if (u->has("capillary_cohesion"))
-      p.c_s = u->quantity_in("capillary_cohesion", dim::pressure, 0.0, inf);
-    if (u->has("hardening_stiffening")) p.h_b = u->number_in("hardening_stiffening", 0.0, inf);
-    if (u->has("band_thickening")) p.t_b = u->number_in("band_thickening", 0.0, 1.0);
+    p.c_s = unsaturated.read_or(*u, "capillary_cohesion", p.c_s);
+    p.h_b = unsaturated.read_or(*u, "hardening_stiffening", p.h_b);
+    p.t_b = unsaturated.read_or(*u, "band_thickening", p.t_b);
   }
 
   // n_b: a number, or `auto` = the value for which CNL direct shear peaks at delta_peak.
   if (m.text("n_b") == "auto") {
-    const double sigma_ref = m.quantity_or("peak_reference_stress", dim::pressure, 34e3);
+    const double sigma_ref = cns.read_or(m, "peak_reference_stress", 34e3);
     const double target = std::tan(d.delta_peak);
     double lo = 0.0, hi = 8.0;
     p.n_b = hi;
@@ -190,7 +193,7 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
     }
     p.n_b = 0.5 * (lo + hi);
   } else {
-    p.n_b = m.number_in("n_b", 0.0, 20.0);
+    p.n_b = cns.read(m, "n_b");
   }
   try {
     p.validate();

@@ -15,6 +15,7 @@
 #include "core/did_you_mean.hpp"
 #include "core/quantity.hpp"
 #include "io/input_file.hpp"
+#include "io/value_range.hpp"
 
 namespace aspi::io {
 namespace {
@@ -142,31 +143,6 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   std::size_t budget = kMaxExpandedNodes;
   check_duplicates(root, file, 0, budget);
   return root;
-}
-
-// The value shown back to the user, in the unit they used, for range messages.
-std::string describe_bounds(double lo, double hi, bool lo_inclusive, bool hi_inclusive,
-                            const std::string& unit) {
-  const std::string suffix = unit.empty() ? "" : " " + unit;
-  const bool has_lo = std::isfinite(lo);
-  const bool has_hi = std::isfinite(hi);
-  if (has_lo && has_hi) {
-    return std::string("in ") + (lo_inclusive ? "[" : "(") + core::format_number(lo) + ", " +
-           core::format_number(hi) + (hi_inclusive ? "]" : ")") + suffix;
-  }
-  if (has_lo) {
-    return (lo_inclusive ? ">= " : "> ") + core::format_number(lo) + suffix;
-  }
-  if (has_hi) {
-    return (hi_inclusive ? "<= " : "< ") + core::format_number(hi) + suffix;
-  }
-  return "finite";
-}
-
-bool in_range(double value, double lo, double hi, bool lo_inclusive, bool hi_inclusive) {
-  const bool above = lo_inclusive ? value >= lo : value > lo;
-  const bool below = hi_inclusive ? value <= hi : value < hi;
-  return above && below;
 }
 
 }  // namespace
@@ -404,7 +380,7 @@ double InputNode::quantity_in(const std::string& key, const core::Dimension& dim
                               bool hi_inclusive) const {
   const Entry found = required(key);
   const double value = quantity_of(found.value, child_path(key), dimension);
-  if (in_range(value, lo_si, hi_si, lo_inclusive, hi_inclusive)) {
+  if (ValueRange{lo_si, hi_si, lo_inclusive, hi_inclusive}.contains(value)) {
     return value;
   }
   // Show the bounds in the user's unit. A temperature difference has no 273.15 offset.
@@ -423,7 +399,7 @@ double InputNode::number_in(const std::string& key, double lo, double hi, bool l
                             bool hi_inclusive) const {
   const Entry found = required(key);
   const double value = number_of(found.value, child_path(key));
-  if (in_range(value, lo, hi, lo_inclusive, hi_inclusive)) {
+  if (ValueRange{lo, hi, lo_inclusive, hi_inclusive}.contains(value)) {
     return value;
   }
   fail_at(found.value, child_path(key),

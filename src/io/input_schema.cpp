@@ -42,7 +42,39 @@ std::string code_list(const std::vector<std::string>& values, const std::string&
   return out;
 }
 
+const struct {
+  const char* value;
+  core::Dimension dimension;
+} kValueDimensions[] = {
+    {"number", core::dim::dimensionless},
+    {"length", core::dim::length},
+    {"pressure", core::dim::pressure},
+    {"angle", core::dim::angle},
+    {"force/length", core::dim::force_per_length},
+    {"pressure/length", core::dim::stiffness_per_area},
+    {"unit weight", core::dim::unit_weight},
+    {"density", core::dim::density},
+    {"1/length", core::dim::inverse_length},
+    {"1/pressure", core::dim::inverse_pressure},
+    {"1/temperature", core::dim::inverse_temperature},
+    {"temperature difference", core::dim::temperature_difference},
+    {"surface tension", core::dim::surface_tension},
+    {"velocity", core::dim::velocity},
+    {"acceleration", core::dim::acceleration},
+};
+
 }  // namespace
+
+std::optional<core::Dimension> value_dimension(const std::string& value) {
+  // The value as a whole, or its first alternative ("number or `auto`", "length, `fixed` or
+  // `free`", "length (table: list)").
+  std::size_t end = value.size();
+  for (const char* cut : {" or ", ", ", " ("}) end = std::min(end, value.find(cut));
+  const std::string head = value.substr(0, end);
+  for (const auto& v : kValueDimensions)
+    if (head == v.value) return v.dimension;
+  return std::nullopt;
+}
 
 InputSection::InputSection(std::string path, std::string selector, std::vector<InputKey> keys,
                            std::string note)
@@ -52,9 +84,21 @@ InputSection::InputSection(std::string path, std::string selector, std::vector<I
       keys_(std::move(keys)),
       usage_(std::make_shared<Usage>()) {
   std::set<std::string> names;
-  for (const InputKey& k : keys_)
+  for (const InputKey& k : keys_) {
     if (!names.insert(k.name).second)
       throw std::logic_error("input schema '" + path_ + "': key '" + k.name + "' declared twice");
+    ranges_.emplace_back();
+    if (k.range.empty()) continue;
+    const std::optional<core::Dimension> d = value_dimension(k.value);
+    if (!d)
+      throw std::logic_error("input schema '" + path_ + "': key '" + k.name + "' has a range but " +
+                             "its value '" + k.value + "' is not a dimension");
+    try {
+      ranges_.back() = parse_range(k.range, *d);
+    } catch (const std::invalid_argument& e) {
+      throw std::logic_error("input schema '" + path_ + "': key '" + k.name + "': " + e.what());
+    }
+  }
 }
 
 const InputKey& InputSection::key(const std::string& name) const {
@@ -103,6 +147,42 @@ std::string InputSection::choice(const InputNode& node, const std::string& name)
   if (k.choices.empty())
     throw std::logic_error("input schema '" + path_ + "': key '" + name + "' is not a choice");
   return node.choice(name, k.choices);
+}
+
+core::Dimension InputSection::dimension(const std::string& name) const {
+  const InputKey& k = key(name);
+  const std::optional<core::Dimension> d = value_dimension(k.value);
+  if (!d)
+    throw std::logic_error("input schema '" + path_ + "': key '" + name + "' of value '" + k.value +
+                           "' has no dimension");
+  return *d;
+}
+
+ValueRange InputSection::range(const std::string& name) const {
+  const InputKey& k = key(name);
+  return ranges_[std::size_t(&k - keys_.data())];
+}
+
+double InputSection::read(const InputNode& node, const std::string& name) const {
+  return read_in(node, name, range(name));
+}
+
+double InputSection::read_in(const InputNode& node, const std::string& name,
+                             const ValueRange& r) const {
+  const core::Dimension d = dimension(name);
+  if (d == core::dim::dimensionless)
+    return node.number_in(name, r.lo, r.hi, r.lo_inclusive, r.hi_inclusive);
+  return node.quantity_in(name, d, r.lo, r.hi, r.lo_inclusive, r.hi_inclusive);
+}
+
+double InputSection::read_or(const InputNode& node, const std::string& name, double absent) const {
+  return node.has(name) ? read(node, name) : absent;
+}
+
+std::optional<double> InputSection::read_optional(const InputNode& node,
+                                                  const std::string& name) const {
+  if (!node.has(name)) return std::nullopt;
+  return read(node, name);
 }
 
 std::vector<std::string> InputSection::never_accepted() const {
@@ -158,8 +238,10 @@ std::string InputSchema::markdown() const {
                    : code_list(k.only, prefix);
       }
       const std::string value = k.choices.empty() ? k.value : code_list(k.choices);
+      const std::string meaning =
+          k.range.empty() ? k.meaning : k.meaning + (k.meaning.empty() ? "" : ", ") + k.range;
       md << "| `" << cell(prefix + k.name) << "` | " << cell(with) << " | " << cell(value) << " | "
-         << cell(k.need) << " | " << cell(k.meaning) << " |\n";
+         << cell(k.need) << " | " << cell(meaning) << " |\n";
     }
     if (!s.note().empty())
       notes.push_back((s.path().empty() ? std::string("The file") : "`" + s.path() + "`") + ": " +

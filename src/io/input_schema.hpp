@@ -3,10 +3,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/dimension.hpp"
 #include "io/input_node.hpp"
+#include "io/value_range.hpp"
 
 namespace aspi::io {
 
@@ -19,9 +22,14 @@ struct InputKey {
   std::string value;
   /// "required", or what applies when the key is absent ("0.01 mm", "none", "Jaky").
   std::string need;
-  std::string meaning{};               ///< one line: what it is, range, sign convention
+  std::string meaning{};               ///< one line: what it is, sign convention
   std::vector<std::string> choices{};  ///< the values a choice key allows (choice() checks them)
   std::vector<std::string> only{};     ///< variants of the section that accept it (empty: all)
+  /// The values accepted, as the reference shows them after the meaning ("in (0, 10 m]",
+  /// "> 0"; see parse_range), for a key whose value is one dimension; InputSection::read
+  /// checks them. Empty: no fixed range (a range that depends on other keys is in the meaning
+  /// and checked by the reader).
+  std::string range{};
 };
 
 /// One mapping of an input file: the root, `pipe`, `soil_zones[]` (each element of a list), ...
@@ -56,6 +64,23 @@ class InputSection {
   /// node.choice(key, the schema's choices of `key`); std::logic_error if `key` has none.
   std::string choice(const InputNode& node, const std::string& key) const;
 
+  /// The dimension the `value` of `key` names ("length", "pressure", "number" = dimensionless,
+  /// ...; see value_dimension); std::logic_error when it names none.
+  core::Dimension dimension(const std::string& key) const;
+  /// The range of `key` in SI (unbounded when it declares none).
+  ValueRange range(const std::string& key) const;
+  /// The required value of `key` in `node`, in SI: read with the key's dimension and checked
+  /// against its range (InputNode::quantity_in, or number_in for a "number"), so the message
+  /// gives file, line, column, key and the range.
+  double read(const InputNode& node, const std::string& key) const;
+  /// read() against `range` instead of the key's own: for bounds that depend on other values
+  /// (the meaning states them, "in (0, D/2)").
+  double read_in(const InputNode& node, const std::string& key, const ValueRange& range) const;
+  /// read() when `node` has `key`, else `absent` (SI).
+  double read_or(const InputNode& node, const std::string& key, double absent) const;
+  /// read() when `node` has `key`, else nullopt.
+  std::optional<double> read_optional(const InputNode& node, const std::string& key) const;
+
   /// Keys that no expect_keys call of this process has accepted since the last reset_usage():
   /// a test reads every kind of input and requires this to be empty, so that the schema holds
   /// no key that its reader does not take.
@@ -66,8 +91,17 @@ class InputSection {
   struct Usage;
   std::string path_, selector_, note_;
   std::vector<InputKey> keys_;
+  std::vector<ValueRange> ranges_;  // of keys_, parsed from their `range`
   std::shared_ptr<Usage> usage_;
 };
+
+/// The dimension a key's `value` names: "number" (dimensionless), "length", "pressure",
+/// "angle", "force/length", "pressure/length", "unit weight", "density", "1/length",
+/// "1/pressure", "1/temperature", "temperature difference", "surface tension", "velocity",
+/// "acceleration", also as the first alternative of a value ("number or `auto`", "length,
+/// `fixed` or `free`": read() reads that alternative); nullopt for anything else (text,
+/// integer, mapping, ...).
+std::optional<core::Dimension> value_dimension(const std::string& value);
 
 /// One kind of input file (element-test cases, soil models, pipelines, ...) and its sections.
 class InputSchema {

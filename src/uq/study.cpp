@@ -178,9 +178,10 @@ FieldInput read_field(const io::InputNode& n) {
   f.zone = zone;
   f.covariance =
       field_covariance_from_name(uq_study_schema().section("fields[]").choice(n, "covariance"));
-  f.correlation_length = n.quantity_in("correlation_length", dim::length, 0.0, 1e6, false);
-  f.segment_length = n.quantity_in("segment_length", dim::length, 0.0, 1e6, false);
-  f.energy = n.has("energy") ? n.number_in("energy", 0.5, 1.0, true, true) : 0.99;
+  const io::InputSection& keys = uq_study_schema().section("fields[]");
+  f.correlation_length = keys.read(n, "correlation_length");
+  f.segment_length = keys.read(n, "segment_length");
+  f.energy = keys.read_or(n, "energy", 0.99);
   return f;
 }
 
@@ -203,8 +204,7 @@ Study read_study(const io::InputNode& root) {
   const int seed = sampling.integer_or("seed", 1);
   if (seed < 0) sampling.fail("seed", "must be >= 0");
   s.seed = std::uint64_t(seed);
-  s.confidence =
-      root.has("confidence") ? root.number_in("confidence", 0.5, 1.0, true, false) : 0.95;
+  s.confidence = schema.section("").read_or(root, "confidence", 0.95);
   if (root.has("inputs")) s.inputs = read_inputs(root.at("inputs"));
   s.correlation =
       Eigen::MatrixXd::Identity(Eigen::Index(s.inputs.size()), Eigen::Index(s.inputs.size()));
@@ -222,7 +222,7 @@ Study read_study(const io::InputNode& root) {
       if (!index.count(a)) pair[0].fail("", "no input is named '" + a + "'");
       if (!index.count(b)) pair[1].fail("", "no input is named '" + b + "'");
       if (a == b) c.fail("between", "an input's correlation with itself is 1");
-      const double r = c.number_in("value", -1.0, 1.0, false, false);
+      const double r = schema.section("correlations[]").read(c, "value");
       s.correlation(index[a], index[b]) = s.correlation(index[b], index[a]) = r;
     }
     try {

@@ -71,7 +71,13 @@ io::InputSchema build() {
            "random fields along the line, one per soil zone (`fields[].*`)"},
           {"limits", "mapping", "none",
            "strain limits of the exceedance probabilities (`limits.*`)"},
-          {"confidence", "number", "0.95", "level of the exceedance intervals, in [0.5, 1)"},
+          {"confidence",
+           "number",
+           "0.95",
+           "level of the exceedance intervals",
+           {},
+           {},
+           "in [0.5, 1)"},
           {"sensitivity", "mapping", "none (no Sobol indices)",
            "Sobol indices of the governing strain by the pick-freeze design "
            "(`sensitivity.*`; N (k + 2) runs for k input groups)"},
@@ -96,13 +102,18 @@ io::InputSchema build() {
                           "key path of the value in the case, e.g. soil_zones[0].cover, "
                           "loads.ground_movement.displacement"}},
                         marginal_keys())));
-  s.push_back(InputSection(
-      "correlations[]", "",
-      {
-          {"between", "list", "required", "two input names, e.g. [cover, movement]"},
-          {"value", "number", "required",
-           "correlation of their normal scores, in (-1, 1); the matrix must be positive definite"},
-      }));
+  s.push_back(
+      InputSection("correlations[]", "",
+                   {
+                       {"between", "list", "required", "two input names, e.g. [cover, movement]"},
+                       {"value",
+                        "number",
+                        "required",
+                        "correlation of their normal scores (the matrix must be positive definite)",
+                        {},
+                        {},
+                        "in (-1, 1)"},
+                   }));
   s.push_back(InputSection(
       "interface_parameters[]", "",
       {
@@ -138,12 +149,22 @@ io::InputSchema build() {
              "correlation function of the underlying normal field: exp(-|dx|/theta) or "
              "exp(-(dx/theta)^2)",
              {"exponential", "squared_exponential"}},
-            {"correlation_length", "length", "required", "theta, in (0, 1000 km]"},
-            {"segment_length", "length", "required",
+            {"correlation_length", "length", "required", "theta", {}, {}, "in (0, 1000 km]"},
+            {"segment_length",
+             "length",
+             "required",
              "length of the segments the zone is split into (each takes the field at its "
-             "centre), in (0, 1000 km]"},
-            {"energy", "number", "0.99",
-             "fraction of the field's variance the Karhunen-Loeve expansion keeps, in [0.5, 1]"}},
+             "centre)",
+             {},
+             {},
+             "in (0, 1000 km]"},
+            {"energy",
+             "number",
+             "0.99",
+             "fraction of the field's variance the Karhunen-Loeve expansion keeps",
+             {},
+             {},
+             "in [0.5, 1]"}},
            marginal_keys())));
   s.push_back(InputSection(
       "limits", "",

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -113,6 +114,83 @@ TEST(InputSchema, MarkdownHasOneRowPerKeyWithFullPaths) {
       << md;
   EXPECT_TRUE(contains(md, "| `zones[].axial.slip` | `law: bilinear` | length | 1 mm |")) << md;
   EXPECT_TRUE(contains(md, "\n- `zones[].axial`: the law picks the keys.\n")) << md;
+}
+
+InputSection pipe_section() {
+  return InputSection(
+      "pipe", "",
+      {
+          {"diameter", "length", "required", "outside diameter D", {}, {}, "in (0, 10 m]"},
+          {"poisson_ratio", "number", "required", "nu", {}, {}, "in [0, 0.5)"},
+          {"wall", "length", "required", "wall thickness, in (0, D/2)"},
+      });
+}
+
+/// The message of the InputError that `read` throws ("" when it throws none).
+template <typename Read>
+std::string error_of(Read read) {
+  try {
+    read();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(InputSection, ReadTakesTheDimensionAndRangeOfTheKey) {
+  const InputSection s = pipe_section();
+  const InputNode n =
+      InputNode::from_string("diameter: 102 mm\npoisson_ratio: 0.3\nwall: 5 mm\n", "p.yaml");
+  EXPECT_DOUBLE_EQ(s.read(n, "diameter"), 0.102);
+  EXPECT_DOUBLE_EQ(s.read(n, "poisson_ratio"), 0.3);
+  EXPECT_DOUBLE_EQ(s.read_in(n, "wall", {0.0, 0.051, false, false}), 0.005);
+  EXPECT_EQ(s.dimension("diameter"), core::dim::length);
+  EXPECT_EQ(s.range("diameter").hi, 10.0);
+  EXPECT_EQ(s.range("wall").hi, std::numeric_limits<double>::infinity());  // none declared
+  EXPECT_DOUBLE_EQ(s.read_or(InputNode::from_string("{}", "e.yaml"), "diameter", 0.5), 0.5);
+  EXPECT_FALSE(s.read_optional(InputNode::from_string("{}", "e.yaml"), "diameter"));
+}
+
+TEST(InputSection, ReadReportsTheRangeAsTheNodesReadersDo) {
+  const InputSection s = pipe_section();
+  const InputNode n =
+      InputNode::from_string("diameter: 12000 mm\npoisson_ratio: 0.5\nwall: 3\n", "q.yaml");
+  // The same message as InputNode::quantity_in / number_in with those bounds: file, line,
+  // column, key, the range in the user's unit and the value.
+  const std::string big = error_of([&] { s.read(n, "diameter"); });
+  EXPECT_EQ(big, error_of([&] { n.quantity_in("diameter", core::dim::length, 0, 10, false); }));
+  EXPECT_TRUE(contains(big, "q.yaml:1:")) << big;
+  EXPECT_TRUE(contains(big, "must be in (0, 10000] mm; got 12000 mm")) << big;
+  const std::string nu = error_of([&] { s.read(n, "poisson_ratio"); });
+  EXPECT_TRUE(contains(nu, "q.yaml:2:")) << nu;
+  EXPECT_TRUE(contains(nu, "must be in [0, 0.5); got 0.5")) << nu;
+  EXPECT_TRUE(contains(error_of([&] { s.read(n, "wall"); }), "length")) << "a bare number";
+}
+
+TEST(InputSection, RangesAreCheckedWhenTheSchemaIsBuilt) {
+  // A range on a key whose value is no dimension, or a range that does not read.
+  EXPECT_THROW(InputSection("x", "", {{"title", "text", "", "", {}, {}, "> 0"}}), std::logic_error);
+  EXPECT_THROW(InputSection("x", "", {{"d", "length", "", "", {}, {}, "in (0, 10]"}}),
+               std::logic_error);
+  EXPECT_THROW(pipe_section().dimension("nope"), std::logic_error);
+  // A value with alternatives has the dimension of its first.
+  EXPECT_EQ(value_dimension("number or `auto`"), core::dim::dimensionless);
+  EXPECT_EQ(value_dimension("angle, `fixed` or `free`"), core::dim::angle);
+  EXPECT_EQ(value_dimension("length (table: list)"), core::dim::length);
+  EXPECT_FALSE(value_dimension("path or mapping"));
+  EXPECT_FALSE(value_dimension("integer"));
+  EXPECT_THROW(InputSection("x", "", {{"t", "text", "", ""}}).dimension("t"), std::logic_error);
+}
+
+TEST(InputSchema, MarkdownShowsTheRangeAfterTheMeaning) {
+  const InputSchema schema("pipes", "Pipes", "", {pipe_section()});
+  const std::string md = schema.markdown();
+  EXPECT_TRUE(contains(md,
+                       "| `pipe.diameter` |  | length | required | outside diameter D, in (0, "
+                       "10 m] |\n"))
+      << md;
+  EXPECT_TRUE(contains(md, "| `pipe.wall` |  | length | required | wall thickness, in (0, D/2) |"))
+      << md;
 }
 
 }  // namespace
