@@ -9,6 +9,7 @@
 #include "calibration/calibration_spec.hpp"
 #include "core/errors.hpp"
 #include "dem/material.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -37,7 +38,8 @@ std::string spec_text(const std::string& test_line, const std::string& param_lin
 }
 
 fs::path write(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("aspi_calibration_spec_" + name + ".yaml");
+  const fs::path p =
+      test_support::scratch_dir("calibration_spec") / ("aspi_calibration_spec_" + name + ".yaml");
   std::ofstream(p) << text;
   return p;
 }

@@ -6,6 +6,7 @@
 
 #include "calibration/dem_test_store.hpp"
 #include "core/errors.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -52,7 +53,7 @@ TEST(DemTestStore, CanonicalInputsFollowEveryInput) {
 }
 
 TEST(DemTestStore, LoadsAStoredCurveAndReportsMissingOnes) {
-  const fs::path root = fs::temp_directory_path() / "aspi_dem_store_test";
+  const fs::path root = test_support::scratch_dir("dem_store") / "store";
   fs::remove_all(root);
   const calibration::DemTestStore store(root, "abc");
   EXPECT_FALSE(store.has("0123456789abcdef"));

@@ -11,6 +11,7 @@
 #include "calibration/model_parameters.hpp"
 #include "core/errors.hpp"
 #include "io/input_node.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -33,12 +34,11 @@ calibration::CalibrationSpec rough_spec(const std::string& name) {
   return spec;
 }
 
-/// Writes the model file of `r` as DIR/m.yaml in a fresh folder DIR under the temporary directory
+/// Writes the model file of `r` as DIR/m.yaml in the folder DIR of the process's scratch folders
 /// and returns its path (the caller removes the folder).
 fs::path write_model(const calibration::CalibrationSpec& spec,
                      const calibration::CalibrationResult& r, const std::string& dir) {
-  const fs::path out = fs::temp_directory_path() / dir / "m.yaml";
-  fs::create_directories(out.parent_path());
+  const fs::path out = test_support::scratch_dir(dir) / "m.yaml";
   std::ofstream(out) << calibration::model_file_text(spec, r, out);
   return out;
 }

@@ -1,5 +1,6 @@
 // Unit tests of aspi-dem case files: bad input exits 2 naming the file, line and key.
 #include "dem/case_run.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -28,9 +29,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }
 
 fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_case_test";
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
+  const fs::path p = test_support::scratch_dir("dem_case") / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -93,7 +92,7 @@ TEST(CaseFile, UnknownKeySuggestsTheClosest) {
 }
 
 TEST(CaseFile, RunExitsTwoOnBadInputAndWritesNothing) {
-  const fs::path out = fs::temp_directory_path() / "aspi_dem_case_test" / "bad_out";
+  const fs::path out = test_support::scratch_dir("dem_case") / "bad_out";
   fs::remove_all(out);
   const fs::path p = write_case(
       "badkind.yaml", replace(reduced_case(), "kind: direct_shear", "kind: triaxial_shear"));
@@ -176,8 +175,7 @@ TEST(CaseFile, DuplicateKeysAreRefusedWithBothLines) {
 
 TEST(CaseFile, WhatIsNoRegularFileOrTooLargeIsRefusedBeforeReading) {
   EXPECT_TRUE(has(case_error("/dev/zero"), "character device")) << case_error("/dev/zero");
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_case_test";
-  fs::create_directories(dir);
+  const fs::path dir = test_support::scratch_dir("dem_case");
   EXPECT_TRUE(has(case_error(dir.string()), "a directory"));
   const fs::path fifo = dir / "case.fifo";
   fs::remove(fifo);

@@ -1,5 +1,6 @@
 // Unit tests of dem/checkpoint_file: the checksummed write and read, and the history framing.
 #include "dem/checkpoint_file.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,11 +23,9 @@ struct Row {
 class CheckpointFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("aspi_dem_checkpoint_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_support::empty_scratch_dir(
+        "dem_checkpoint_" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string bytes_of(const fs::path& f) {

@@ -14,6 +14,7 @@
 
 #include "dem/case_run.hpp"
 #include "dem/direct_shear.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace aspi::dem {
 namespace {
@@ -32,9 +33,7 @@ TEST(DirectShearWet, SaturationAndCapillaryStressInHistory) {
                "  porosity: 0.40\n  zones:\n    - {from: 0 mm, to: 4 mm, f_s: 1}\n"
                "    - {from: 4 mm, to: 8 mm, f_s: 1.2}");
   text += "capillary:\n  model: laplace_young\n  suction: 2 kPa\n";
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_shear_wet";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::empty_scratch_dir("dem_shear_wet");
   std::ofstream(dir / "wet.yaml") << text;
   ASSERT_EQ(run_case((dir / "wet.yaml").string(), (dir / "out").string(), false), 0);
   std::ifstream h(dir / "out" / "history.csv");
@@ -56,8 +55,7 @@ TEST(DirectShearWet, SaturationAndCapillaryStressInHistory) {
 TEST(DirectShearSurface, AcrossSpacingMakesRidgesDefaultIsSquare) {
   std::ifstream in(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases/shear_rough_reduced.yaml");
   const std::string text(std::istreambuf_iterator<char>(in), {});
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_shear_surface";
-  fs::create_directories(dir);
+  const fs::path dir = test_support::scratch_dir("dem_shear_surface");
   std::ofstream(dir / "square.yaml") << text;
   std::string ridged = text;
   const auto at = ridged.find("  roughness: 0.3\n");
@@ -90,9 +88,7 @@ TEST(DirectShearRigidBox, FiveFrictionlessWallsAndALongerClump) {
   // The thesis' calibration box (Chapter 7): rigid side walls instead of periodic sides.
   std::ifstream in(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases/shear_rough_reduced.yaml");
   const std::string text(std::istreambuf_iterator<char>(in), {});
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_shear_rigid";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::empty_scratch_dir("dem_shear_rigid");
   std::string rigid = text;
   const auto at = rigid.find("  porosity: 0.40\n");
   ASSERT_NE(at, std::string::npos);

@@ -12,6 +12,7 @@
 
 #include "dem/case_run.hpp"
 #include "run_files.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace aspi::dem {
 namespace {
@@ -31,8 +32,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 
 /// Runs the reduced case with edits; returns the output folder.
 fs::path run(const std::string& name, const std::string& text, bool resume = false) {
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_shear_validate";
-  fs::create_directories(dir);
+  const fs::path dir = test_support::scratch_dir("dem_shear_validate");
   const fs::path c = dir / (name + ".yaml");
   std::ofstream(c) << text;
   const fs::path out = dir / name;

@@ -11,6 +11,7 @@
 #include "dem/case_run.hpp"
 #include "dem/pullout.hpp"
 #include "run_files.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace aspi::dem {
 namespace {
@@ -159,8 +160,7 @@ TEST(PulloutModel, SuctionScalesSurfaceTensionPerZone) {
   t.replace(at, soil.size(),
             "  rolling_strength: 0.5\n  surface_tension: 0.073 N/m\n"
             "capillary:\n  model: laplace_young\n  suction: 20 kPa\nloading:");
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_pullout_wet";
-  fs::create_directories(dir);
+  const fs::path dir = test_support::scratch_dir("dem_pullout_wet");
   std::ofstream(dir / "wet.yaml") << t;
   const CaseSpec c = read_case((dir / "wet.yaml").string());
   EXPECT_EQ(c.pullout.capillary, "laplace_young");
@@ -175,8 +175,7 @@ TEST(PulloutModel, SuctionScalesSurfaceTensionPerZone) {
 TEST(PulloutCase, BadInputIsRejectedWithTheKey) {
   const std::string base =
       slurp(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases/pullout_rough34_full.yaml");
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_pullout_case";
-  fs::create_directories(dir);
+  const fs::path dir = test_support::scratch_dir("dem_pullout_case");
   auto expect_error = [&](const std::string& from, const std::string& to,
                           const std::string& needle) {
     std::string t = base;

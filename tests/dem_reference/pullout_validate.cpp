@@ -13,6 +13,7 @@
 
 #include "dem/case_run.hpp"
 #include "run_files.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace aspi::dem {
 namespace {
@@ -44,9 +45,7 @@ TEST(PulloutReduced, MatchesStoredCurveAcrossAResumeAndRisesToAPeak) {
   ASSERT_NE(at, std::string::npos);
   std::string half = base;
   half.replace(at, leg.size(), "pull_displacement: 4 mm");
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_pullout_validate";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::empty_scratch_dir("dem_pullout_validate");
   std::ofstream(dir / "half.yaml") << half;
   std::ofstream(dir / "full.yaml") << base;
   const fs::path out = dir / "out";

@@ -11,6 +11,7 @@
 
 #include "dem/case_run.hpp"
 #include "run_files.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace aspi::dem {
 namespace {
@@ -32,9 +33,7 @@ TEST(RunFrame, ATitleWithQuotesAndBackslashesGivesValidSummaryJson) {
   const auto at = text.find("title:");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, text.find('\n', at) - at, "title: 'Rough \"34\" \\ ''reduced'' box'");
-  const fs::path dir = fs::temp_directory_path() / "aspi_dem_run_frame_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::empty_scratch_dir("dem_run_frame");
   std::ofstream(dir / "quoted.yaml") << text;
   ASSERT_EQ(run_case((dir / "quoted.yaml").string(), (dir / "out").string(), false), 0);
 

@@ -15,6 +15,7 @@
 #include "cases/pipeline_case.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
+#include "support/scratch_dir.hpp"
 #include "uq/study.hpp"
 
 namespace aspi::report {
@@ -239,7 +240,7 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
       io::InputNode::from_string(kStudyVariants, (kSource / "cases/uq/x.yaml").string()));
 
   // dem.numerics, which the stored specs leave at its defaults.
-  const fs::path spec = fs::temp_directory_path() / "aspi_schema_coverage_spec.yaml";
+  const fs::path spec = test_support::scratch_dir("schema_coverage") / "spec.yaml";
   {
     std::ifstream in(kSource / "cases/calibration/fujian_sand_rough.yaml");
     std::ofstream out(spec);
