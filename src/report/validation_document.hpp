@@ -27,8 +27,9 @@ std::vector<DemComparison> dem_comparisons(const std::filesystem::path& spec_dir
                                            const std::filesystem::path& store);
 
 /// The document from the thesis cases' results (successful or not, in any order: rows come by
-/// case name) and the DEM comparisons; it also runs the CNL element tests of the cases' dry-sand
-/// interface models (about a second). The same inputs give the same bytes.
+/// case name) and the DEM comparisons; it also runs the CNL element tests of the cases' interface
+/// models (dry sand at four stresses, the clayey sand at the 16 cells of
+/// drivers::clayey_sand_shear_table; a few seconds). The same inputs give the same bytes.
 std::string validation_markdown(const std::vector<cases::BatchOutcome>& outcomes,
                                 const std::vector<DemComparison>& dem);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "drivers/clayey_sand_shear_table.hpp"
 #include "drivers/direct_shear.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "interface/cns_interface_model.hpp"
@@ -93,21 +94,18 @@ TEST(DirectShearAgainstLab, ClayeySandDilationSigns) {
 }
 
 TEST(DirectShearAgainstLab, ClayeySandPeakStrengthTable) {
-  // Peak interface shear strength (kPa) against net normal stress 17/34/50/100 kPa and suction.
-  const double suction_kPa[4] = {0.0, 17.3, 50.0, 70.2};
-  const double measured[4][4] = {{17.12, 26.24, 37.08, 55.98},
-                                 {25.95, 32.62, 46.60, 70.46},
-                                 {27.35, 37.52, 50.33, 75.97},
-                                 {28.07, 40.14, 53.72, 79.73}};
-  const double sigma_kPa[4] = {17.0, 34.0, 50.0, 100.0};
+  // Peak interface shear strength against net normal stress 17/34/50/100 kPa and suction
+  // 0/17.3/50/70.2 kPa: the thesis's 16 measured cells.
+  const auto& table = drivers::clayey_sand_shear_table();
+  ASSERT_EQ(table.size(), 16u);
   const auto d = load("cdg_steel");
   double sum2 = 0.0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      const double tau = cnl(d, sigma_kPa[j] * 1e3, suction_kPa[i] * 1e3).peak_tau / 1e3;
-      EXPECT_NEAR(tau, measured[i][j], 8.0) << "s " << suction_kPa[i] << " sigma " << sigma_kPa[j];
-      sum2 += (tau - measured[i][j]) * (tau - measured[i][j]);
-    }
+  for (const drivers::ClayeySandShearCell& c : table) {
+    const double tau = cnl(d, c.sigma_n, c.suction).peak_tau / 1e3;
+    const double measured = c.peak_tau / 1e3;
+    EXPECT_NEAR(tau, measured, 8.0) << "s " << c.suction / 1e3 << " sigma " << c.sigma_n / 1e3;
+    sum2 += (tau - measured) * (tau - measured);
+  }
   const double rmse = std::sqrt(sum2 / 16.0);
   std::printf("clayey sand peak-strength RMSE %.2f kPa\n", rmse);
   EXPECT_LT(rmse, 5.0);  // stated tolerance: within the scatter of the 16 measured cells
