@@ -56,7 +56,7 @@ include(GNUInstallDirs)
 install(TARGETS aspi aspi-dem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(ASPI_INSTALL_DATA ${CMAKE_INSTALL_DATADIR}/aspi)
 install(DIRECTORY cases models docs DESTINATION ${ASPI_INSTALL_DATA})
-install(DIRECTORY dem_reference/results/calibration
+install(DIRECTORY dem_reference/results/calibration dem_reference/results/calibration_studies
   DESTINATION ${ASPI_INSTALL_DATA}/dem_reference/results)
 install(FILES README.md DESTINATION ${ASPI_INSTALL_DATA})
 if(ASPI_FUZZ)

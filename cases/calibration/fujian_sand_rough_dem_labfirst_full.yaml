@@ -3,7 +3,7 @@
 # at its 20 mm/s and 8 mm. The 25.5 mm box of that spec peaks 2.7 deg above this one (42.4 against
 # 39.7 deg at 50 kPa) and its 50 mm/s adds 0.7 deg more, which is what puts that set's Rough-34
 # pull-out 15.5 % above the measurement. Two seeds (the CNS test's peak differs by 4.8 % between
-# them); each test costs 16-22 min on one core. Result (models/README.md): the DEM curves within
+# them); each test costs 16-22 min on one core. Result (dem_reference/results/calibration_studies/README.md): the DEM curves within
 # 10 % (CNS peak -9.0 %), and the Rough-17/34/50 pull-outs -3.6 / +12.7 / +10.8 % from the
 # measurements (the 25.5 mm box: -1.1 / +15.5 / +13.5 %).
 kind: calibration

@@ -4,7 +4,7 @@
 # that aspi's pull-out section gives Rough-17/34/50 with that model (summary.json of the thesis
 # cases: 11.58 / 23.16 / 34.06 kPa, 14.88 / 29.77 / 43.77 kPa/mm). pi D times such a test's
 # shear stress is the DEM's own, model-free estimate of a uniform section's pull-out resistance.
-# Each pipe test costs about 34 min on one core. Result (models/README.md): the DEM puts Rough-17/34/50
+# Each pipe test costs about 34 min on one core. Result (dem_reference/results/calibration_studies/README.md): the DEM puts Rough-17/34/50
 # at 5.98 / 11.87 / 16.76 kN/m (+6 / +25 / +20 % from the measurements); the fitted set meets every
 # DEM curve within 10 % and pulls out at -1.5 / +15.1 / +13.2 %: stored as data.
 kind: calibration

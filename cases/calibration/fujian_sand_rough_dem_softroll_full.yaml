@@ -9,7 +9,7 @@
 # off the peak and puts 0.9 deg on the critical state.
 # In this full box most of that was the seed: CNL 50 kPa peaks at 39.4 / 40.1 deg and ends at
 # 31.8 / 32.0 (seeds 1 / 2; lab-first 39.7 / 40.7 and 30.8 / 32.0), and it dilates and resists
-# CNS more. Each test costs 15-20 min on one core. Result (models/README.md): the DEM curves within
+# CNS more. Each test costs 15-20 min on one core. Result (dem_reference/results/calibration_studies/README.md): the DEM curves within
 # 10 % (CNS peak -6.4 %), and the Rough-17/34/50 pull-outs +2.5 / +19.6 / +17.6 % from the
 # measurements: stronger than the lab-first box's, so stored as data.
 kind: calibration

@@ -3,7 +3,7 @@
 # validation of the interface model).
 #
 # Why: the sets fitted to the DEM alone (fujian_sand_rough.yaml, fujian_sand_rough_lab.yaml) miss
-# the pull-out tests by 27-63 % (models/README.md), because the reduced DEM box with the thesis's
+# the pull-out tests by 27-63 % (dem_reference/results/calibration_studies/README.md), because the reduced DEM box with the thesis's
 # micro-parameters is stronger and more dilatant than the sand (its angles miss the lab's by more
 # than 3 degrees). Here the DEM curves enter by their shape (compare: shape, lengths divided by f_s = 4),
 # the lab angles fix the level (docs/theory.md section 10), and measured results of the thesis

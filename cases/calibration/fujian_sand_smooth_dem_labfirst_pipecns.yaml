@@ -5,7 +5,7 @@
 # the soil, K0 and G of the rough cases). pi D times such a test's shear stress is the DEM's own,
 # model-free estimate of a uniform section's pull-out resistance; with the rough box's
 # (fujian_sand_rough_dem_labfirst_full_pipecns.yaml) it gives the DEM's rough/smooth ratio.
-# 70-90 s per pipe test on one core. Result (models/README.md): 1.51 / 2.86 / 4.16 kN/m, 16-26 %
+# 70-90 s per pipe test on one core. Result (dem_reference/results/calibration_studies/README.md): 1.51 / 2.86 / 4.16 kN/m, 16-26 %
 # below the measured smooth band, and a DEM rough/smooth ratio of 4.0-4.2 (measured 2.70-2.85).
 kind: calibration
 name: fujian_sand_smooth_dem_labfirst_pipecns

@@ -53,9 +53,8 @@ int write_validation_document(const ValidateOptions& options) {
   const fs::path data = data_root();
   std::string text;
   try {
-    text = report::validation_document(options.cases, data / "cases" / "calibration",
-                                       data / "dem_reference" / "results" / "calibration",
-                                       options.threads);
+    text = report::validation_document(
+        options.cases, data, data / "dem_reference" / "results" / "calibration", options.threads);
   } catch (...) {
     core::log_error(core::one_line_message(std::current_exception()));
     return core::exit_code_for(std::current_exception(), core::Phase::input);

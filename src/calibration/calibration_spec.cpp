@@ -274,6 +274,11 @@ CalibrationSpec read_calibration_spec(const fs::path& file, const fs::path& defa
   return s;
 }
 
+std::vector<fs::path> calibration_spec_folders(const fs::path& root) {
+  return {root / "cases" / "calibration",
+          root / "dem_reference" / "results" / "calibration_studies" / "specs"};
+}
+
 dem::DirectShearSpec dem_spec_of(const CalibrationSpec& spec, const VirtualTest& t,
                                  std::uint64_t seed) {
   dem::DirectShearSpec d = spec.dem.base;

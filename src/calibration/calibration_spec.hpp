@@ -122,6 +122,11 @@ const std::vector<std::string>& fittable_parameters();
 CalibrationSpec read_calibration_spec(const std::filesystem::path& file,
                                       const std::filesystem::path& default_store);
 
+/// The folders of the repository (at `root`) that hold its calibration specs: cases/calibration
+/// (the sets meant for use and the DEM-only sets the calibration checks use) and
+/// dem_reference/results/calibration_studies/specs (the study candidates, models/README.md).
+std::vector<std::filesystem::path> calibration_spec_folders(const std::filesystem::path& root);
+
 /// The DEM input of test `t` with seed `seed` (base + the test's loading). A test with suction
 /// s > 0 gets the laplace_young capillary slot at s, the spec's contact angle, and the DEM
 /// surface tension (CapillarySettings::dem_surface_tension) on the soil and the surface; a dry

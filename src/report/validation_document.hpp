@@ -20,10 +20,11 @@ struct DemComparison {
   std::string missing;  ///< why the comparison is absent (stored curves missing), "" otherwise
 };
 
-/// Evaluates the model file each spec of `spec_dir` (*.yaml, sorted) writes against its stored
-/// DEM curves in `store` (the spec's own store if it names one); never runs the DEM. A spec
-/// whose curves are not all stored gets `missing`.
-std::vector<DemComparison> dem_comparisons(const std::filesystem::path& spec_dir,
+/// Evaluates the model file each spec of the repository at `root` writes (*.yaml of
+/// calibration::calibration_spec_folders, sorted by file name) against its stored DEM curves in
+/// `store` (the spec's own store if it names one); never runs the DEM. A spec whose curves are
+/// not all stored gets `missing`.
+std::vector<DemComparison> dem_comparisons(const std::filesystem::path& root,
                                            const std::filesystem::path& store);
 
 /// The document from the thesis cases' results (successful or not, in any order: rows come by
@@ -33,11 +34,11 @@ std::vector<DemComparison> dem_comparisons(const std::filesystem::path& spec_dir
 std::string validation_markdown(const std::vector<cases::BatchOutcome>& outcomes,
                                 const std::vector<DemComparison>& dem);
 
-/// Runs every case of `thesis_dir` (in `threads`), evaluates the calibrations of `spec_dir` on
-/// `store`, and returns validation_markdown(). What `aspi validate --doc` writes and the test
-/// of docs/validation.md compares with.
+/// Runs every case of `thesis_dir` (in `threads`), evaluates the calibrations of the repository
+/// at `root` on `store`, and returns validation_markdown(). What `aspi validate --doc` writes and
+/// the test of docs/validation.md compares with.
 std::string validation_document(const std::filesystem::path& thesis_dir,
-                                const std::filesystem::path& spec_dir,
+                                const std::filesystem::path& root,
                                 const std::filesystem::path& store, int threads);
 
 }  // namespace aspi::report

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,11 @@ const Calibrated& calibrated(const std::string& spec_name) {
   auto it = cache.find(spec_name);
   if (it != cache.end()) return it->second;
   Calibrated c;
-  c.spec = calibration::read_calibration_spec(kRoot / "cases" / "calibration" / spec_name, kStore);
+  fs::path file;  // the spec, in whichever folder of the shipped specs holds it
+  for (const fs::path& dir : calibration::calibration_spec_folders(kRoot))
+    if (fs::exists(dir / spec_name)) file = dir / spec_name;
+  if (file.empty()) throw std::runtime_error("no calibration spec " + spec_name);
+  c.spec = calibration::read_calibration_spec(file, kStore);
   const calibration::DemTestStore store(c.spec.store, "test");
   const auto curves = calibration::dem_curves(c.spec, store, /*run_missing=*/false, 1, nullptr);
   c.model = drivers::read_interface_model(io::InputNode::load_file(c.spec.model_out));
@@ -95,7 +100,8 @@ INSTANTIATE_TEST_SUITE_P(
         DemFittedSet{"LabFirstFullBox", "fujian_sand_rough_dem_labfirst_full.yaml"},
         // The same set with its cyclic memory fitted to two cyclic pull-outs (it
         // passes the thesis programme but for the rough/smooth ratios, see
-        // models/README.md): those constants leave the monotonic curves alone.
+        // dem_reference/results/calibration_studies/README.md): those constants leave the
+        // monotonic curves alone.
         DemFittedSet{"LabFirstFullBoxPullouts", "fujian_sand_rough_labfirst_full_pullouts.yaml"},
         // The full box with a quarter of the thesis's rolling stiffness, and the
         // same with its cyclic memory fitted to the two cyclic pull-outs.

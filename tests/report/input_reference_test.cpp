@@ -204,8 +204,9 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
   for (const fs::path& f : yaml_files(kSource / "cases/thesis")) cases::read_case_file(f);
   for (const fs::path& f : yaml_files(kSource / "cases/pipeline"))
     cases::read_pipeline_case_file(f);
-  for (const fs::path& f : yaml_files(kSource / "cases/calibration"))
-    calibration::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
+  for (const fs::path& dir : calibration::calibration_spec_folders(kSource))
+    for (const fs::path& f : yaml_files(dir))
+      calibration::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
 
   const std::string cases = (kSource / "cases" / "x.yaml").string();
   cases::read_case(io::InputNode::from_string(kDirectShearCns, cases));

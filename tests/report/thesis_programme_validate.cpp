@@ -107,21 +107,24 @@ INSTANTIATE_TEST_SUITE_P(
                                  "models/interfaces/fujian_sand_rough_programme.yaml"}),
     label_of);
 
-// Calibrated sets that fail some of these checks (models/README.md gives their numbers, which come
-// from here), kept out of the suite and run by hand:
-//   build/release/tests/test_app_validate --gtest_also_run_disabled_tests \
+// Calibrated sets that fail some of these checks (dem_reference/results/calibration_studies/
+// README.md gives their numbers, which come from here), kept out of the suite and run by hand:
+//   build/release/tests/test_report_validate --gtest_also_run_disabled_tests \
 //     --gtest_filter='DISABLED_Candidates/*'
 // Each takes its monotonic constants from a DEM box alone (the lab-first 25.5 mm box, the full
 // 60 mm one, and the full one with a quarter of the thesis's rolling stiffness) and two cyclic
 // constants from R-34-A20 and R-34-A2.5.
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_Candidates, ThesisProgramme,
-    ::testing::Values(
-        RoughModel{"LabFirstBox", "models/interfaces/fujian_sand_rough_labfirst_pullouts.yaml"},
-        RoughModel{"LabFirstFullBox",
-                   "models/interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml"},
-        RoughModel{"SoftRollFullBox",
-                   "models/interfaces/fujian_sand_rough_softroll_full_pullouts.yaml"}),
+    ::testing::Values(RoughModel{"LabFirstBox",
+                                 "dem_reference/results/calibration_studies/interfaces/"
+                                 "fujian_sand_rough_labfirst_pullouts.yaml"},
+                      RoughModel{"LabFirstFullBox",
+                                 "dem_reference/results/calibration_studies/interfaces/"
+                                 "fujian_sand_rough_labfirst_full_pullouts.yaml"},
+                      RoughModel{"SoftRollFullBox",
+                                 "dem_reference/results/calibration_studies/interfaces/"
+                                 "fujian_sand_rough_softroll_full_pullouts.yaml"}),
     label_of);
 
 std::vector<std::string> all_thesis_cases() {
@@ -306,8 +309,7 @@ TEST_P(ThesisProgramme, ValidationDocumentIsCurrent) {
   for (const auto& name : names) outcomes.push_back(programme().outcome(name));
   const fs::path root(ASPI_SOURCE_DIR);
   const std::string generated = validation_markdown(
-      outcomes, dem_comparisons(root / "cases" / "calibration",
-                                root / "dem_reference" / "results" / "calibration"));
+      outcomes, dem_comparisons(root, root / "dem_reference" / "results" / "calibration"));
   const fs::path file = root / "docs" / "validation.md";
   std::ifstream in(file, std::ios::binary);
   const std::string committed((std::istreambuf_iterator<char>(in)),

@@ -2,7 +2,7 @@
 kind: interface
 name: "Fujian sand on rough turned steel, full-size lab-first DEM curves and two cyclic pull-out factors"
 provenance: "Calibrated by aspi calibrate fujian_sand_rough_labfirst_full_pullouts.yaml on 2026-12-18T18:09:55Z with the DEM engine at commit c15cdda97fb1 (dem_reference/, one thread, seeds 1 2). Start model: fujian_sand_rough_dem_labfirst_full.yaml. Fitted by GSL multifit_nlinear (trust region, 4 starts) on whole curves (shear stress, dilation, CNS normal stress) of the DEM tests: cnl_17 [weight 1, DEM 078a4dd8b6eb1694 cf6e0953fe308159; RMSE tau 0.781121 kPa, v 0.0270096 mm] cnl_34 [weight 1, DEM f6afc40407b4248b 8283972547561c72; RMSE tau 1.29585 kPa, v 0.027527 mm] cnl_50 [weight 1, DEM 997baffcedba16ad c98ab2739bf55ab8; RMSE tau 1.67354 kPa, v 0.0200346 mm] cns_34 [weight 1, DEM 37edd654b14148a3 ab8215e62f40968a; RMSE tau 2.58454 kPa, v 0.0233022 mm, sigma_n 0.903176 kPa]. Lab targets: none. Pull-out targets: cyclic_R-34-A20.yaml degradation_factor 0.32 (weight 20, fitted 0.32) cyclic_R-34-A2.5.yaml post_cyclic_factor 1.2 (weight 20, fitted 1.07511). Fitted: de_zeta 0.133047 +- 0.000394004 ; psi_formed 0.0155917 +- inf ; not constrained by the data: psi_formed: no effect on the residuals at the optimum (a direction of singular value 0); held at its fitted value for the others' standard deviations; Other constants are the start model's. Report: calibration.md of the run."
-soil: ../soils/fujian_sand_dense.yaml
+soil: ../../../../models/soils/fujian_sand_dense.yaml
 surface:
   name: "turned steel (rough)"
   R_max: 0.38 mm

@@ -9,8 +9,8 @@
 kind: calibration
 name: dem_smooth_labfirst_cyclic
 title: Lab-first smooth DEM box, monotonic and two-way CNS cycles of 2.5 and 10 mm
-start_model: ../../models/interfaces/fujian_sand_smooth_dem_labfirst.yaml
-model_out: ../../models/interfaces/fujian_sand_smooth_dem_labfirst_cyclic.yaml
+start_model: ../../../../models/interfaces/fujian_sand_smooth_dem_labfirst.yaml
+model_out: ../interfaces/fujian_sand_smooth_dem_labfirst_cyclic.yaml
 dem:
   specimen: {length: 20.69 mm, width: 20.0 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
   soil:                      # docs/theory.md section 8, soil column, with the lab-first rolling strength

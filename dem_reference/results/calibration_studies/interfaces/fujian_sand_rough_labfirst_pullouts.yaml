@@ -2,7 +2,7 @@
 kind: interface
 name: "Fujian sand on rough turned steel, lab-first DEM curves and two cyclic pull-out factors"
 provenance: "Calibrated by aspi calibrate fujian_sand_rough_labfirst_pullouts.yaml on 2026-12-18T13:29:14Z with the DEM engine at commit 7309ecc1393e (dem_reference/, one thread, seeds 1 2 3). Start model: fujian_sand_rough_dem_labfirst.yaml. Fitted by GSL multifit_nlinear (trust region, 1 starts) on whole curves (shear stress, dilation, CNS normal stress) of the DEM tests: cnl_17 [weight 1, DEM de9dfbad037b5305 deeb41e2c53781d0 318f58c8020a00df; RMSE tau 0.832039 kPa, v 0.0282247 mm] cnl_34 [weight 1, DEM ac88bb3441fe0d04 be8b9e931bc8b549 d089948995ca12ba; RMSE tau 1.17129 kPa, v 0.0190222 mm] cnl_50 [weight 1, DEM 338ba76839864102 7f8ad456e78bdd1b 5e36cc3ab4abce0c; RMSE tau 1.88731 kPa, v 0.0275566 mm] cns_34 [weight 1, DEM 8ee86c3985036a28 ec28fe717431f21d ce4a7831abed104e; RMSE tau 2.60587 kPa, v 0.0255795 mm, sigma_n 1.26133 kPa]. Lab targets: none. Pull-out targets: cyclic_R-34-A20.yaml degradation_factor 0.32 (weight 20, fitted 0.32) cyclic_R-34-A2.5.yaml post_cyclic_factor 1.2 (weight 20, fitted 1.05534). Fitted: de_zeta 0.13286 +- 0.000468579 ; psi_formed 0.001 +- inf ; not constrained by the data: psi_formed: pinned at its lower bound; Other constants are the start model's. Report: calibration.md of the run."
-soil: ../soils/fujian_sand_dense.yaml
+soil: ../../../../models/soils/fujian_sand_dense.yaml
 surface:
   name: "turned steel (rough)"
   R_max: 0.38 mm

@@ -17,8 +17,8 @@
 kind: calibration
 name: dem_rough_cyclic
 title: Rough reduced DEM box, monotonic and two-way CNS cycles of 1 mm, dry and at 100 kPa suction
-start_model: ../../models/interfaces/fujian_sand_rough_dem_pendular.yaml
-model_out: ../../models/interfaces/fujian_sand_rough_dem_cyclic.yaml
+start_model: ../../../../models/interfaces/fujian_sand_rough_dem_pendular.yaml
+model_out: ../interfaces/fujian_sand_rough_dem_cyclic.yaml
 dem:
   specimen: {length: 17.01 mm, width: 12.76 mm, height: 10 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.40}
   soil:

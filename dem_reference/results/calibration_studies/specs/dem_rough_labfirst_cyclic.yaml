@@ -9,8 +9,8 @@
 kind: calibration
 name: dem_rough_labfirst_cyclic
 title: Lab-first DEM box, monotonic and two-way CNS cycles of 2.5 and 10 mm
-start_model: ../../models/interfaces/fujian_sand_rough_dem_labfirst.yaml
-model_out: ../../models/interfaces/fujian_sand_rough_dem_labfirst_cyclic.yaml
+start_model: ../../../../models/interfaces/fujian_sand_rough_dem_labfirst.yaml
+model_out: ../interfaces/fujian_sand_rough_dem_labfirst_cyclic.yaml
 dem:
   specimen: {length: 25.515 mm, width: 25.52 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
   soil:                      # docs/theory.md section 8, soil column

@@ -14,8 +14,8 @@
 kind: calibration
 name: fujian_sand_rough_labfirst_full_pullouts
 title: Fujian sand on rough turned steel, full-size lab-first DEM curves and two cyclic pull-out factors
-start_model: ../../models/interfaces/fujian_sand_rough_dem_labfirst_full.yaml
-model_out: ../../models/interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml
+start_model: ../../../../models/interfaces/fujian_sand_rough_dem_labfirst_full.yaml
+model_out: ../interfaces/fujian_sand_rough_labfirst_full_pullouts.yaml
 dem:
   specimen: {length: 60 mm, width: 60 mm, height: 20 mm, d_min: 1 mm, d_max: 2 mm, porosity: 0.396}
   soil:                      # docs/theory.md section 8, soil column
@@ -47,8 +47,8 @@ fit:
     dilation: {weight: 0.5}
     normal_stress: {weight: 0.5}
   pullout_targets:
-    - {case: ../thesis/cyclic_R-34-A20.yaml, quantity: degradation_factor, weight: 20}
-    - {case: ../thesis/cyclic_R-34-A2.5.yaml, quantity: post_cyclic_factor, weight: 20}
+    - {case: ../../../../cases/thesis/cyclic_R-34-A20.yaml, quantity: degradation_factor, weight: 20}
+    - {case: ../../../../cases/thesis/cyclic_R-34-A2.5.yaml, quantity: post_cyclic_factor, weight: 20}
   points: 60
   starts: 4
   max_iterations: 30

@@ -2,7 +2,7 @@
 kind: interface
 name: "Fujian sand on rough turned steel, full-size soft-rolling DEM curves and two cyclic pull-out factors"
 provenance: "Calibrated by aspi calibrate fujian_sand_rough_softroll_full_pullouts.yaml on 2026-12-18T20:03:44Z with the DEM engine at commit 439ffc5f2cbd (dem_reference/, one thread, seeds 1 2). Start model: fujian_sand_rough_dem_softroll_full.yaml. Fitted by GSL multifit_nlinear (trust region, 4 starts) on whole curves (shear stress, dilation, CNS normal stress) of the DEM tests: cnl_17 [weight 1, DEM c5ca5b65beb0642d f5d95ddc6ceba838; RMSE tau 0.854574 kPa, v 0.0280815 mm] cnl_34 [weight 1, DEM 146c3a66caebc96a d6ecb784e3965f83; RMSE tau 1.18822 kPa, v 0.0209725 mm] cnl_50 [weight 1, DEM 49a951db1256a724 86270cfb6c2980e9; RMSE tau 1.92982 kPa, v 0.031536 mm] cns_34 [weight 1, DEM 89c753acca83e3b0 19322bc31ba7ebe5; RMSE tau 2.33482 kPa, v 0.0149311 mm, sigma_n 0.85327 kPa]. Lab targets: none. Pull-out targets: cyclic_R-34-A20.yaml degradation_factor 0.32 (weight 20, fitted 0.32) cyclic_R-34-A2.5.yaml post_cyclic_factor 1.2 (weight 20, fitted 1.1361). Fitted: de_zeta 0.124614 +- 0.000190053 ; psi_formed 0.01635 +- inf ; not constrained by the data: psi_formed: no effect on the residuals at the optimum (a direction of singular value 0); held at its fitted value for the others' standard deviations; Other constants are the start model's. Report: calibration.md of the run."
-soil: ../soils/fujian_sand_dense.yaml
+soil: ../../../../models/soils/fujian_sand_dense.yaml
 surface:
   name: "turned steel (rough)"
   R_max: 0.38 mm
