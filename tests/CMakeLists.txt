@@ -9,7 +9,7 @@ target_include_directories(aspi_petsc_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 
 aspi_tests(DIR core LIBS aspi::core)
 aspi_tests(DIR io LIBS aspi::io)
-aspi_tests(DIR soil LIBS aspi::soil)
+aspi_tests(DIR soil LIBS aspi::soil aspi::drivers)
 aspi_tests(DIR interface LIBS aspi::interface SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 aspi_tests(DIR guidelines LIBS aspi::guidelines)
 aspi_tests(DIR drivers LIBS aspi::drivers aspi::cases)

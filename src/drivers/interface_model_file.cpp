@@ -52,7 +52,7 @@ SoilProperties read_soil(const io::InputNode& node) {
   const io::InputNode cs = node.at("critical_state");
   const io::InputSection& critical = schema.section("critical_state");
   critical.expect_keys(cs);
-  s.e_Gamma = critical.read_in(cs, "e_Gamma", {s.e_min, 5.0, false, true});
+  s.e_Gamma = critical.read_in(cs, "e_Gamma", {s.e_min, critical.range("e_Gamma").hi, false, true});
   s.lambda_c = critical.read(cs, "lambda");
   s.xi = critical.read(cs, "xi");
   s.de_Gamma_s = critical.read_or(cs, "rise_with_desaturation", 0.0);

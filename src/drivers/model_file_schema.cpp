@@ -82,7 +82,13 @@ io::InputSchema build_soil() {
   s.push_back(InputSection(
       "critical_state", "",
       {
-          {"e_Gamma", "number", "required", "critical void ratio at zero stress, in (e_min, 5]"},
+          {"e_Gamma",
+           "number",
+           "required",
+           "critical void ratio at zero stress, > e_min",
+           {},
+           {},
+           "<= 5"},
           {"lambda", "number", "required", "slope of the critical-state line", {}, {}, "in [0, 1]"},
           {"xi",
            "number",

@@ -6,25 +6,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "drivers/clayey_sand_shear_table.hpp"
 #include "soil/soil_constants.hpp"
 
 namespace aspi::soil {
 namespace {
 
-// Peak interface shear strength of clayey sand on steel (R_n 1.02), CNL, docs/theory.md section 10.
-struct Row {
-  double S_r;     // [-]
-  double s;       // [Pa]
-  double tau[4];  // [Pa] at the net normal stresses below
-};
-constexpr double kSigmaNet[4] = {17e3, 34e3, 50e3, 100e3};
-constexpr Row kTable[4] = {
-    {1.000, 0.0, {17.12e3, 26.24e3, 37.08e3, 55.98e3}},
-    {0.833, 17.3e3, {25.95e3, 32.62e3, 46.60e3, 70.46e3}},
-    {0.745, 50.0e3, {27.35e3, 37.52e3, 50.33e3, 75.97e3}},
-    {0.692, 70.2e3, {28.07e3, 40.14e3, 53.72e3, 79.73e3}},
-};
+// Peak interface shear strength of clayey sand on steel (R_n 1.02), CNL, docs/theory.md section 10:
+// the 16 measured cells (suction, S_r, net normal stress, peak tau).
+const std::vector<drivers::ClayeySandShearCell>& table() {
+  return drivers::clayey_sand_shear_table();
+}
 
 double tau_f(double c, double delta, double kappa, double S_r, double s, double sigma_net) {
   return c + bishop_stress(sigma_net, s, chi_from_saturation(S_r, kappa)) * std::tan(delta);
@@ -49,16 +43,16 @@ TEST(BishopVerify, VanapalliInterfaceFitOfTheThesis) {
   double sum2 = 0.0;
   double worst_low = 0.0;
   double worst_all = 0.0;
-  for (const Row& row : kTable) {
-    for (int j = 0; j < 4; ++j) {
-      const double r = tau_f(c, delta, 2.5, row.S_r, row.s, kSigmaNet[j]) - row.tau[j];
-      sse += r * r;
-      sum += row.tau[j];
-      sum2 += row.tau[j] * row.tau[j];
-      worst_all = std::max(worst_all, std::abs(r));
-      if (kSigmaNet[j] <= 34e3) {
-        worst_low = std::max(worst_low, std::abs(r));
-      }
+  ASSERT_EQ(table().size(), 16u);
+  for (const drivers::ClayeySandShearCell& cell : table()) {
+    const double r =
+        tau_f(c, delta, 2.5, cell.degree_of_saturation, cell.suction, cell.sigma_n) - cell.peak_tau;
+    sse += r * r;
+    sum += cell.peak_tau;
+    sum2 += cell.peak_tau * cell.peak_tau;
+    worst_all = std::max(worst_all, std::abs(r));
+    if (cell.sigma_n <= 34e3) {
+      worst_low = std::max(worst_low, std::abs(r));
     }
   }
   const double sst = sum2 - sum * sum / 16.0;
@@ -68,8 +62,9 @@ TEST(BishopVerify, VanapalliInterfaceFitOfTheThesis) {
   EXPECT_NEAR(1.0 - sse / sst, 0.926, 0.002);
 
   // The saturated row alone is reproduced within 3.2 kPa (chi plays no part there).
-  for (int j = 0; j < 4; ++j) {
-    EXPECT_NEAR(tau_f(c, delta, 2.5, 1.0, 0.0, kSigmaNet[j]), kTable[0].tau[j], 3.2e3);
+  for (const drivers::ClayeySandShearCell& cell : table()) {
+    if (cell.suction != 0.0) continue;
+    EXPECT_NEAR(tau_f(c, delta, 2.5, 1.0, 0.0, cell.sigma_n), cell.peak_tau, 3.2e3);
   }
 }
 
@@ -77,12 +72,10 @@ TEST(BishopVerify, JointFitReproducesTableWithinSevenKpa) {
   // The joint least-squares set above (c' 7.664 kPa, delta' 28.883 deg, kappa_int 2.5) keeps every
   // cell within 6.9 kPa (worst +6.85 kPa, saturated at 100 kPa), RMSE 2.95 kPa.
   double worst = 0.0;
-  for (const Row& row : kTable) {
-    for (int j = 0; j < 4; ++j) {
-      worst = std::max(
-          worst,
-          std::abs(tau_f(7.664e3, 28.883 * deg, 2.5, row.S_r, row.s, kSigmaNet[j]) - row.tau[j]));
-    }
+  for (const drivers::ClayeySandShearCell& cell : table()) {
+    worst = std::max(worst, std::abs(tau_f(7.664e3, 28.883 * deg, 2.5, cell.degree_of_saturation,
+                                           cell.suction, cell.sigma_n) -
+                                     cell.peak_tau));
   }
   EXPECT_LT(worst, 6.9e3);
 }
