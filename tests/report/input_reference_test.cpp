@@ -15,6 +15,7 @@
 #include "cases/pipeline_case.hpp"
 #include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
+#include "support/scratch_dir.hpp"
 #include "uq/study.hpp"
 
 namespace aspi::report {
@@ -203,8 +204,9 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
   for (const fs::path& f : yaml_files(kSource / "cases/thesis")) cases::read_case_file(f);
   for (const fs::path& f : yaml_files(kSource / "cases/pipeline"))
     cases::read_pipeline_case_file(f);
-  for (const fs::path& f : yaml_files(kSource / "cases/calibration"))
-    calibration::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
+  for (const fs::path& dir : calibration::calibration_spec_folders(kSource))
+    for (const fs::path& f : yaml_files(dir))
+      calibration::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
 
   const std::string cases = (kSource / "cases" / "x.yaml").string();
   cases::read_case(io::InputNode::from_string(kDirectShearCns, cases));
@@ -239,7 +241,7 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
       io::InputNode::from_string(kStudyVariants, (kSource / "cases/uq/x.yaml").string()));
 
   // dem.numerics, which the stored specs leave at its defaults.
-  const fs::path spec = fs::temp_directory_path() / "aspi_schema_coverage_spec.yaml";
+  const fs::path spec = test_support::scratch_dir("schema_coverage") / "spec.yaml";
   {
     std::ifstream in(kSource / "cases/calibration/fujian_sand_rough.yaml");
     std::ofstream out(spec);
