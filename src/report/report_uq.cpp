@@ -334,14 +334,17 @@ void add_input_figures(const SampleTable& t, const std::vector<std::size_t>& row
   tornado.x_range(-1.0, 1.0);
   const std::size_t bars = std::min(kTornadoInputs, rho.size());
   tornado.y_range(0.0, double(bars) + 1.0);
+  std::vector<std::pair<double, std::string>> names;  // the inputs on the y axis
   for (std::size_t k = 0; k < bars; ++k) {
     if (!std::isfinite(rho[k].first)) continue;
     const double y = double(bars - k);
+    names.push_back({y, rho[k].second});
     tornado.add({rho[k].second + " (" + format_value(rho[k].first) + ")",
                  {0.0, rho[k].first},
                  {y, y},
                  line_style(int(k), false, 10.0)});
   }
+  tornado.y_categories(std::move(names));
   figures.push_back({tornado.svg(),
                      "Bars: each input's rank correlation with the governing "
                      "strain, strongest at the top (at most " +

@@ -239,6 +239,11 @@ SvgPlot& SvgPlot::y_range(double lo, double hi) {
   return *this;
 }
 
+SvgPlot& SvgPlot::y_categories(std::vector<std::pair<double, std::string>> labels) {
+  y_categories_ = std::move(labels);
+  return *this;
+}
+
 SvgPlot& SvgPlot::y_include_zero(bool on) {
   y_zero_ = on;
   return *this;
@@ -276,7 +281,10 @@ std::pair<double, double> SvgPlot::data_range(bool x_axis) const {
 std::string SvgPlot::svg() const {
   const auto [x_lo, x_hi] = x_fixed_ ? std::make_pair(x_lo_, x_hi_) : data_range(true);
   const auto [y_lo, y_hi] = y_fixed_ ? std::make_pair(y_lo_, y_hi_) : data_range(false);
-  const double left = 72, right = 18, top = 34, bottom = 48;
+  double widest = 0.0;  // of the category names on the y axis
+  for (const auto& c : y_categories_) widest = std::max(widest, text_width_px(c.second));
+  const double left = std::clamp(widest + 34.0, 72.0, 0.5 * width_px_);
+  const double right = 18, top = 34, bottom = 48;
   const double plot_w = width_px_ - left - right, plot_h = height_px_ - top - bottom;
   const std::vector<LegendItem> legend = legend_items_of(series_);
   const int rows = legend_rows(legend, plot_w);
@@ -292,7 +300,12 @@ std::string SvgPlot::svg() const {
       << "\"/></clipPath></defs>";
 
   // Grid, ticks and tick labels.
-  const Ticks xt = nice_ticks(x_lo, x_hi), yt = nice_ticks(y_lo, y_hi);
+  const Ticks xt = nice_ticks(x_lo, x_hi);
+  Ticks yt = nice_ticks(y_lo, y_hi);
+  if (!y_categories_.empty()) {
+    yt.values.clear();
+    for (const auto& c : y_categories_) yt.values.push_back(c.first);
+  }
   out << "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">";
   for (double v : xt.values)
     out << "<line x1=\"" << px(sx(v)) << "\" y1=\"" << px(top) << "\" x2=\"" << px(sx(v))
@@ -310,10 +323,14 @@ std::string SvgPlot::svg() const {
         << "\" y2=\"" << px(top + plot_h + 5) << "\" stroke=\"#333333\"/><text x=\"" << px(sx(v))
         << "\" y=\"" << px(top + plot_h + 18) << "\">" << format_tick(v, xt.step) << "</text>";
   out << "</g><g class=\"y-ticks\" text-anchor=\"end\">";
-  for (double v : yt.values)
+  for (std::size_t k = 0; k < yt.values.size(); ++k) {
+    const double v = yt.values[k];
     out << "<line x1=\"" << px(left - 5) << "\" y1=\"" << px(sy(v)) << "\" x2=\"" << px(left)
         << "\" y2=\"" << px(sy(v)) << "\" stroke=\"#333333\"/><text x=\"" << px(left - 8)
-        << "\" y=\"" << px(sy(v) + 4) << "\">" << format_tick(v, yt.step) << "</text>";
+        << "\" y=\"" << px(sy(v) + 4) << "\">"
+        << (y_categories_.empty() ? format_tick(v, yt.step) : xml_escape(y_categories_[k].second))
+        << "</text>";
+  }
   out << "</g>";
   out << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(plot_w)
       << "\" height=\"" << px(plot_h) << "\" fill=\"none\" stroke=\"#333333\"/>";

@@ -73,6 +73,9 @@ class SvgPlot {
   SvgPlot& y_include_zero(bool on = true);
   SvgPlot& x_include_zero(bool on = true);
   SvgPlot& add(Series series);
+  /// Names instead of numbers on the y axis (a tornado's inputs): a tick and its text at each
+  /// y value given; the left margin widens to fit the longest name.
+  SvgPlot& y_categories(std::vector<std::pair<double, std::string>> labels);
 
   const std::string& id() const { return id_; }
   std::string svg() const;
@@ -85,6 +88,7 @@ class SvgPlot {
   bool x_fixed_ = false, y_fixed_ = false, x_zero_ = false, y_zero_ = false;
   double x_lo_ = 0.0, x_hi_ = 1.0, y_lo_ = 0.0, y_hi_ = 1.0;
   std::vector<Series> series_;
+  std::vector<std::pair<double, std::string>> y_categories_;
 };
 
 /// One closed (or open) curve of a polar plot: radius r at angle theta.

@@ -90,6 +90,14 @@ TEST_F(ReportUq, StudyWithReportDrawsDistributionsInputsAndConvergence) {
   // Both inputs drive the strain: the tornado names both.
   EXPECT_NE(figure(html, "plot-uq-tornado").find("cover_m"), std::string::npos);
   EXPECT_NE(figure(html, "plot-uq-tornado").find("movement_m"), std::string::npos);
+  {  // ... on its y axis, not only in the legend
+    const std::string t = figure(html, "plot-uq-tornado");
+    const std::size_t at = t.find("<g class=\"y-ticks\"");
+    ASSERT_NE(at, std::string::npos);
+    const std::string axis = t.substr(at, t.find("</g>", at) - at);
+    EXPECT_NE(axis.find(">cover_m<"), std::string::npos) << axis;
+    EXPECT_NE(axis.find(">movement_m<"), std::string::npos) << axis;
+  }
   for (const char* link : {"src=\"http", "href=\"http", "<script"})
     EXPECT_EQ(html.find(link), std::string::npos) << "the page must be self-contained: " << link;
   // `aspi report` on the finished directory writes the same page again.
