@@ -283,7 +283,8 @@ std::string SvgPlot::svg() const {
   const auto [y_lo, y_hi] = y_fixed_ ? std::make_pair(y_lo_, y_hi_) : data_range(false);
   double widest = 0.0;  // of the category names on the y axis
   for (const auto& c : y_categories_) widest = std::max(widest, text_width_px(c.second));
-  const double left = std::clamp(widest + 34.0, 72.0, 0.5 * width_px_);
+  const double left =
+      std::clamp(1.2 * widest + 40.0, 72.0, 0.5 * width_px_);  // room for the y label
   const double right = 18, top = 34, bottom = 48;
   const double plot_w = width_px_ - left - right, plot_h = height_px_ - top - bottom;
   const std::vector<LegendItem> legend = legend_items_of(series_);
