@@ -27,3 +27,23 @@ cns_model:
   psi_formed: 0.05
   band_thickness_d50: {smooth: 24.7479, rough: 24.7479}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 29.446 deg, sd: 0.182971 deg}
+    - {name: n_b, key: cns_model.n_b, value: 3.20478, sd: 0.0698145}
+    - {name: k_t, key: cns_model.k_t, value: 19917.8 kPa/mm, sd: none}
+    - {name: k_n, key: cns_model.k_n, value: 1002.32 kPa/mm, sd: 82.9325 kPa/mm}
+    - {name: h_hat, key: cns_model.h_hat, value: 9.79659, sd: 0.268546}
+    - {name: band_thickness, key: none, value: 9.28045 mm, sd: 0.0819506 mm}
+    - {name: A_d, key: cns_model.A_d, value: 0.35853, sd: 0.0226199}
+    - {name: n_d, key: cns_model.n_d, value: 1.82771, sd: 0.30861}
+  correlation:
+    - [1, -0.7563, 0, -0.1333, -0.007549, -0.5153, 0.6557, -0.3509]
+    - [-0.7563, 1, 0, 0.0355, -0.5184, 0.1233, -0.7332, 0.5378]
+    - [0, 0, 1, 0, 0, 0, 0, 0]
+    - [-0.1333, 0.0355, 0, 1, -0.07766, -0.3154, -0.04918, -0.04101]
+    - [-0.007549, -0.5184, 0, -0.07766, 1, 0.6054, 0.2282, -0.3272]
+    - [-0.5153, 0.1233, 0, -0.3154, 0.6054, 1, -0.3617, 0.1931]
+    - [0.6557, -0.7332, 0, -0.04918, 0.2282, -0.3617, 1, -0.9173]
+    - [-0.3509, 0.5378, 0, -0.04101, -0.3272, 0.1931, -0.9173, 1]

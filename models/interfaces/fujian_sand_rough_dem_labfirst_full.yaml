@@ -27,3 +27,23 @@ cns_model:
   psi_formed: 0.05
   band_thickness_d50: {smooth: 26.4133, rough: 26.4133}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 30.1172 deg, sd: 0.236686 deg}
+    - {name: n_b, key: cns_model.n_b, value: 2.65689, sd: 0.0709937}
+    - {name: k_t, key: cns_model.k_t, value: 19921 kPa/mm, sd: none}
+    - {name: k_n, key: cns_model.k_n, value: 1019.22 kPa/mm, sd: 85.7183 kPa/mm}
+    - {name: h_hat, key: cns_model.h_hat, value: 15.1706, sd: 0.444958}
+    - {name: band_thickness, key: none, value: 9.90498 mm, sd: 0.131877 mm}
+    - {name: A_d, key: cns_model.A_d, value: 0.436502, sd: 0.0315719}
+    - {name: n_d, key: cns_model.n_d, value: 1.26151, sd: 0.254869}
+  correlation:
+    - [1, -0.8561, 0, -0.131, -0.1705, -0.6815, 0.6666, -0.2826]
+    - [-0.8561, 1, 0, 0.06419, -0.2497, 0.3761, -0.7211, 0.4086]
+    - [0, 0, 1, 0, 0, 0, 0, 0]
+    - [-0.131, 0.06419, 0, 1, -0.06684, -0.185, -0.05098, -0.04556]
+    - [-0.1705, -0.2497, 0, -0.06684, 1, 0.6638, 0.09857, -0.25]
+    - [-0.6815, 0.3761, 0, -0.185, 0.6638, 1, -0.4657, 0.1926]
+    - [0.6666, -0.7211, 0, -0.05098, 0.09857, -0.4657, 1, -0.8891]
+    - [-0.2826, 0.4086, 0, -0.04556, -0.25, 0.1926, -0.8891, 1]

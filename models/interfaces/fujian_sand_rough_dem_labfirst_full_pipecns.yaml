@@ -27,3 +27,23 @@ cns_model:
   psi_formed: 0.05
   band_thickness_d50: {smooth: 26.1459, rough: 26.1459}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 30.1329 deg, sd: 0.171374 deg}
+    - {name: n_b, key: cns_model.n_b, value: 2.81811, sd: 0.0551088}
+    - {name: k_t, key: cns_model.k_t, value: 19963.8 kPa/mm, sd: none}
+    - {name: k_n, key: cns_model.k_n, value: 1318.5 kPa/mm, sd: 118.907 kPa/mm}
+    - {name: h_hat, key: cns_model.h_hat, value: 14.3144, sd: 0.323363}
+    - {name: band_thickness, key: none, value: 9.80472 mm, sd: 0.0889123 mm}
+    - {name: A_d, key: cns_model.A_d, value: 0.347751, sd: 0.0198294}
+    - {name: n_d, key: cns_model.n_d, value: 2.42327, sd: 0.326575}
+  correlation:
+    - [1, -0.8542, 0, -0.1322, -0.04717, -0.5994, 0.5731, -0.2504]
+    - [-0.8542, 1, 0, 0.03792, -0.3486, 0.3298, -0.6341, 0.3694]
+    - [0, 0, 1, 0, 0, 0, 0, 0]
+    - [-0.1322, 0.03792, 0, 1, -0.1231, -0.3839, -0.06028, -0.05417]
+    - [-0.04717, -0.3486, 0, -0.1231, 1, 0.5904, 0.2532, -0.3463]
+    - [-0.5994, 0.3298, 0, -0.3839, 0.5904, 1, -0.3254, 0.1313]
+    - [0.5731, -0.6341, 0, -0.06028, 0.2532, -0.3254, 1, -0.9236]
+    - [-0.2504, 0.3694, 0, -0.05417, -0.3463, 0.1313, -0.9236, 1]

@@ -60,3 +60,17 @@ unsaturated:
   hardening_stiffening: 1.51966
   band_thickening: 0.0815428
   source: fitted by aspi calibrate where the provenance says so, else the start model's
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: kappa_int, key: unsaturated.kappa_int, value: 0.703809, sd: 0.0527437}
+    - {name: de_Gamma_s, key: none, value: 0.0252082, sd: 0.00250656}
+    - {name: c_s, key: unsaturated.capillary_cohesion, value: 3.03012 kPa, sd: 0.937668 kPa}
+    - {name: h_b, key: unsaturated.hardening_stiffening, value: 1.51966, sd: 0.124913}
+    - {name: t_b, key: unsaturated.band_thickening, value: 0.0815428, sd: 0.00409267}
+  correlation:
+    - [1, -0.1472, 0.9875, 0.1962, 0.2434]
+    - [-0.1472, 1, -0.2136, -0.627, -0.6843]
+    - [0.9875, -0.2136, 1, 0.1834, 0.2148]
+    - [0.1962, -0.627, 0.1834, 1, 0.7776]
+    - [0.2434, -0.6843, 0.2148, 0.7776, 1]

@@ -27,3 +27,23 @@ cns_model:
   psi_formed: 0.05
   band_thickness_d50: {smooth: 29.7887, rough: 29.7887}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 30.3912 deg, sd: 0.281097 deg}
+    - {name: n_b, key: cns_model.n_b, value: 2.71749, sd: 0.0815961}
+    - {name: k_t, key: cns_model.k_t, value: 19910.4 kPa/mm, sd: none}
+    - {name: k_n, key: cns_model.k_n, value: 668.886 kPa/mm, sd: 39.5352 kPa/mm}
+    - {name: h_hat, key: cns_model.h_hat, value: 14.0929, sd: 0.443259}
+    - {name: band_thickness, key: none, value: 11.1708 mm, sd: 0.17407 mm}
+    - {name: A_d, key: cns_model.A_d, value: 0.324658, sd: 0.0266463}
+    - {name: n_d, key: cns_model.n_d, value: 3.14272, sd: 0.523318}
+  correlation:
+    - [1, -0.8719, 0, -0.1244, -0.1918, -0.6867, 0.6191, -0.31]
+    - [-0.8719, 1, 0, 0.06314, -0.2311, 0.3657, -0.6536, 0.411]
+    - [0, 0, 1, 0, 0, 0, 0, 0]
+    - [-0.1244, 0.06314, 0, 1, -0.06003, -0.1538, -0.03347, -0.04874]
+    - [-0.1918, -0.2311, 0, -0.06003, 1, 0.7207, 0.01626, -0.1496]
+    - [-0.6867, 0.3657, 0, -0.1538, 0.7207, 1, -0.4284, 0.1897]
+    - [0.6191, -0.6536, 0, -0.03347, 0.01626, -0.4284, 1, -0.9305]
+    - [-0.31, 0.411, 0, -0.04874, -0.1496, 0.1897, -0.9305, 1]
