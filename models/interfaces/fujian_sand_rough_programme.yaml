@@ -27,3 +27,17 @@ cns_model:
   psi_formed: 0.05
   band_thickness_d50: {smooth: 19.5066, rough: 19.5066}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: n_b, key: cns_model.n_b, value: 1.80998, sd: 0.177275}
+    - {name: h_hat, key: cns_model.h_hat, value: 8.6865, sd: 1.27911}
+    - {name: band_thickness, key: none, value: 7.31499 mm, sd: 0.34782 mm}
+    - {name: A_d, key: cns_model.A_d, value: 0.627632, sd: 0.0261291}
+    - {name: de_zeta, key: cns_model.de_zeta, value: 0.172333, sd: 0.00282698}
+  correlation:
+    - [1, -0.9541, -0.9323, 0.3102, 0.7732]
+    - [-0.9541, 1, 0.9951, -0.5805, -0.8879]
+    - [-0.9323, 0.9951, 1, -0.6237, -0.9072]
+    - [0.3102, -0.5805, -0.6237, 1, 0.7157]
+    - [0.7732, -0.8879, -0.9072, 0.7157, 1]

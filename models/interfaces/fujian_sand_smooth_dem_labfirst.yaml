@@ -28,3 +28,25 @@ cns_model:
   band_thickness_d50: {smooth: 106.666, rough: 106.666}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
   cohesion: 0.474014 kPa
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 18.662 deg, sd: 0.520255 deg}
+    - {name: c_int, key: cns_model.cohesion, value: 0.474014 kPa, sd: 0.271959 kPa}
+    - {name: n_b, key: cns_model.n_b, value: 0.05, sd: none}
+    - {name: h_hat, key: cns_model.h_hat, value: 57.8182, sd: 1.66915}
+    - {name: band_thickness, key: none, value: 39.9999 mm, sd: none}
+    - {name: A_d, key: cns_model.A_d, value: 0.35147, sd: 0.0162278}
+    - {name: n_d, key: cns_model.n_d, value: 0.05, sd: none}
+    - {name: k_t, key: cns_model.k_t, value: 20000 kPa/mm, sd: none}
+    - {name: k_n, key: cns_model.k_n, value: 1163.31 kPa/mm, sd: 498.438 kPa/mm}
+  correlation:
+    - [1, -0.9173, 0, -0.118, 0, -0.07828, 0, 0, 0.06932]
+    - [-0.9173, 1, 0, 0.01163, 0, -0.01148, 0, 0, -0.06316]
+    - [0, 0, 1, 0, 0, 0, 0, 0, 0]
+    - [-0.118, 0.01163, 0, 1, 0, 0.8282, 0, 0, 0.002197]
+    - [0, 0, 0, 0, 1, 0, 0, 0, 0]
+    - [-0.07828, -0.01148, 0, 0.8282, 0, 1, 0, 0, -0.2972]
+    - [0, 0, 0, 0, 0, 0, 1, 0, 0]
+    - [0, 0, 0, 0, 0, 0, 0, 1, 0]
+    - [0.06932, -0.06316, 0, 0.002197, 0, -0.2972, 0, 0, 1]

@@ -28,3 +28,25 @@ cns_model:
   band_thickness_d50: {smooth: 106.666, rough: 106.666}   # t_s of this model (fitted, or the start model's)
   unloading_ratio: 2.5
   cohesion: 0.38901 kPa
+fit:
+  source: "aspi calibrate: asymptotic normal of the least-squares fit, sd from s^2 (J^T J)^-1 (none: not determined by the data); the values are this file's keys"
+  parameters:
+    - {name: delta_cs, key: friction.delta_cs, value: 18.7929 deg, sd: 0.330292 deg}
+    - {name: c_int, key: cns_model.cohesion, value: 0.38901 kPa, sd: 0.13531 kPa}
+    - {name: n_b, key: cns_model.n_b, value: 0.05, sd: none}
+    - {name: h_hat, key: cns_model.h_hat, value: 58.0707, sd: 1.24893}
+    - {name: band_thickness, key: none, value: 39.9999 mm, sd: none}
+    - {name: A_d, key: cns_model.A_d, value: 0.352252, sd: 0.0134082}
+    - {name: n_d, key: cns_model.n_d, value: 0.05, sd: none}
+    - {name: k_t, key: cns_model.k_t, value: 20000 kPa/mm, sd: none}
+    - {name: k_n, key: cns_model.k_n, value: 857.342 kPa/mm, sd: 212.718 kPa/mm}
+  correlation:
+    - [1, -0.8835, 0, -0.1301, 0, -0.08605, 0, 0, 0.07115]
+    - [-0.8835, 1, 0, 0.002058, 0, -0.01114, 0, 0, -0.06476]
+    - [0, 0, 1, 0, 0, 0, 0, 0, 0]
+    - [-0.1301, 0.002058, 0, 1, 0, 0.7483, 0, 0, 0.0087]
+    - [0, 0, 0, 0, 1, 0, 0, 0, 0]
+    - [-0.08605, -0.01114, 0, 0.7483, 0, 1, 0, 0, -0.4947]
+    - [0, 0, 0, 0, 0, 0, 1, 0, 0]
+    - [0, 0, 0, 0, 0, 0, 0, 1, 0]
+    - [0.07115, -0.06476, 0, 0.0087, 0, -0.4947, 0, 0, 1]
