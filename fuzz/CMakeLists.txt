@@ -5,7 +5,7 @@ set(_fuzz_targets
   quantity=aspi::core
   input_node=aspi::io
   element_case=aspi::cases
-  model_file=aspi::drivers
+  model_file=aspi::cases
   pipeline_case=aspi::cases
   uq_study=aspi::uq
   calibration_spec=aspi::calibration

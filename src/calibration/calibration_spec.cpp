@@ -7,6 +7,7 @@
 
 #include "calibration/calibration_spec_schema.hpp"
 #include "calibration/model_parameters.hpp"
+#include "cases/model_file.hpp"
 #include "core/dimension.hpp"
 #include "core/errors.hpp"
 #include "io/input_node.hpp"
@@ -239,7 +240,7 @@ CalibrationSpec read_calibration_spec(const fs::path& file, const fs::path& defa
       root.fail("name", "use letters, digits, '_' and '-' only (it names the model file)");
   s.title = root.text_or("title", s.name);
   s.start_model = root.path("start_model");
-  s.start = drivers::read_interface_model(io::InputNode::load_file(s.start_model));
+  s.start = cases::read_interface_model(io::InputNode::load_file(s.start_model));
   if (root.has("model_out")) s.model_out = root.path("model_out");
   s.store = root.has("store") ? root.path("store") : default_store;
   s.dem = read_dem(root.at("dem"));

@@ -7,7 +7,7 @@
 
 #include "calibration/pullout_target.hpp"
 #include "dem/direct_shear.hpp"
-#include "drivers/interface_model_file.hpp"
+#include "drivers/interface_definition.hpp"
 
 namespace aspi::calibration {
 

@@ -9,7 +9,7 @@
 
 namespace aspi::calibration {
 
-/// The YAML text of the fitted model, readable by drivers::read_interface_model: the start
+/// The YAML text of the fitted model, readable by cases::read_interface_model: the start
 /// model's soil (path made relative to `out_file`'s folder; written inline, with the retention
 /// curve and critical_state.rise_with_desaturation replaced, when the calibration set them),
 /// surface and unsaturated constants (kappa_int the fitted one when fitted),

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/dimension.hpp"
-#include "drivers/interface_model_file.hpp"
+#include "drivers/interface_definition.hpp"
 
 namespace aspi::calibration {
 

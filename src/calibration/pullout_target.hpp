@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cases/case_file.hpp"
-#include "drivers/interface_model_file.hpp"
+#include "drivers/interface_definition.hpp"
 
 namespace aspi::calibration {
 

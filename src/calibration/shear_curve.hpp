@@ -5,7 +5,7 @@
 
 #include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
-#include "drivers/interface_model_file.hpp"
+#include "drivers/interface_definition.hpp"
 
 namespace aspi::calibration {
 

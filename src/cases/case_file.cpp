@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cases/case_file_schema.hpp"
+#include "cases/model_file.hpp"
 #include "core/quantity.hpp"
 
 namespace aspi::cases {
@@ -158,7 +159,7 @@ CaseDefinition read_case(const io::InputNode& root) {
   check_step_count(root, c.protocol, c.step);
   c.measured = read_measured(root, c.kind);
 
-  c.interface = drivers::read_interface_model(root.include_or_inline("interface"));
+  c.interface = read_interface_model(root.include_or_inline("interface"));
   if (c.suction > 0.0 && !(c.interface.soil.retention.a > 0.0))
     root.fail("suction", "the soil of interface '" + c.interface.name +
                              "' has no retention curve, so it cannot carry suction; use 0 kPa "

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "drivers/interface_model_file.hpp"
+#include "drivers/interface_definition.hpp"
 #include "drivers/pullout_section_builder.hpp"
 #include "drivers/shear_protocol.hpp"
 #include "interface/normal_condition.hpp"

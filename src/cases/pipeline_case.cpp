@@ -16,10 +16,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "cases/model_file.hpp"
 #include "core/constants.hpp"
 #include "core/dimension.hpp"
 #include "core/quantity.hpp"
-#include "drivers/interface_model_file.hpp"
 #include "drivers/pullout_section_builder.hpp"
 #include "guidelines/ala2001_axial.hpp"
 #include "guidelines/ala2001_transverse.hpp"
@@ -192,8 +192,7 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
     const std::string key = a.path("model").lexically_normal().string();
     auto it = cache.find(key);
     if (it == cache.end()) {
-      drivers::InterfaceDefinition def =
-          drivers::read_interface_model(a.include_or_inline("model"));
+      drivers::InterfaceDefinition def = read_interface_model(a.include_or_inline("model"));
       auto model = std::make_shared<const interface::CnsInterfaceModel>(def.parameters, def.name);
       it = cache.emplace(key, std::make_pair(std::move(def), std::move(model))).first;
     }

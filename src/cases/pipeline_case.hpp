@@ -72,7 +72,7 @@ bool is_pipeline_case_file(const std::filesystem::path& file);
 ///   crossing_angle in (0, 180) deg, width > 0, optional vertical_offset; the zone inside the
 ///   pipe) or `table` (direction, chainage list, load_factor list, one displacement row per
 ///   load factor); every zone inside the pipe, and some stage must apply the movement.
-/// Interface models are read (and calibrated) by drivers::read_interface_model.
+/// Interface models are read (and calibrated) by cases::read_interface_model.
 PipelineCase read_pipeline_case(const io::InputNode& root);
 
 /// Loads and reads a pipeline case file.

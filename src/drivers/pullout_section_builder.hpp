@@ -1,7 +1,7 @@
 // Builds the pipe-section setup of a pull-out test from the pipe, the box and the soil model.
 #pragma once
 
-#include "drivers/interface_model_file.hpp"
+#include "drivers/interface_definition.hpp"
 #include "interface/pipe_section.hpp"
 
 namespace aspi::drivers {

@@ -5,8 +5,8 @@
 
 #include "calibration/calibration_spec_schema.hpp"
 #include "cases/case_file_schema.hpp"
+#include "cases/model_file_schema.hpp"
 #include "cases/pipeline_case_schema.hpp"
-#include "drivers/model_file_schema.hpp"
 #include "uq/study_schema.hpp"
 
 namespace aspi::report {
@@ -28,8 +28,8 @@ std::pair<std::size_t, std::size_t> block_of(const std::string& document) {
 }  // namespace
 
 std::vector<const io::InputSchema*> input_schemas() {
-  return {&cases::element_case_schema(),           &drivers::soil_model_schema(),
-          &drivers::interface_model_schema(),      &cases::pipeline_case_schema(),
+  return {&cases::element_case_schema(),           &cases::soil_model_schema(),
+          &cases::interface_model_schema(),        &cases::pipeline_case_schema(),
           &calibration::calibration_spec_schema(), &uq::uq_study_schema()};
 }
 

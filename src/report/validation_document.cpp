@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "calibration/dem_test_store.hpp"
+#include "cases/model_file.hpp"
 #include "core/constants.hpp"
 #include "drivers/clayey_sand_shear_table.hpp"
 #include "drivers/direct_shear.hpp"
-#include "drivers/interface_model_file.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "io/input_node.hpp"
 #include "report/validation_table.hpp"
@@ -204,7 +204,7 @@ std::vector<DemComparison> dem_comparisons(const fs::path& root_dir, const fs::p
       continue;
     }
     const drivers::InterfaceDefinition model =
-        drivers::read_interface_model(io::InputNode::load_file(spec.model_out));
+        cases::read_interface_model(io::InputNode::load_file(spec.model_out));
     c.tests = calibration::evaluate_tests(spec, curves, spec.start, model);
     out.push_back(std::move(c));
   }

@@ -13,7 +13,7 @@
 #include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
 #include "calibration/shear_curve.hpp"
-#include "drivers/interface_model_file.hpp"
+#include "cases/model_file.hpp"
 #include "io/input_node.hpp"
 
 namespace {
@@ -170,7 +170,7 @@ TEST(CalibrationPendularDem, FollowsTheDemInThePendularRegime) {
 TEST(CalibrationPendularDem, CommittedModelIsTheFit) {
   const Pendular& p = pendular();
   const drivers::InterfaceDefinition model =
-      drivers::read_interface_model(io::InputNode::load_file(p.spec.model_out));
+      cases::read_interface_model(io::InputNode::load_file(p.spec.model_out));
   const interface::CnsInterfaceParameters& a = model.parameters;
   const interface::CnsInterfaceParameters& b = p.result.fitted.parameters;
   for (const auto& [x, y] : {std::pair{a.kappa_int, b.kappa_int},

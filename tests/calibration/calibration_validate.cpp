@@ -17,6 +17,7 @@
 #include "calibration/dem_test_store.hpp"
 #include "cases/case_file.hpp"
 #include "cases/case_setup.hpp"
+#include "cases/model_file.hpp"
 #include "drivers/pullout.hpp"
 #include "drivers/pullout_metrics.hpp"
 #include "interface/cns_interface_model.hpp"
@@ -49,7 +50,7 @@ const Calibrated& calibrated(const std::string& spec_name) {
   c.spec = calibration::read_calibration_spec(file, kStore);
   const calibration::DemTestStore store(c.spec.store, "test");
   const auto curves = calibration::dem_curves(c.spec, store, /*run_missing=*/false, 1, nullptr);
-  c.model = drivers::read_interface_model(io::InputNode::load_file(c.spec.model_out));
+  c.model = cases::read_interface_model(io::InputNode::load_file(c.spec.model_out));
   c.tests = calibration::evaluate_tests(c.spec, curves, c.spec.start, c.model);
   return cache.emplace(spec_name, std::move(c)).first->second;
 }

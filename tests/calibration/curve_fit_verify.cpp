@@ -9,6 +9,7 @@
 #include "calibration/calibration_run.hpp"
 #include "calibration/curve_fit.hpp"
 #include "calibration/model_parameters.hpp"
+#include "cases/model_file.hpp"
 #include "drivers/direct_shear.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "io/input_node.hpp"
@@ -132,7 +133,7 @@ std::vector<calibration::DemCurve> synthetic(const drivers::InterfaceDefinition&
 
 TEST(CurveFit, RecoversInterfaceModelConstantsFromItsOwnCurves) {
   calibration::CalibrationSpec spec;
-  spec.start = drivers::read_interface_model(io::InputNode::load_file(
+  spec.start = cases::read_interface_model(io::InputNode::load_file(
       std::string(ASPI_SOURCE_DIR) + "/models/interfaces/fujian_sand_rough.yaml"));
   spec.fit.points = 40;
   spec.fit.model_step = 10e-6;

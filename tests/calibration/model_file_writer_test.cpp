@@ -9,6 +9,7 @@
 
 #include "calibration/model_file_writer.hpp"
 #include "calibration/model_parameters.hpp"
+#include "cases/model_file.hpp"
 #include "core/errors.hpp"
 #include "io/input_node.hpp"
 #include "support/scratch_dir.hpp"
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 
 /// The interface model a file defines.
 drivers::InterfaceDefinition read_model(const fs::path& file) {
-  return drivers::read_interface_model(io::InputNode::load_file(file));
+  return cases::read_interface_model(io::InputNode::load_file(file));
 }
 
 /// A spec named `name` whose start model is the repository's rough Fujian-sand interface.
@@ -127,15 +128,15 @@ TEST(ModelFileWriter, ReaderRefusesAFitBlockWhoseMatrixIsNotACorrelation) {
       "    - {name: h_hat, key: cns_model.h_hat, value: 59, sd: 2}\n"
       "    - {name: A_d, key: cns_model.A_d, value: 0.3, sd: 0.01}\n";
   const std::string file = (fs::temp_directory_path() / "fit.yaml").string();
-  EXPECT_NO_THROW(drivers::read_interface_model(
+  EXPECT_NO_THROW(cases::read_interface_model(
       io::InputNode::from_string(model + "  correlation: [[1, 0.5], [0.5, 1]]\n", file)));
-  EXPECT_THROW(drivers::read_interface_model(io::InputNode::from_string(
+  EXPECT_THROW(cases::read_interface_model(io::InputNode::from_string(
                    model + "  correlation: [[1, 0.5], [0.4, 1]]\n", file)),
                core::InputError);
-  EXPECT_THROW(drivers::read_interface_model(io::InputNode::from_string(
+  EXPECT_THROW(cases::read_interface_model(io::InputNode::from_string(
                    model + "  correlation: [[1, 1.5], [1.5, 1]]\n", file)),
                core::InputError);
-  EXPECT_THROW(drivers::read_interface_model(
+  EXPECT_THROW(cases::read_interface_model(
                    io::InputNode::from_string(model + "  correlation: [[1, 0.5]]\n", file)),
                core::InputError);
 }

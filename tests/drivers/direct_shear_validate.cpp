@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "cases/model_file.hpp"
 #include "drivers/clayey_sand_shear_table.hpp"
 #include "drivers/direct_shear.hpp"
-#include "drivers/interface_model_file.hpp"
 #include "interface/cns_interface_model.hpp"
 
 namespace {
@@ -18,7 +18,7 @@ using namespace aspi;
 constexpr double kDeg = M_PI / 180.0;
 
 drivers::InterfaceDefinition load(const std::string& name) {
-  return drivers::read_interface_model(io::InputNode::load_file(
+  return cases::read_interface_model(io::InputNode::load_file(
       std::string(ASPI_SOURCE_DIR) + "/models/interfaces/" + name + ".yaml"));
 }
 

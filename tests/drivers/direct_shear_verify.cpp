@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cases/model_file.hpp"
 #include "drivers/direct_shear.hpp"
-#include "drivers/interface_model_file.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "interface/cvode_reference.hpp"
 #include "interface/pendular_bridges.hpp"
@@ -17,7 +17,7 @@ using namespace aspi;
 /// The calibrated dense Fujian sand on the rough pipe (models/interfaces/fujian_sand_rough.yaml).
 interface::CnsInterfaceParameters dense_rough_sand() {
   static const interface::CnsInterfaceParameters p =
-      drivers::read_interface_model(
+      cases::read_interface_model(
           io::InputNode::load_file(std::string(ASPI_SOURCE_DIR) +
                                    "/models/interfaces/fujian_sand_rough.yaml"))
           .parameters;

@@ -12,8 +12,8 @@
 
 #include "calibration/calibration_spec.hpp"
 #include "cases/case_file.hpp"
+#include "cases/model_file.hpp"
 #include "cases/pipeline_case.hpp"
-#include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
 #include "support/scratch_dir.hpp"
 #include "uq/study.hpp"
@@ -197,9 +197,9 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
     for (const fs::path& f : yaml_files(kSource / folder)) {
       const io::InputNode n = io::InputNode::load_file(f);
       if (n.text("kind") == "soil")
-        drivers::read_soil(n);
+        cases::read_soil(n);
       else
-        drivers::read_interface_model(n);
+        cases::read_interface_model(n);
     }
   for (const fs::path& f : yaml_files(kSource / "cases/thesis")) cases::read_case_file(f);
   for (const fs::path& f : yaml_files(kSource / "cases/pipeline"))
@@ -224,7 +224,7 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
       io::InputNode::from_string(pipeline_case(ramberg, kOtherRoot, kGroundStage), cases));
 
   // The `fit` block aspi calibrate appends (no shipped model has one yet).
-  drivers::read_interface_model(io::InputNode::from_string(
+  cases::read_interface_model(io::InputNode::from_string(
       "kind: interface\nname: x\nsoil: ../soils/fujian_sand_dense.yaml\n"
       "surface: {name: s, R_max: 0.38 mm, hardness_HRA: 59}\n"
       "cns_model: {k_t: 2e4 kPa/mm, k_n: 400 kPa/mm, n_e: 1, h_hat: 59, A_d: 0.3, n_d: 20,\n"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "cases/case_runner.hpp"
-#include "drivers/interface_model_file.hpp"
+#include "cases/model_file.hpp"
 #include "io/input_node.hpp"
 #include "report/validation_document.hpp"
 #include "report/validation_table.hpp"
@@ -42,7 +42,7 @@ class Programme {
  public:
   explicit Programme(const RoughModel& rough) {
     if (*rough.file)
-      rough_ = drivers::read_interface_model(
+      rough_ = cases::read_interface_model(
           io::InputNode::load_file(fs::path(ASPI_SOURCE_DIR) / rough.file));
   }
   /// Runs those of `names` (case file stems) not run yet, together, in 2 threads.

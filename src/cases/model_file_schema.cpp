@@ -1,8 +1,8 @@
 // The schemas of soil and interface model files: the keys read_soil and read_interface_model
 // accept, with units and meanings (docs/theory.md sections 1 and 10).
-#include "drivers/model_file_schema.hpp"
+#include "cases/model_file_schema.hpp"
 
-namespace aspi::drivers {
+namespace aspi::cases {
 
 namespace {
 
@@ -302,4 +302,4 @@ const io::InputSchema& interface_model_schema() {
   return schema;
 }
 
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

@@ -1,17 +1,20 @@
 // Soil and interface model files: units at the boundary, derived and calibrated parameters.
-#include "drivers/interface_model_file.hpp"
+#include "cases/model_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "cases/model_file_schema.hpp"
 #include "drivers/direct_shear.hpp"
-#include "drivers/model_file_schema.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "soil/k0.hpp"
 #include "soil/roughness.hpp"
 #include "soil/void_ratio.hpp"
 
-namespace aspi::drivers {
+namespace aspi::cases {
+
+using drivers::InterfaceDefinition;
+using drivers::SoilProperties;
 
 SoilProperties read_soil(const io::InputNode& node) {
   const io::InputSchema& schema = soil_model_schema();
@@ -64,13 +67,13 @@ namespace {
 /// Peak stress ratio of a CNL direct shear (the lab test the friction angles come from).
 double cnl_peak_ratio(const interface::CnsInterfaceParameters& p, double sigma_n) {
   const interface::CnsInterfaceModel model(p);
-  DirectShearSetup setup;
+  drivers::DirectShearSetup setup;
   setup.sigma_n0 = sigma_n;
   setup.protocol.monotonic_displacement = 12e-3;
   setup.du = 10e-6;
   double best = 0.0;
   // The friction angle is the slope of the envelope tau = c_int + sigma tan(delta).
-  for (const auto& r : run_direct_shear(model, setup))
+  for (const auto& r : drivers::run_direct_shear(model, setup))
     best = std::max(best, (r.tau - p.c_int) / r.sigma_n);
   return best;
 }
@@ -204,4 +207,4 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   return d;
 }
 
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

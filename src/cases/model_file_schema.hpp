@@ -3,7 +3,7 @@
 
 #include "io/input_schema.hpp"
 
-namespace aspi::drivers {
+namespace aspi::cases {
 
 /// Sections "", "shear_modulus", "retention", "critical_state" of a soil model (read_soil).
 const io::InputSchema& soil_model_schema();
@@ -12,4 +12,4 @@ const io::InputSchema& soil_model_schema();
 /// "unsaturated" of an interface model (read_interface_model).
 const io::InputSchema& interface_model_schema();
 
-}  // namespace aspi::drivers
+}  // namespace aspi::cases

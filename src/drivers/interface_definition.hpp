@@ -1,11 +1,9 @@
-// Reads soil and interface model files (models/*.yaml) into calibrated CNS interface parameters.
+// A soil and a calibrated interface as the element tests and the pipeline take them (SI units).
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include "interface/cns_interface_parameters.hpp"
-#include "io/input_node.hpp"
 
 namespace aspi::drivers {
 
@@ -42,12 +40,5 @@ struct InterfaceDefinition {
   double unloading_ratio = 1.0;             ///< unloading stiffness of the surroundings / 4G/D (-)
   interface::CnsInterfaceParameters parameters;
 };
-
-SoilProperties read_soil(const io::InputNode& node);
-/// Reads an interface model mapping (its `soil:` a path or inline). Parameters are derived:
-/// R_n = R_max/d50 and the hardness rule give r; t_s = d50 (n_min + (n_max - n_min) r);
-/// h = h_hat / t_s; n_b = `auto` is solved so that a CNL direct shear at the reference stress
-/// peaks at delta_peak. Throws core::InputError for bad input.
-InterfaceDefinition read_interface_model(const io::InputNode& node);
 
 }  // namespace aspi::drivers

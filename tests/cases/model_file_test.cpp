@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "cases/model_file.hpp"
 #include "core/errors.hpp"
 #include "drivers/direct_shear.hpp"
-#include "drivers/interface_model_file.hpp"
 #include "interface/cns_interface_model.hpp"
 
 namespace {
@@ -27,7 +27,7 @@ std::string surface_yaml(const std::string& R_max, double hra, const std::string
 
 TEST(InterfaceModelFile, FrictionFromTheRoughnessLawWhenNotMeasured) {
   // R_max 0.015 mm on d50 0.375 mm: R_n 0.04, f_R = 1.13 + 0.2 ln 0.04 = 0.486.
-  const auto d = drivers::read_interface_model(
+  const auto d = cases::read_interface_model(
       io::InputNode::from_string(surface_yaml("0.015 mm", 59.0, ""), "inline.yaml"));
   const double f_R = 1.13 + 0.2 * std::log(0.04);
   EXPECT_NEAR(d.R_n, 0.04, 1e-12);
@@ -38,9 +38,9 @@ TEST(InterfaceModelFile, FrictionFromTheRoughnessLawWhenNotMeasured) {
 
 TEST(InterfaceModelFile, SoftCoatingBehavesAsRough) {
   // The same smooth profile, once hard (59 HRA) and once below the critical 35 HRA.
-  const auto hard = drivers::read_interface_model(
+  const auto hard = cases::read_interface_model(
       io::InputNode::from_string(surface_yaml("0.003 mm", 59.0, ""), "hard.yaml"));
-  const auto soft = drivers::read_interface_model(
+  const auto soft = cases::read_interface_model(
       io::InputNode::from_string(surface_yaml("0.003 mm", 32.6, ""), "soft.yaml"));
   EXPECT_DOUBLE_EQ(hard.roughness_share, 0.0);
   EXPECT_DOUBLE_EQ(soft.roughness_share, 1.0);
@@ -49,7 +49,7 @@ TEST(InterfaceModelFile, SoftCoatingBehavesAsRough) {
 }
 
 TEST(InterfaceModelFile, AutoPeakSensitivityReproducesTheMeasuredPeak) {
-  const auto d = drivers::read_interface_model(
+  const auto d = cases::read_interface_model(
       io::InputNode::load_file(kModels + "interfaces/fujian_sand_rough.yaml"));
   const interface::CnsInterfaceModel model(d.parameters);
   drivers::DirectShearSetup setup;
@@ -65,7 +65,7 @@ TEST(InterfaceModelFile, UnknownCnsKeyIsAnInputError) {
   std::string yaml = surface_yaml("0.38 mm", 59.0, "");
   yaml += "  h_hatt: 3\n";
   try {
-    drivers::read_interface_model(io::InputNode::from_string(yaml, "typo.yaml"));
+    cases::read_interface_model(io::InputNode::from_string(yaml, "typo.yaml"));
     FAIL() << "expected an InputError";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("h_hatt"), std::string::npos) << e.what();
