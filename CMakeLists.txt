@@ -42,10 +42,10 @@ add_subdirectory(src/drivers)
 add_subdirectory(src/pipeline)
 add_subdirectory(src/pipeline/results)
 add_subdirectory(src/uq)
-add_subdirectory(src/cases)
 # The DEM engine builds on its own; calibration runs its virtual tests.
 add_subdirectory(dem_reference)
 add_subdirectory(src/calibration)
+add_subdirectory(src/cases)
 add_subdirectory(src/report)
 add_subdirectory(src/app)
 

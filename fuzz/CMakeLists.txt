@@ -8,7 +8,7 @@ set(_fuzz_targets
   model_file=aspi::cases
   pipeline_case=aspi::cases
   uq_study=aspi::uq
-  calibration_spec=aspi::calibration
+  calibration_spec=aspi::cases
   dem_case=aspi::dem
   dem_checkpoint=aspi::dem
   pipeline_checkpoint=aspi::pipeline)

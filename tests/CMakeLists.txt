@@ -14,7 +14,7 @@ aspi_tests(DIR interface LIBS aspi::interface SUNDIALS::cvode_shared SUNDIALS::n
 aspi_tests(DIR guidelines LIBS aspi::guidelines)
 aspi_tests(DIR drivers LIBS aspi::drivers aspi::cases)
 aspi_tests(DIR cases LIBS aspi::cases)
-aspi_tests(DIR calibration LIBS aspi::calibration)
+aspi_tests(DIR calibration LIBS aspi::calibration aspi::cases)
 aspi_tests(DIR uq LIBS aspi::uq)
 aspi_tests(DIR report LIBS aspi::report MAIN aspi_petsc_test_main)
 aspi_tests(DIR app LIBS aspi_app MAIN aspi_petsc_test_main)

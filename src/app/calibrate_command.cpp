@@ -9,10 +9,10 @@
 #include "app/data_root.hpp"
 #include "app/run_command.hpp"
 #include "calibration/calibration_run.hpp"
-#include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
 #include "calibration/model_file_writer.hpp"
 #include "calibration/model_parameters.hpp"
+#include "cases/calibration_spec_reader.hpp"
 #include "core/error_report.hpp"
 #include "core/errors.hpp"
 #include "core/logger.hpp"
@@ -71,7 +71,7 @@ int calibrate_command(const CalibrateOptions& options) {
                                         : core::LogLevel::normal);
   std::optional<calibration::CalibrationSpec> spec;
   try {
-    spec = calibration::read_calibration_spec(options.spec, default_calibration_store());
+    spec = cases::read_calibration_spec(options.spec, default_calibration_store());
     check_out_folder(options.out);
   } catch (...) {
     return core::report_failure(std::current_exception(), core::Phase::input);

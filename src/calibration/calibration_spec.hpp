@@ -1,4 +1,5 @@
-// Reads a calibration spec (SPEC.yaml): start model, DEM micro-parameters, test matrix, fit setup.
+// A calibration spec as read (cases/calibration_spec_reader): start model, DEM micro-parameters,
+// test matrix, fit setup; and the DEM input of one of its tests.
 #pragma once
 
 #include <filesystem>
@@ -79,7 +80,8 @@ struct CapillarySettings {
   double surface_tension = 0.073;  ///< gamma_t of the prototype's liquid [N/m] (water)
   double contact_angle = 0.0;      ///< liquid-solid contact angle theta [rad], in [0, 90) deg
   /// Particle-size scale of the DEM against the prototype whose capillarity it stands for [-];
-  /// <= 0 until read: read_calibration_spec sets it to length_scale unless the spec gives it.
+  /// <= 0 until read: cases::read_calibration_spec sets it to length_scale unless the spec gives
+  /// it.
   double f_s = 0.0;
   /// gamma_t given to the DEM's particles and surface spheres [N/m]: surface_tension * f_s.
   double dem_surface_tension() const { return surface_tension * f_s; }
@@ -116,16 +118,6 @@ struct CalibrationSpec {
 /// (chi_int = S_r^kappa_int), de_Gamma_s (CSL rise e_Gamma + de_Gamma_s (1 - S_r)), h_b and t_b
 /// (-), and c_s (Pa) (CnsInterfaceParameters).
 const std::vector<std::string>& fittable_parameters();
-
-/// Reads a spec; every error is a core::InputError with file, line and column. Relative paths
-/// are resolved against the spec's folder; `default_store` is used when the spec names none.
-CalibrationSpec read_calibration_spec(const std::filesystem::path& file,
-                                      const std::filesystem::path& default_store);
-
-/// The folders of the repository (at `root`) that hold its calibration specs: cases/calibration
-/// (the sets meant for use and the DEM-only sets the calibration checks use) and
-/// dem_reference/results/calibration_studies/specs (the study candidates, models/README.md).
-std::vector<std::filesystem::path> calibration_spec_folders(const std::filesystem::path& root);
 
 /// The DEM input of test `t` with seed `seed` (base + the test's loading). A test with suction
 /// s > 0 gets the laplace_young capillary slot at s, the spec's contact angle, and the DEM

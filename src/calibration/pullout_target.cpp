@@ -3,7 +3,6 @@
 
 #include <stdexcept>
 
-#include "cases/case_setup.hpp"
 #include "drivers/pullout.hpp"
 #include "drivers/pullout_metrics.hpp"
 #include "interface/cns_interface_model.hpp"
@@ -12,31 +11,27 @@ namespace aspi::calibration {
 
 namespace {
 
-/// One quantity a target may name: where the case's measured value and the model's are, and how
-/// reports print it.
+/// One quantity a target may name: where the model's value is, and how reports print it (the
+/// case's measured value is picked by the calibration-spec reader, cases::measured_value).
 struct Quantity {
   const char* name;
-  std::optional<double> cases::MeasuredResults::*measured;
   std::optional<double> (*model)(const drivers::PulloutMetrics&);
   double display_scale;  ///< SI -> the printed unit
   const char* unit;
 };
 
 const std::vector<Quantity>& quantities() {
-  using cases::MeasuredResults;
   using drivers::PulloutMetrics;
   using Value = std::optional<double>;
   static const std::vector<Quantity> q = {
-      {"peak_resistance", &MeasuredResults::peak_resistance,
-       [](const PulloutMetrics& m) -> Value { return m.peak_resistance; }, 1e-3, "kN/m"},
-      {"peak_displacement", &MeasuredResults::peak_displacement,
-       [](const PulloutMetrics& m) -> Value { return m.peak_displacement; }, 1e3, "mm"},
-      {"critical_displacement", &MeasuredResults::critical_displacement,
+      {"peak_resistance", [](const PulloutMetrics& m) -> Value { return m.peak_resistance; }, 1e-3,
+       "kN/m"},
+      {"peak_displacement", [](const PulloutMetrics& m) -> Value { return m.peak_displacement; },
+       1e3, "mm"},
+      {"critical_displacement",
        [](const PulloutMetrics& m) -> Value { return m.critical_displacement; }, 1e3, "mm"},
-      {"degradation_factor", &MeasuredResults::degradation_factor,
-       [](const PulloutMetrics& m) { return m.degradation_factor; }, 1.0, ""},
-      {"post_cyclic_factor", &MeasuredResults::post_cyclic_factor,
-       [](const PulloutMetrics& m) { return m.post_cyclic_factor; }, 1.0, ""},
+      {"degradation_factor", [](const PulloutMetrics& m) { return m.degradation_factor; }, 1.0, ""},
+      {"post_cyclic_factor", [](const PulloutMetrics& m) { return m.post_cyclic_factor; }, 1.0, ""},
   };
   return q;
 }
@@ -58,10 +53,6 @@ const std::vector<std::string>& pullout_target_quantities() {
   return names;
 }
 
-std::optional<double> measured_value(const cases::CaseDefinition& c, const std::string& quantity) {
-  return c.measured.*quantity_named(quantity).measured;
-}
-
 double pullout_display_value(const std::string& quantity, double si) {
   return si * quantity_named(quantity).display_scale;
 }
@@ -72,9 +63,7 @@ std::string pullout_display_unit(const std::string& quantity) {
 
 double model_pullout_value(const PulloutTarget& t, const drivers::InterfaceDefinition& interface) {
   const Quantity& q = quantity_named(t.quantity);
-  cases::CaseDefinition c = t.pullout;
-  c.interface = interface;
-  const drivers::PulloutSetup setup = cases::make_pullout_setup(c);
+  const drivers::PulloutSetup setup = drivers::make_pullout_setup(interface, t.box);
   const interface::CnsInterfaceModel model(interface.parameters);
   const std::optional<double> v =
       q.model(drivers::pullout_metrics(drivers::run_pullout(model, setup), setup.protocol));

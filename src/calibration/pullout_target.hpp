@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_file.hpp"
 #include "drivers/interface_definition.hpp"
+#include "drivers/pullout_section_builder.hpp"
 
 namespace aspi::calibration {
 
@@ -16,7 +16,8 @@ namespace aspi::calibration {
 /// interface in place of the case's own.
 struct PulloutTarget {
   std::filesystem::path case_file;
-  cases::CaseDefinition pullout;  ///< the case as read (its interface is replaced when run)
+  drivers::InterfaceDefinition interface;  ///< the case's own interface (not the one run)
+  drivers::PulloutBox box;                 ///< the case's pipe, box, protocol and step
   /// "peak_resistance" (N/m), "peak_displacement" (m), "critical_displacement" (Audibert-Nyman
   /// u_c, m),
   /// "degradation_factor" or "post_cyclic_factor" (-)
@@ -28,15 +29,12 @@ struct PulloutTarget {
 /// The quantities a target may name, in the order the schema lists them.
 const std::vector<std::string>& pullout_target_quantities();
 
-/// The measured value of `quantity` in the case, or nullopt when the case does not give it.
-std::optional<double> measured_value(const cases::CaseDefinition& c, const std::string& quantity);
-
 /// A value of `quantity` as reports print it: kN/m for a resistance, mm for a displacement,
 /// plain for a factor; and that unit ("kN/m", "mm" or "").
 double pullout_display_value(const std::string& quantity, double si);
 std::string pullout_display_unit(const std::string& quantity);
 
-/// Runs the target's case with `interface` and returns its `quantity` (SI). Throws
+/// Runs the target's box with `interface` and returns its `quantity` (SI). Throws
 /// std::runtime_error when the pull-out fails or does not define the quantity.
 double model_pullout_value(const PulloutTarget& t, const drivers::InterfaceDefinition& interface);
 

@@ -5,15 +5,20 @@
 
 namespace aspi::cases {
 
-drivers::PulloutSetup make_pullout_setup(const CaseDefinition& c) {
+drivers::PulloutBox pullout_box(const CaseDefinition& c) {
   if (c.kind != CaseKind::pullout)
     throw std::invalid_argument("case '" + c.name + "' is not a pull-out case");
-  drivers::PulloutSetup setup;
-  setup.section =
-      drivers::build_pullout_section(c.interface, c.pipe, c.nominal_pressure, c.suction);
-  setup.protocol = c.protocol;
-  setup.du = c.step;
-  return setup;
+  drivers::PulloutBox box;
+  box.pipe = c.pipe;
+  box.sigma_c = c.nominal_pressure;
+  box.suction = c.suction;
+  box.protocol = c.protocol;
+  box.du = c.step;
+  return box;
+}
+
+drivers::PulloutSetup make_pullout_setup(const CaseDefinition& c) {
+  return drivers::make_pullout_setup(c.interface, pullout_box(c));
 }
 
 drivers::DirectShearSetup make_direct_shear_setup(const CaseDefinition& c) {

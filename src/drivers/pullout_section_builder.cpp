@@ -48,4 +48,12 @@ interface::PipeSectionSetup build_pullout_section(const InterfaceDefinition& mod
   return s;
 }
 
+PulloutSetup make_pullout_setup(const InterfaceDefinition& model, const PulloutBox& box) {
+  PulloutSetup setup;
+  setup.section = build_pullout_section(model, box.pipe, box.sigma_c, box.suction);
+  setup.protocol = box.protocol;
+  setup.du = box.du;
+  return setup;
+}
+
 }  // namespace aspi::drivers

@@ -2,6 +2,8 @@
 #pragma once
 
 #include "drivers/interface_definition.hpp"
+#include "drivers/pullout.hpp"
+#include "drivers/shear_protocol.hpp"
 #include "interface/pipe_section.hpp"
 
 namespace aspi::drivers {
@@ -21,5 +23,20 @@ struct PipeGeometry {
 interface::PipeSectionSetup build_pullout_section(const InterfaceDefinition& model,
                                                   const PipeGeometry& pipe, double sigma_c,
                                                   double suction);
+
+/// A pull-out test in the box without its interface: the pipe, the nominal net pressure sigma_c
+/// at the pipe centre (Pa), the suction around the pipe (Pa, >= 0), the protocol (m) and the
+/// nominal displacement increment (m).
+struct PulloutBox {
+  PipeGeometry pipe;
+  double sigma_c = 0.0;
+  double suction = 0.0;
+  ShearProtocol protocol;
+  double du = 5e-6;
+};
+
+/// The setup of the box's pull-out with `model`: the section from build_pullout_section at the
+/// box's pressure and suction, its protocol and step.
+PulloutSetup make_pullout_setup(const InterfaceDefinition& model, const PulloutBox& box);
 
 }  // namespace aspi::drivers

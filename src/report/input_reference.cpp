@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "calibration/calibration_spec_schema.hpp"
+#include "cases/calibration_spec_schema.hpp"
 #include "cases/case_file_schema.hpp"
 #include "cases/model_file_schema.hpp"
 #include "cases/pipeline_case_schema.hpp"
@@ -28,9 +28,9 @@ std::pair<std::size_t, std::size_t> block_of(const std::string& document) {
 }  // namespace
 
 std::vector<const io::InputSchema*> input_schemas() {
-  return {&cases::element_case_schema(),           &cases::soil_model_schema(),
-          &cases::interface_model_schema(),        &cases::pipeline_case_schema(),
-          &calibration::calibration_spec_schema(), &uq::uq_study_schema()};
+  return {&cases::element_case_schema(),     &cases::soil_model_schema(),
+          &cases::interface_model_schema(),  &cases::pipeline_case_schema(),
+          &cases::calibration_spec_schema(), &uq::uq_study_schema()};
 }
 
 std::string input_reference_markdown(const std::vector<std::string>& ids) {

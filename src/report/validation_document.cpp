@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "calibration/dem_test_store.hpp"
+#include "cases/calibration_spec_reader.hpp"
 #include "cases/model_file.hpp"
 #include "core/constants.hpp"
 #include "drivers/clayey_sand_shear_table.hpp"
@@ -176,7 +177,7 @@ void clayey_sand_table(std::ostringstream& out, const std::vector<cases::BatchOu
 
 std::vector<DemComparison> dem_comparisons(const fs::path& root_dir, const fs::path& store) {
   std::vector<fs::path> specs;
-  for (const fs::path& dir : calibration::calibration_spec_folders(root_dir))
+  for (const fs::path& dir : cases::calibration_spec_folders(root_dir))
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".yaml") specs.push_back(e.path());
   std::sort(specs.begin(), specs.end(),
@@ -186,7 +187,7 @@ std::vector<DemComparison> dem_comparisons(const fs::path& root_dir, const fs::p
   for (const fs::path& file : specs) {
     DemComparison c;
     c.spec = file.filename().string();
-    const calibration::CalibrationSpec spec = calibration::read_calibration_spec(file, store);
+    const calibration::CalibrationSpec spec = cases::read_calibration_spec(file, store);
     c.title = spec.title;
     if (spec.model_out.empty()) {
       c.missing = "the spec writes no model file";

@@ -21,7 +21,7 @@ struct DemComparison {
 };
 
 /// Evaluates the model file each spec of the repository at `root` writes (*.yaml of
-/// calibration::calibration_spec_folders, sorted by file name) against its stored DEM curves in
+/// cases::calibration_spec_folders, sorted by file name) against its stored DEM curves in
 /// `store` (the spec's own store if it names one); never runs the DEM. A spec whose curves are
 /// not all stored gets `missing`.
 std::vector<DemComparison> dem_comparisons(const std::filesystem::path& root,

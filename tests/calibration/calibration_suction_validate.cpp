@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "calibration/calibration_run.hpp"
-#include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
 #include "calibration/shear_curve.hpp"
+#include "cases/calibration_spec_reader.hpp"
 #include "cases/model_file.hpp"
 #include "io/input_node.hpp"
 
@@ -46,7 +46,7 @@ struct Pendular {
 const Pendular& pendular() {
   static const Pendular p = [] {
     Pendular c;
-    c.spec = calibration::read_calibration_spec(
+    c.spec = cases::read_calibration_spec(
         kRoot / "cases" / "calibration" / "dem_rough_pendular.yaml", kStore);
     const calibration::DemTestStore store(c.spec.store, "test");
     c.result = calibration::run_calibration(c.spec, store, /*run_missing=*/false, 1, nullptr);

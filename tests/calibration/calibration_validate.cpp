@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "calibration/calibration_run.hpp"
-#include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
+#include "cases/calibration_spec_reader.hpp"
 #include "cases/case_file.hpp"
 #include "cases/case_setup.hpp"
 #include "cases/model_file.hpp"
@@ -44,10 +44,10 @@ const Calibrated& calibrated(const std::string& spec_name) {
   if (it != cache.end()) return it->second;
   Calibrated c;
   fs::path file;  // the spec, in whichever folder of the shipped specs holds it
-  for (const fs::path& dir : calibration::calibration_spec_folders(kRoot))
+  for (const fs::path& dir : cases::calibration_spec_folders(kRoot))
     if (fs::exists(dir / spec_name)) file = dir / spec_name;
   if (file.empty()) throw std::runtime_error("no calibration spec " + spec_name);
-  c.spec = calibration::read_calibration_spec(file, kStore);
+  c.spec = cases::read_calibration_spec(file, kStore);
   const calibration::DemTestStore store(c.spec.store, "test");
   const auto curves = calibration::dem_curves(c.spec, store, /*run_missing=*/false, 1, nullptr);
   c.model = cases::read_interface_model(io::InputNode::load_file(c.spec.model_out));

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <string>
 
+#include "cases/calibration_spec_reader.hpp"
+#include "cases/case_file.hpp"
+#include "cases/case_setup.hpp"
+
 namespace {
 
 using namespace aspi;
@@ -13,9 +17,11 @@ using namespace aspi;
 calibration::PulloutTarget target(const std::string& case_name, const std::string& quantity) {
   calibration::PulloutTarget t;
   t.case_file = std::string(ASPI_SOURCE_DIR) + "/cases/thesis/" + case_name;
-  t.pullout = cases::read_case_file(t.case_file);
+  const cases::CaseDefinition c = cases::read_case_file(t.case_file);
+  t.interface = c.interface;
+  t.box = cases::pullout_box(c);
   t.quantity = quantity;
-  t.value = *calibration::measured_value(t.pullout, quantity);
+  t.value = *cases::measured_value(c, quantity);
   return t;
 }
 
@@ -24,9 +30,9 @@ calibration::PulloutTarget target(const std::string& case_name, const std::strin
 TEST(PulloutTarget, RunsTheCaseWithTheCandidateInterface) {
   const calibration::PulloutTarget t = target("pullout_rough_34.yaml", "peak_resistance");
   EXPECT_DOUBLE_EQ(t.value, 9.49e3);
-  const double own = calibration::model_pullout_value(t, t.pullout.interface);
+  const double own = calibration::model_pullout_value(t, t.interface);
   EXPECT_NEAR(own, 9.78e3, 0.005e3);
-  drivers::InterfaceDefinition weaker = t.pullout.interface;
+  drivers::InterfaceDefinition weaker = t.interface;
   weaker.parameters.M_c = std::tan(std::atan(weaker.parameters.M_c) - 5.0 * M_PI / 180.0);
   EXPECT_LT(calibration::model_pullout_value(t, weaker), 0.9 * own);
   EXPECT_DOUBLE_EQ(calibration::pullout_display_value("peak_resistance", own), own * 1e-3);
@@ -36,12 +42,12 @@ TEST(PulloutTarget, RunsTheCaseWithTheCandidateInterface) {
 // A cyclic case gives its degradation factor; a monotonic one has none to give.
 TEST(PulloutTarget, CyclicQuantitiesNeedACyclicCase) {
   const calibration::PulloutTarget t = target("cyclic_R-34-A20.yaml", "degradation_factor");
-  const double f = calibration::model_pullout_value(t, t.pullout.interface);
+  const double f = calibration::model_pullout_value(t, t.interface);
   EXPECT_GT(f, 0.2);
   EXPECT_LT(f, 0.5);
   calibration::PulloutTarget m = target("pullout_rough_34.yaml", "peak_resistance");
   m.quantity = "degradation_factor";
-  EXPECT_THROW(calibration::model_pullout_value(m, m.pullout.interface), std::runtime_error);
+  EXPECT_THROW(calibration::model_pullout_value(m, m.interface), std::runtime_error);
 }
 
 }  // namespace

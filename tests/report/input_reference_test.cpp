@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "calibration/calibration_spec.hpp"
+#include "cases/calibration_spec_reader.hpp"
 #include "cases/case_file.hpp"
 #include "cases/model_file.hpp"
 #include "cases/pipeline_case.hpp"
@@ -204,9 +204,9 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
   for (const fs::path& f : yaml_files(kSource / "cases/thesis")) cases::read_case_file(f);
   for (const fs::path& f : yaml_files(kSource / "cases/pipeline"))
     cases::read_pipeline_case_file(f);
-  for (const fs::path& dir : calibration::calibration_spec_folders(kSource))
+  for (const fs::path& dir : cases::calibration_spec_folders(kSource))
     for (const fs::path& f : yaml_files(dir))
-      calibration::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
+      cases::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
 
   const std::string cases = (kSource / "cases" / "x.yaml").string();
   cases::read_case(io::InputNode::from_string(kDirectShearCns, cases));
@@ -254,7 +254,7 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
         out << "  numerics: {damping: 0.2, gravity: 9.81 m/s^2, time_step_factor: 1}\n";
     }
   }
-  calibration::read_calibration_spec(spec, kSource / "dem_reference/results/calibration");
+  cases::read_calibration_spec(spec, kSource / "dem_reference/results/calibration");
   fs::remove(spec);
 
   std::string missing;

@@ -3,10 +3,10 @@
 
 #include "io/input_schema.hpp"
 
-namespace aspi::calibration {
+namespace aspi::cases {
 
 /// Sections "", "dem" and its parts, "tests[]", "fit" and its parts of a calibration spec;
 /// read_calibration_spec takes its allowed keys and choices from here.
 const io::InputSchema& calibration_spec_schema();
 
-}  // namespace aspi::calibration
+}  // namespace aspi::cases

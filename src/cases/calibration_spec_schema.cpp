@@ -1,10 +1,10 @@
 // The schema of calibration specs: the keys read_calibration_spec accepts, with units and meanings
 // (DEM micro-parameters: docs/theory.md section 8).
-#include "calibration/calibration_spec_schema.hpp"
+#include "cases/calibration_spec_schema.hpp"
 
 #include "calibration/calibration_spec.hpp"
 
-namespace aspi::calibration {
+namespace aspi::cases {
 
 namespace {
 
@@ -250,7 +250,7 @@ io::InputSchema build() {
       {
           {"name", "", "required",
            "a cns_model constant (delta_cs: M_c = tan delta_cs; band_thickness: t_s)",
-           fittable_parameters()},
+           calibration::fittable_parameters()},
           {"start", "the parameter's unit", "required",
            "starting value, strictly between min and max"},
           {"min", "the parameter's unit", "required", "lower bound"},
@@ -297,7 +297,8 @@ io::InputSchema build() {
           {"case", "path", "required",
            "a pull-out case (kind: pullout) whose `measured:` block gives the quantity; run with "
            "the candidate interface in place of its own"},
-          {"quantity", "", "required", "the measured result", pullout_target_quantities()},
+          {"quantity", "", "required", "the measured result",
+           calibration::pullout_target_quantities()},
           {"weight", "number", "1", "weight against one whole DEM curve", {}, {}, "in [0, 1e6]"},
       }));
   return io::InputSchema(
@@ -314,4 +315,4 @@ const io::InputSchema& calibration_spec_schema() {
   return schema;
 }
 
-}  // namespace aspi::calibration
+}  // namespace aspi::cases

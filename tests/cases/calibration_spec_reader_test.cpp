@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "calibration/calibration_spec.hpp"
+#include "cases/calibration_spec_reader.hpp"
 #include "core/errors.hpp"
 #include "dem/material.hpp"
 #include "support/scratch_dir.hpp"
@@ -45,7 +45,7 @@ fs::path write(const std::string& name, const std::string& text) {
 }
 
 calibration::CalibrationSpec read(const std::string& name, const std::string& text) {
-  return calibration::read_calibration_spec(write(name, text), "/tmp/store");
+  return cases::read_calibration_spec(write(name, text), "/tmp/store");
 }
 
 const std::string kTest = "  - {name: cnl_34, normal_stress: 34 kPa}";
