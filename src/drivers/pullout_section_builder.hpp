@@ -24,15 +24,13 @@ interface::PipeSectionSetup build_pullout_section(const InterfaceDefinition& mod
                                                   const PipeGeometry& pipe, double sigma_c,
                                                   double suction);
 
-/// A pull-out test in the box without its interface: the pipe, the nominal net pressure sigma_c
-/// at the pipe centre (Pa), the suction around the pipe (Pa, >= 0), the protocol (m) and the
-/// nominal displacement increment (m).
+/// A pull-out test in the box without its interface (a case's pipe, box, protocol and step).
 struct PulloutBox {
-  PipeGeometry pipe;
-  double sigma_c = 0.0;
-  double suction = 0.0;
-  ShearProtocol protocol;
-  double du = 5e-6;
+  PipeGeometry pipe;       ///< diameter, wall, density, contents (SI)
+  double sigma_c = 0.0;    ///< nominal net vertical pressure at the pipe centre (Pa), compression +
+  double suction = 0.0;    ///< matric suction around the pipe (Pa), >= 0
+  ShearProtocol protocol;  ///< displacement protocol (m)
+  double du = 5e-6;        ///< nominal displacement increment (m)
 };
 
 /// The setup of the box's pull-out with `model`: the section from build_pullout_section at the
