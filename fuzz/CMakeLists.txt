@@ -5,10 +5,10 @@ set(_fuzz_targets
   quantity=aspi::core
   input_node=aspi::io
   element_case=aspi::cases
-  model_file=aspi::drivers
+  model_file=aspi::cases
   pipeline_case=aspi::cases
   uq_study=aspi::uq
-  calibration_spec=aspi::calibration
+  calibration_spec=aspi::cases
   dem_case=aspi::dem
   dem_checkpoint=aspi::dem
   pipeline_checkpoint=aspi::pipeline)

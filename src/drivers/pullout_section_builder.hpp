@@ -1,7 +1,9 @@
 // Builds the pipe-section setup of a pull-out test from the pipe, the box and the soil model.
 #pragma once
 
-#include "drivers/interface_model_file.hpp"
+#include "drivers/interface_definition.hpp"
+#include "drivers/pullout.hpp"
+#include "drivers/shear_protocol.hpp"
 #include "interface/pipe_section.hpp"
 
 namespace aspi::drivers {
@@ -21,5 +23,18 @@ struct PipeGeometry {
 interface::PipeSectionSetup build_pullout_section(const InterfaceDefinition& model,
                                                   const PipeGeometry& pipe, double sigma_c,
                                                   double suction);
+
+/// A pull-out test in the box without its interface (a case's pipe, box, protocol and step).
+struct PulloutBox {
+  PipeGeometry pipe;       ///< diameter, wall, density, contents (SI)
+  double sigma_c = 0.0;    ///< nominal net vertical pressure at the pipe centre (Pa), compression +
+  double suction = 0.0;    ///< matric suction around the pipe (Pa), >= 0
+  ShearProtocol protocol;  ///< displacement protocol (m)
+  double du = 5e-6;        ///< nominal displacement increment (m)
+};
+
+/// The setup of the box's pull-out with `model`: the section from build_pullout_section at the
+/// box's pressure and suction, its protocol and step.
+PulloutSetup make_pullout_setup(const InterfaceDefinition& model, const PulloutBox& box);
 
 }  // namespace aspi::drivers

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "calibration/calibration_run.hpp"
-#include "calibration/calibration_spec.hpp"
 #include "calibration/dem_test_store.hpp"
 #include "calibration/shear_curve.hpp"
-#include "drivers/interface_model_file.hpp"
+#include "cases/calibration_spec_reader.hpp"
+#include "cases/model_file.hpp"
 #include "io/input_node.hpp"
 
 namespace {
@@ -46,7 +46,7 @@ struct Pendular {
 const Pendular& pendular() {
   static const Pendular p = [] {
     Pendular c;
-    c.spec = calibration::read_calibration_spec(
+    c.spec = cases::read_calibration_spec(
         kRoot / "cases" / "calibration" / "dem_rough_pendular.yaml", kStore);
     const calibration::DemTestStore store(c.spec.store, "test");
     c.result = calibration::run_calibration(c.spec, store, /*run_missing=*/false, 1, nullptr);
@@ -170,7 +170,7 @@ TEST(CalibrationPendularDem, FollowsTheDemInThePendularRegime) {
 TEST(CalibrationPendularDem, CommittedModelIsTheFit) {
   const Pendular& p = pendular();
   const drivers::InterfaceDefinition model =
-      drivers::read_interface_model(io::InputNode::load_file(p.spec.model_out));
+      cases::read_interface_model(io::InputNode::load_file(p.spec.model_out));
   const interface::CnsInterfaceParameters& a = model.parameters;
   const interface::CnsInterfaceParameters& b = p.result.fitted.parameters;
   for (const auto& [x, y] : {std::pair{a.kappa_int, b.kappa_int},

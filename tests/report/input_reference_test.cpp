@@ -10,10 +10,10 @@
 #include <sstream>
 #include <string>
 
-#include "calibration/calibration_spec.hpp"
+#include "cases/calibration_spec_reader.hpp"
 #include "cases/case_file.hpp"
+#include "cases/model_file.hpp"
 #include "cases/pipeline_case.hpp"
-#include "drivers/interface_model_file.hpp"
 #include "io/input_node.hpp"
 #include "support/scratch_dir.hpp"
 #include "uq/study.hpp"
@@ -197,16 +197,16 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
     for (const fs::path& f : yaml_files(kSource / folder)) {
       const io::InputNode n = io::InputNode::load_file(f);
       if (n.text("kind") == "soil")
-        drivers::read_soil(n);
+        cases::read_soil(n);
       else
-        drivers::read_interface_model(n);
+        cases::read_interface_model(n);
     }
   for (const fs::path& f : yaml_files(kSource / "cases/thesis")) cases::read_case_file(f);
   for (const fs::path& f : yaml_files(kSource / "cases/pipeline"))
     cases::read_pipeline_case_file(f);
-  for (const fs::path& dir : calibration::calibration_spec_folders(kSource))
+  for (const fs::path& dir : cases::calibration_spec_folders(kSource))
     for (const fs::path& f : yaml_files(dir))
-      calibration::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
+      cases::read_calibration_spec(f, kSource / "dem_reference/results/calibration");
 
   const std::string cases = (kSource / "cases" / "x.yaml").string();
   cases::read_case(io::InputNode::from_string(kDirectShearCns, cases));
@@ -224,7 +224,7 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
       io::InputNode::from_string(pipeline_case(ramberg, kOtherRoot, kGroundStage), cases));
 
   // The `fit` block aspi calibrate appends (no shipped model has one yet).
-  drivers::read_interface_model(io::InputNode::from_string(
+  cases::read_interface_model(io::InputNode::from_string(
       "kind: interface\nname: x\nsoil: ../soils/fujian_sand_dense.yaml\n"
       "surface: {name: s, R_max: 0.38 mm, hardness_HRA: 59}\n"
       "cns_model: {k_t: 2e4 kPa/mm, k_n: 400 kPa/mm, n_e: 1, h_hat: 59, A_d: 0.3, n_d: 20,\n"
@@ -254,7 +254,7 @@ TEST(InputReference, EveryDocumentedKeyIsAcceptedByItsReader) {
         out << "  numerics: {damping: 0.2, gravity: 9.81 m/s^2, time_step_factor: 1}\n";
     }
   }
-  calibration::read_calibration_spec(spec, kSource / "dem_reference/results/calibration");
+  cases::read_calibration_spec(spec, kSource / "dem_reference/results/calibration");
   fs::remove(spec);
 
   std::string missing;
