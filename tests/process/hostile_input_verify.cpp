@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "process/hot_pipeline_case.hpp"
 
@@ -140,12 +142,18 @@ TEST_F(Hostile, AnEmptyOutIsBadInputForEveryCommandAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(work)) << "nothing written in the current directory";
 }
 
-/// The reduced DEM case with a longer shear, so that a signal arrives mid-way.
+/// The reduced DEM case with a six times longer shear (about 7 s on an idle core, where the
+/// stored 2 mm take 1.5 s), so that a signal after 1 s arrives mid-way on any machine.
 std::string dem_case() {
   std::string text =
       slurp(std::string(ASPI_SOURCE_DIR) + "/dem_reference/cases/shear_rough_reduced.yaml");
-  const std::string from = "checkpoint_every: 10000";
-  text.replace(text.find(from), from.size(), "checkpoint_every: 1000000");
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"checkpoint_every: 10000", "checkpoint_every: 1000000"},
+        {"displacement: 2 mm", "displacement: 12 mm"}}) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("the reduced DEM case has no " + from);
+    text.replace(at, from.size(), to);
+  }
   return text;
 }
 
