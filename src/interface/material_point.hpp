@@ -27,7 +27,8 @@ class InternalVariables {
   /// n variables, all `value`; more than kCapacity is a model's programming error.
   void assign(std::size_t n, double value) {
     if (n > kCapacity)
-      throw std::length_error("an interface model has at most 8 internal variables");
+      throw std::length_error("an interface model has at most " + std::to_string(kCapacity) +
+                              " internal variables");
     n_ = n;
     for (std::size_t i = 0; i < n; ++i) v_[i] = value;
   }

@@ -180,7 +180,7 @@ void PipeSection::forget_grid() {
 }
 
 bool PipeSection::grid_substeps(double u, std::string& why) {
-  const double u0 = points_[0].committed().gradients[0];
+  const double u0 = u_committed_;
   const double sign = u >= u0 ? 1.0 : -1.0;
   const double length = std::abs(u - u0);
   const double eps = 1e-9 * setup_.min_substep;  // a grid slip this close to u is u
@@ -274,7 +274,7 @@ bool PipeSection::grid_substeps(double u, std::string& why) {
 }
 
 bool PipeSection::substeps(double u, int n, std::string& why) {
-  const double u0 = points_[0].committed().gradients[0];
+  const double u0 = u_committed_;
   for (auto& p : points_) p.restart();
   v_max_trial_ = v_max_;
   // Equal substeps: each starts its openings where the last two extrapolate to.
@@ -381,8 +381,7 @@ void PipeSection::update() {
 
 void PipeSection::revert() {
   linear_ = false;
-  for (auto& p : points_) p.revert();
-  points_at_committed_ = true;
+  restart_points();  // a point's revert is its restart
   v_max_trial_ = v_max_;
   w_ = w_committed_;
 }
