@@ -32,6 +32,8 @@ RunDirectory::RunDirectory(std::filesystem::path directory)
 
 void RunDirectory::list(const fs::path& relative) const {
   if (!*journal_ || relative == kManifestName || !listed_->insert(relative.string()).second) return;
+  // The manifest is read again for each new name, not kept here: update_manifest and the report
+  // writer change it during the run too (aspi-dem writes particles.pvd after its update).
   add_to_manifest(directory_, relative.string());
 }
 
