@@ -1,6 +1,7 @@
 // The calibration report as HTML: calibration.md (the subset of Markdown report_calibration.cpp
 // writes) turned into ReportHtml sections with the SVG plots inline, so it opens offline.
 #include "report/report_calibration_html.hpp"
+#include "report/report_run_data.hpp"
 
 #include <cctype>
 #include <fstream>
@@ -15,14 +16,6 @@ namespace aspi::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw core::InputError({file.string(), 0, 0}, "", "cannot read the calibration report");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Markdown inline marks the report uses (`code`, **bold**) dropped: ReportHtml escapes text.
 std::string plain(std::string text) {
@@ -75,7 +68,7 @@ bool is_calibration_directory(const fs::path& dir) {
 }
 
 std::string calibration_report_html(const fs::path& dir) {
-  std::istringstream md(read_file(dir / "calibration.md"));
+  std::istringstream md(read_run_file(dir / "calibration.md", "the calibration report"));
   std::vector<std::string> lines;
   for (std::string line; std::getline(md, line);) lines.push_back(line);
 
@@ -118,7 +111,8 @@ std::string calibration_report_html(const fs::path& dir) {
         if (close == std::string::npos || end == std::string::npos || end < close)
           throw core::InputError({(dir / "calibration.md").string(), static_cast<int>(i + 1), 1},
                                  "", "malformed image line");
-        std::string svg = read_file(dir / l.substr(close + 2, end - close - 2));
+        std::string svg =
+            read_run_file(dir / l.substr(close + 2, end - close - 2), "the calibration report");
         if (svg.rfind("<?xml", 0) == 0) svg.erase(0, svg.find('\n') + 1);
         figures.push_back({svg, plain(l.substr(2, close - 2))});
       }

@@ -14,15 +14,6 @@ namespace aspi::report {
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 bool read_text(const std::filesystem::path& file, std::string& text) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return false;
@@ -39,6 +30,21 @@ core::InputError file_error(const std::filesystem::path& file, const std::string
 
 }  // namespace
 
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+std::string read_run_file(const std::filesystem::path& file, const std::string& what) {
+  std::string text;
+  if (!read_text(file, text)) throw file_error(file, "cannot read " + what);
+  return text;
+}
+
 HistoryTable HistoryTable::parse(const std::string& text, const std::string& file) {
   HistoryTable t;
   t.file_ = file;
@@ -49,7 +55,7 @@ HistoryTable HistoryTable::parse(const std::string& text, const std::string& fil
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = csv_cells(line);
     if (t.names_.empty()) {
       t.names_ = cells;
       t.columns_.assign(cells.size(), {});

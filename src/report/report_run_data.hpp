@@ -43,6 +43,14 @@ struct RunData {
 /// is core::InputError naming the file (exit code 2).
 RunData read_run_data(const std::filesystem::path& dir);
 
+/// The cells of one line of a run's CSV file (numbers and plain names, no quoting); a trailing
+/// comma gives an empty last cell (a failed sample's result).
+std::vector<std::string> csv_cells(const std::string& line);
+
+/// The whole of `file`; core::InputError naming it when it cannot be read ("cannot read
+/// WHAT", e.g. "the study's file").
+std::string read_run_file(const std::filesystem::path& file, const std::string& what);
+
 /// A number of a JSON object by key, or NaN when absent or not a number (the plots skip NaN).
 double json_number(const nlohmann::json& object, const std::string& key);
 

@@ -29,14 +29,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kTornadoInputs = 12;  // bars of the tornado
 constexpr std::size_t kScatterInputs = 4;   // scatters of the strongest inputs
 
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw core::InputError({file.string(), 0, 0}, "", "cannot read the study's file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// samples.csv as named columns of numbers; an empty cell (a failed sample's result) is NaN.
 struct SampleTable {
   std::vector<std::string> names;
@@ -50,22 +42,13 @@ struct SampleTable {
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::stringstream s(line);
-  while (std::getline(s, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 SampleTable read_samples(const fs::path& file) {
-  std::istringstream in(read_file(file));
+  std::istringstream in(read_run_file(file, "the study's file"));
   SampleTable t;
   std::string line;
   if (!std::getline(in, line))
     throw core::InputError({file.string(), 1, 0}, "", "samples.csv has no header line");
-  t.names = split(line);
+  t.names = csv_cells(line);
   t.columns.resize(t.names.size());
   for (const char* required : {"sample", "ok", "max_tensile_strain", "max_compressive_strain"})
     if (!t.has(required))
@@ -74,7 +57,7 @@ SampleTable read_samples(const fs::path& file) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = csv_cells(line);
     if (cells.size() != t.names.size())
       throw core::InputError({file.string(), number, 0}, "",
                              "expected " + std::to_string(t.names.size()) + " cells, found " +
@@ -464,7 +447,8 @@ bool is_uq_directory(const fs::path& dir) {
 
 std::string uq_report_html(const fs::path& dir) {
   const fs::path summary_file = dir / "summary.json";
-  const nlohmann::json s = nlohmann::json::parse(read_file(summary_file), nullptr, false);
+  const nlohmann::json s =
+      nlohmann::json::parse(read_run_file(summary_file, "the study's file"), nullptr, false);
   if (s.is_discarded() || !s.is_object())
     throw core::InputError({summary_file.string(), 0, 0}, "", "summary.json is not a JSON object");
   const SampleTable t = read_samples(dir / "samples.csv");
@@ -490,7 +474,7 @@ std::string uq_report_html(const fs::path& dir) {
   const fs::path study = s.value("study", std::string());
   if (!study.empty() && fs::exists(study, ec)) {
     page.section("uq-study", "The study file");
-    page.preformatted("uq-study-text", read_file(study));
+    page.preformatted("uq-study-text", read_run_file(study, "the study's file"));
   }
   RunData run;
   run.dir = dir;
