@@ -4,20 +4,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/constants.hpp"
+
 namespace aspi::pipeline {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace {}  // namespace
 
 double PipeProperties::area() const {
   const double Di = D - 2.0 * t;
-  return kPi / 4.0 * (D * D - Di * Di);
+  return core::pi / 4.0 * (D * D - Di * Di);
 }
 
 double PipeProperties::second_moment() const {
   const double Di = D - 2.0 * t;
-  return kPi / 64.0 * (D * D * D * D - Di * Di * Di * Di);
+  return core::pi / 64.0 * (D * D * D * D - Di * Di * Di * Di);
 }
 
 void PipeProperties::validate() const {

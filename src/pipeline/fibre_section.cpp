@@ -5,11 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/constants.hpp"
+
 namespace aspi::pipeline {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace {}  // namespace
 
 double von_mises(double sigma_a, double sigma_h) {
   return std::sqrt(std::max(0.0, sigma_a * sigma_a - sigma_a * sigma_h + sigma_h * sigma_h));
@@ -31,7 +31,7 @@ FibreSection::FibreSection(const PipeProperties& pipe, const SteelLaw& law, int 
   y_.resize(n_);
   z_.resize(n_);
   for (int k = 0; k < n_; ++k) {
-    const double th = 2.0 * kPi * (k + 0.5) / n_;
+    const double th = 2.0 * core::pi * (k + 0.5) / n_;
     y_[k] = r_ * std::cos(th);
     z_[k] = r_ * std::sin(th);
   }

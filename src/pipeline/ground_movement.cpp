@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/constants.hpp"
+
 namespace aspi::pipeline {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Index i with axis[i] <= v <= axis[i+1] and the weight of axis[i+1]; clamped at the ends.
 void locate(const std::vector<double>& axis, double v, std::size_t& i, double& w) {
@@ -43,9 +43,9 @@ double shape(const GroundPattern& g, double x) {
       if (at_end) return 0.5 * g.delta;
       return inside ? g.delta * (x - g.x_start) / L : 0.0;
     case GroundPattern::Kind::cosine:
-      return inside ? 0.5 * g.delta * (1.0 - std::cos(2.0 * kPi * (x - g.x_start) / L)) : 0.0;
+      return inside ? 0.5 * g.delta * (1.0 - std::cos(2.0 * core::pi * (x - g.x_start) / L)) : 0.0;
     case GroundPattern::Kind::half_sine:
-      return inside ? g.delta * std::sin(kPi * (x - g.x_start) / L) : 0.0;
+      return inside ? g.delta * std::sin(core::pi * (x - g.x_start) / L) : 0.0;
     case GroundPattern::Kind::step:
       if (at_start) return 0.0;
       return x < g.x_start ? -0.5 * g.delta : 0.5 * g.delta;

@@ -8,11 +8,12 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/constants.hpp"
+
 namespace aspi::report {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kFontPx = 12;
 constexpr int kLegendRowPx = 18;
 
@@ -430,14 +431,14 @@ std::string SvgPolarPlot::svg() const {
       out << "<circle cx=\"" << px(cx) << "\" cy=\"" << px(cy) << "\" r=\"" << px(v * scale)
           << "\"/>";
   for (int k = 0; k < 8; ++k) {
-    const auto [x, y] = at(k * kPi / 4, r_hi);
+    const auto [x, y] = at(k * core::pi / 4, r_hi);
     out << "<line x1=\"" << px(cx) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(x) << "\" y2=\""
         << px(y) << "\"/>";
   }
   out << "</g><g class=\"r-ticks\" fill=\"#555555\">";
   for (double v : rt.values)
     if (v > 0.0) {
-      const auto [x, y] = at(kPi / 8, v);
+      const auto [x, y] = at(core::pi / 8, v);
       out << "<text x=\"" << px(x + 2) << "\" y=\"" << px(y) << "\">" << format_tick(v, rt.step)
           << "</text>";
     }
