@@ -1,14 +1,15 @@
 // Copies a distributed PETSc vector to rank 0, for outputs and checkpoints.
 #include "pipeline/gather_to_zero.hpp"
 
+#include <stdexcept>
+
 #include "pipeline/petsc_compat.hpp"
 
 namespace aspi::pipeline {
 
-std::vector<double> gather_to_zero(Vec v) {
-  VecScatter to_zero;
-  Vec vz;
-  petsc_check(VecScatterCreateToZero(v, &to_zero, &vz), "VecScatterCreateToZero");
+namespace {
+
+std::vector<double> scatter_to(VecScatter to_zero, Vec v, Vec vz) {
   petsc_check(VecScatterBegin(to_zero, v, vz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
   petsc_check(VecScatterEnd(to_zero, v, vz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
   PetscInt n = 0;  // the global size on rank 0, 0 elsewhere
@@ -17,9 +18,40 @@ std::vector<double> gather_to_zero(Vec v) {
   petsc_check(VecGetArrayRead(vz, &a), "VecGetArrayRead");
   std::vector<double> out(a, a + n);
   petsc_check(VecRestoreArrayRead(vz, &a), "VecRestoreArrayRead");
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> gather_to_zero(Vec v) {
+  VecScatter to_zero;
+  Vec vz;
+  petsc_check(VecScatterCreateToZero(v, &to_zero, &vz), "VecScatterCreateToZero");
+  std::vector<double> out = scatter_to(to_zero, v, vz);
   petsc_check(VecDestroy(&vz), "VecDestroy");
   petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
   return out;
+}
+
+GatherToZero::~GatherToZero() {
+  // Destruction must not throw: PETSc errors here are ignored.
+  if (target_) VecDestroy(&target_);
+  if (scatter_) VecScatterDestroy(&scatter_);
+}
+
+std::vector<double> GatherToZero::operator()(Vec v) {
+  PetscInt size = 0, local_size = 0;
+  petsc_check(VecGetSize(v, &size), "VecGetSize");
+  petsc_check(VecGetLocalSize(v, &local_size), "VecGetLocalSize");
+  if (!scatter_) {
+    petsc_check(VecScatterCreateToZero(v, &scatter_, &target_), "VecScatterCreateToZero");
+    size_ = size;
+    local_size_ = local_size;
+  } else if (size != size_ || local_size != local_size_) {
+    throw std::logic_error(
+        "GatherToZero: a vector of another layout than the one it was built for");
+  }
+  return scatter_to(scatter_, v, target_);
 }
 
 }  // namespace aspi::pipeline

@@ -10,4 +10,21 @@ namespace aspi::pipeline {
 /// Collective: the entries of `v` in global order on rank 0 (empty on the other ranks).
 std::vector<double> gather_to_zero(Vec v);
 
+/// The same copy for vectors of one layout copied again and again (the results of every step):
+/// the scatter and rank 0's target are built on the first call and kept.
+class GatherToZero {
+ public:
+  GatherToZero() = default;
+  GatherToZero(const GatherToZero&) = delete;
+  GatherToZero& operator=(const GatherToZero&) = delete;
+  ~GatherToZero();
+  /// Collective, as gather_to_zero; `v` must have the layout of the first vector gathered.
+  std::vector<double> operator()(Vec v);
+
+ private:
+  VecScatter scatter_ = nullptr;
+  Vec target_ = nullptr;
+  PetscInt size_ = 0, local_size_ = 0;  // the layout it was built for
+};
+
 }  // namespace aspi::pipeline

@@ -356,7 +356,9 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
 
   // Elements touching an owned node (the ghost element on each side included); each rank adds
   // only to its own rows, so every row is assembled exactly once. The elastic linear pipe's
-  // element stiffness is constant: assembled once, then copied (same pattern, values only).
+  // element stiffness is constant: assembled once, then copied (same pattern, values only), row
+  // by row as the node blocks are added below once the pattern is known.
+  const bool in_place = P && diagonal_.located();
   if (P && constant_stiffness_) {
     if (!K_elements_) {
       PetscCall(MatZeroEntries(P));
@@ -364,7 +366,7 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
       PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
       PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
       PetscCall(MatDuplicate(P, MAT_COPY_VALUES, &K_elements_));
-    } else {
+    } else if (!in_place) {
       PetscCall(MatCopy(K_elements_, P, SAME_NONZERO_PATTERN));
     }
   } else if (P) {
@@ -375,6 +377,7 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
   // Springs (lumped on tributary lengths) and held dofs of the owned nodes. A held dof's row is
   // x - x_prescribed (identity in the Jacobian); what the pipe and soil would leave unbalanced
   // there is the support reaction.
+  if (in_place) PetscCall(diagonal_.begin(P, constant_stiffness_ ? K_elements_ : nullptr));
   for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
     const PetscInt k = i - xs_;
     const double l = tributary_length(static_cast<int>(i));
@@ -402,13 +405,19 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
       if (fa) dof(fa[i], c) += r_g[c];
       for (int j = 0; j < 3; ++j) block[c * kDofsPerNode + j] = k_g(c, j);
     }
-    if (P) PetscCall(MatSetValuesBlocked(P, 1, &i, 1, &i, block, ADD_VALUES));
+    if (in_place)
+      diagonal_.add(k, block);
+    else if (P)
+      PetscCall(MatSetValuesBlocked(P, 1, &i, 1, &i, block, ADD_VALUES));
   }  // for owned nodes
+  if (in_place) PetscCall(diagonal_.end(P));
 
   if (fa) PetscCall(DMDAVecRestoreArray(da_, f, &fa));
   if (P) {
     PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
+    // The pattern is final now: later assemblies add the node blocks in place.
+    if (!diagonal_.located()) PetscCall(diagonal_.locate(P, kDofsPerNode));
   }
   PetscCall(DMDAVecRestoreArrayRead(da_, xl, &xa));
   PetscCall(DMRestoreLocalVector(da_, &xl));
@@ -479,10 +488,10 @@ void PipelineAnalysis::output_results(int stage, int step, double lambda, int it
       dof(sa[i], c) = (c < 3 && springs[c]) ? springs[c]->resistance() : 0.0;
   }
   petsc_check(DMDAVecRestoreArray(da_, S_, &sa), "DMDAVecRestoreArray");
-  const std::vector<double> x_all = gather_to_zero(X_), s_all = gather_to_zero(S_);
+  const std::vector<double> x_all = gather_nodes_(X_), s_all = gather_nodes_(S_);
   // Element results (section forces, strains, fibre von Mises stress) to rank 0 as well.
   element_results();
-  const std::vector<double> e_all = gather_to_zero(E_);
+  const std::vector<double> e_all = gather_elements_(E_);
 
   StepRecord rec;
   rec.stage = stage;
@@ -631,7 +640,7 @@ void PipelineAnalysis::interface_results(Profile& p) {
     out[4] = section.settlement();
   }
   petsc_check(VecRestoreArray(I_, &ia), "VecRestoreArray");
-  const std::vector<double> i_all = gather_to_zero(I_);
+  const std::vector<double> i_all = gather_interface_(I_);
   if (rank_ == 0) {
     const double* iz = i_all.data();
     const int n = setup_.elements + 1;

@@ -11,6 +11,8 @@
 
 #include "pipeline/beam_element.hpp"
 #include "pipeline/corotational_beam_element.hpp"
+#include "pipeline/diagonal_blocks.hpp"
+#include "pipeline/gather_to_zero.hpp"
 #include "pipeline/node_dofs.hpp"
 #include "pipeline/ordered_newton.hpp"
 #include "pipeline/petsc_compat.hpp"  // mpi.h through PETSc, without OpenMPI's C++ bindings
@@ -276,6 +278,7 @@ class PipelineAnalysis {
   std::string last_failure_;  // why the last increment failed to converge (for the diagnosis)
   PetscBool extrapolate_ = PETSC_TRUE;  // -aspi_extrapolate: secant predictor within a stage
   Mat J_ = nullptr;
+  DiagonalBlocks diagonal_;   // J_'s node-diagonal blocks, for the springs' in-place addition
   Mat K_elements_ = nullptr;  // the elastic linear pipe's element stiffness, assembled once
   PetscInt xs_ = 0, xm_ = 0;  // owned node range
   // Springs of the owned nodes [xs_, xs_ + xm_), per direction (null where none).
@@ -289,7 +292,9 @@ class PipelineAnalysis {
   // Support reactions (N, N m) of the held dofs at the owned end nodes, [start 6, end 6], from
   // the last residual evaluation (the converged iterate after solve_step).
   std::array<double, 12> reaction_{};
-  Vec I_ = nullptr;         // interface state of the owned nodes (kInterfaceResults per node)
+  Vec I_ = nullptr;  // interface state of the owned nodes (kInterfaceResults per node)
+  // Each step's results to rank 0, one kept scatter per layout (nodes, elements, interface).
+  GatherToZero gather_nodes_, gather_elements_, gather_interface_;
   int has_interface_ = -1;  // some rank holds an interface spring (-1: not yet known)
   static constexpr int kInterfaceResults = 5;
   Profile profile_;

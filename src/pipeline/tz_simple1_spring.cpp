@@ -42,34 +42,39 @@ bool TzSimple1Spring::trial(double z, std::string& why) {
   // and z = z0 + d xi + t/k_e gives h(xi) = xi + gap (1 - r^n)/k_e = L, h increasing, h(0) = 0.
   const double gap = std::max(0.0, t_ult_ - d * t_.t0);
   const double L = d * (z - t_.z0 - t_.t0 / k_e_);
-  double xi = 0.0;
+  // Newton on h from below: h is concave (h' falls with xi), so every iterate stays left of the
+  // root and the iteration climbs to it monotonically, bracketed in [0, L]. Two lower bounds
+  // start it: the tangent at the origin (L / h'(0)) and, far along the branch where r^n ~ 0,
+  // L - gap/k_e (since h(L - a) = L - a r^n <= L with a = gap/k_e). One power per iteration:
+  // r^(n+1) = r^n r.
+  const double a = gap / k_e_;  // elastic share of the remaining resistance (m)
+  double xi = 0.0, rn = 1.0, r = 1.0;
   if (L > 0.0) {
-    auto h = [&](double x) { return x + gap * (1.0 - std::pow(zr_ / (zr_ + x), n_)) / k_e_; };
-    auto dh = [&](double x) {
-      return 1.0 + gap * n_ / zr_ * std::pow(zr_ / (zr_ + x), n_ + 1) / k_e_;
-    };
-    double lo = 0.0, hi = L;  // h(xi) >= xi brackets the root in [0, L]
-    xi = std::min(L, L / dh(0.0) * 1.0);
+    double lo = 0.0, hi = L;
+    xi = std::min(L, std::max(L / (1.0 + a * n_ / zr_), L - a));
     for (int it = 0; it < 100; ++it) {
-      const double g = h(xi) - L;
+      r = zr_ / (zr_ + xi);
+      rn = std::pow(r, n_);
+      const double g = xi + a * (1.0 - rn) - L;
       if (g > 0.0)
         hi = xi;
       else
         lo = xi;
-      double next = xi - g / dh(xi);
+      double next = xi - g / (1.0 + a * n_ / zr_ * rn * r);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
       const bool done = std::abs(next - xi) <= 1e-14 * (L + zr_);
       xi = next;
       if (done) break;
     }
+    r = zr_ / (zr_ + xi);
+    rn = std::pow(r, n_);
   }
-  const double r = zr_ / (zr_ + xi);
   t_.z = z;
   t_.z_p = t_.z0 + d * xi;
-  t_.t = d * t_ult_ - d * gap * std::pow(r, n_);
+  t_.t = d * t_ult_ - d * gap * rn;
   // Tangent: plastic k_p = gap n r^(n+1)/zr in series with k_e (L <= 0 cannot happen along a
   // branch that starts at the committed state, but keep the tangent finite).
-  const double k_p = gap * n_ / zr_ * std::pow(r, n_ + 1.0);
+  const double k_p = gap * n_ / zr_ * rn * r;
   t_.k = k_p > 0.0 ? 1.0 / (1.0 / k_e_ + 1.0 / k_p) : 0.0;
   if (!std::isfinite(t_.t) || !std::isfinite(t_.k)) {
     why = "TzSimple1 spring could not be integrated";
