@@ -35,8 +35,8 @@ DirectShear::DirectShear(const DirectShearSpec& s) : spec_(s) {
   require(s.cycles >= 0, "cycles must be >= 0");
   require(s.cycles == 0 || s.amplitude > 0.0, "cyclic shear needs amplitude > 0");
   require(s.cycles > 0 || s.displacement > 0.0, "monotonic shear needs displacement > 0");
-  require(s.time_step_factor > 0.0 && s.time_step_factor <= 1.0,
-          "time_step_factor must be in (0, 1]");
+  require(s.time_step_factor > 0.0 && s.time_step_factor <= kMaxTimeStepFactor,
+          "time_step_factor must be in (0, 2.5]");
   const double d50 = 0.5 * (s.d_min + s.d_max);
   const double D = s.sphere_diameter;
   const double rise = 2.0 * s.roughness * d50;  // [m] D - sqrt(D^2 - dl^2)

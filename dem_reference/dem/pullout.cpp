@@ -105,8 +105,8 @@ Pullout::Pullout(const PulloutSpec& s) : spec_(s) {
   require(s.pull_velocity > 0.0 && s.pull_displacement > 0.0,
           "pull velocity and displacement must be > 0");
   require(s.unbalanced_limit > 0.0 && s.wall_speed_limit > 0.0, "equilibrium limits must be > 0");
-  require(s.time_step_factor > 0.0 && s.time_step_factor <= 1.0,
-          "time_step_factor must be in (0, 1]");
+  require(s.time_step_factor > 0.0 && s.time_step_factor <= kMaxTimeStepFactor,
+          "time_step_factor must be in (0, 2.5]");
   for (std::size_t k = 0; k < s.zones.size(); ++k)
     require(s.zones[k].f_s > 0.0 && (k + 1 == s.zones.size() || s.zones[k].thickness > 0.0),
             "zone " + std::to_string(k) + ": need f_s > 0 and thickness > 0");

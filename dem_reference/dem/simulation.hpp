@@ -41,6 +41,13 @@ struct Energy {
   }
 };  // struct Energy
 
+/// Largest time_step_factor of the virtual tests (dt = factor * Simulation::critical_time_step,
+/// 0.5 sqrt(m/k_n) at 2.5). The leapfrog scheme is stable for one contact up to 2 sqrt(m/k_n)
+/// (two spheres: 1.4) and for a sphere among z neighbours up to about 2 sqrt(m/(z k_n)), 0.8 at
+/// the z of 6 of a dense packing; rotations with tangential and rolling springs lower it further.
+/// Above the default 1 a case must show, by a run at factor 1, that its results do not move.
+inline constexpr double kMaxTimeStepFactor = 2.5;
+
 /// The engine. Set up materials, spheres, clumps, walls; call initialise(); then step().
 class Simulation {
  public:
@@ -79,7 +86,8 @@ class Simulation {
   Energy energy() const;
   /// [Pa] capillary stress tensor (1/V) sum f_cap (x) l over bridges, tension +; V [m^3].
   Eigen::Matrix3d capillary_stress(double volume) const;
-  /// Largest stable step estimate 0.2 * min sqrt(m / k_n) [s].
+  /// Safe step estimate 0.2 * min sqrt(m / k_n) [s] (m of a clump member: its body's); the virtual
+  /// tests take time_step_factor (at most kMaxTimeStepFactor) times it.
   double critical_time_step() const;
   /// [m^3] liquid held by the live capillary bridges of the last step (sphere-wall bridges
   /// count half the mirror pair's); degree of saturation = liquid_volume / void volume.

@@ -29,8 +29,8 @@ Triaxial::Triaxial(const TriaxialSpec& s) : spec_(s) {
   require(s.sigma_3 > 0.0, "confining_stress must be > 0");
   require(s.strain_rate > 0.0, "strain_rate must be > 0");
   require(s.axial_strain > 0.0 && s.axial_strain < 0.5, "axial_strain must be in (0, 0.5)");
-  require(s.time_step_factor > 0.0 && s.time_step_factor <= 1.0,
-          "time_step_factor must be in (0, 1]");
+  require(s.time_step_factor > 0.0 && s.time_step_factor <= kMaxTimeStepFactor,
+          "time_step_factor must be in (0, 2.5]");
   ContactLawSpec law;
   if (s.soil.rolling_strength > 0.0) law.rolling = "epp";
   set_capillary(law, s.capillary, s.contact_angle, s.suction, s.bridge_volume);
