@@ -33,6 +33,24 @@ std::vector<double> gather_to_zero(Vec v) {
   return out;
 }
 
+std::vector<double> gather_owned_to_zero(const std::vector<double>& mine, MPI_Comm comm) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const int n = static_cast<int>(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(size)),
+      offsets(static_cast<std::size_t>(size), 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  std::vector<double> all;
+  if (rank == 0) {
+    for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    all.resize(static_cast<std::size_t>(offsets[size - 1] + counts[size - 1]));
+  }
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
+              comm);
+  return all;
+}
+
 GatherToZero::~GatherToZero() {
   // Destruction must not throw: PETSc errors here are ignored.
   if (target_) VecDestroy(&target_);

@@ -58,7 +58,16 @@ void PipelineAnalysis::run() {
   setup_system();
   LoopState at;
   if (!resume_file_.empty()) at = read_checkpoint();
-  while (at.stage < static_cast<int>(setup_.stages.size())) {
+  // Stages whose loads a later stage repeats step for step: their steps' increments are kept
+  // for the repeated steps' predictor.
+  const int n_stages = static_cast<int>(setup_.stages.size());
+  std::vector<bool> repeated_later(setup_.stages.size(), false);
+  for (int s = 0; s < n_stages; ++s)
+    for (int t = s + 1; t < n_stages && !repeated_later[s]; ++t)
+      repeated_later[s] = setup_.stages[t].steps == setup_.stages[s].steps &&
+                          step_loads(t, 0.0) == step_loads(s, 0.0) &&
+                          step_loads(t, 1.0) == step_loads(s, 1.0);
+  while (at.stage < n_stages) {
     const LoadStage& stage = setup_.stages[at.stage];
     const double dl_nominal = 1.0 / stage.steps;
     if (!(at.dl > 0.0)) at.dl = dl_nominal;
@@ -69,13 +78,17 @@ void PipelineAnalysis::run() {
       petsc_check(VecCopy(X_, X_last_), "VecCopy");
       // Secant predictor: x = x_n + r (x_n - x_{n-1}), r the ratio of the load increments, entry
       // by entry (the same arithmetic on any number of ranks). The held dofs are imposed anew.
-      if (extrapolate_ && at.dl_last > 0.0) {
+      const StepLoads loads{step_loads(at.stage, at.lambda), step_loads(at.stage, target)};
+      if (extrapolate_ && repeats_.predict(loads, X_)) {
+        // the increment of the step that this one repeats
+      } else if (extrapolate_ && at.dl_last > 0.0) {
         const double r = (target - at.lambda) / at.dl_last;
         petsc_check(VecAXPBY(X_, -r, 1.0 + r, X_prev_), "VecAXPBY");
       }
       const int iterations = solve_step(at.stage, target);
       if (iterations >= 0) {
         commit_springs();
+        if (extrapolate_ && repeated_later[at.stage]) repeats_.store(loads, X_, X_last_);
         petsc_check(VecCopy(X_last_, X_prev_), "VecCopy");
         at.dl_last = target - at.lambda;
         at.lambda = target;
@@ -269,13 +282,19 @@ void PipelineAnalysis::setup_system() {
     throw std::invalid_argument("-aspi_max_translation must be > 0 (m)");
 }
 
-void PipelineAnalysis::set_loads(int stage, double lambda) {
+std::array<double, 3> PipelineAnalysis::step_loads(int stage, double lambda) const {
   const LoadStage zero;
   const LoadStage& a = stage > 0 ? setup_.stages[stage - 1] : zero;
   const LoadStage& b = setup_.stages[stage];
-  dT_ = a.dT + lambda * (b.dT - a.dT);
-  p_ = a.pressure + lambda * (b.pressure - a.pressure);
-  gf_ = a.ground_factor + lambda * (b.ground_factor - a.ground_factor);
+  return {a.dT + lambda * (b.dT - a.dT), a.pressure + lambda * (b.pressure - a.pressure),
+          a.ground_factor + lambda * (b.ground_factor - a.ground_factor)};
+}
+
+void PipelineAnalysis::set_loads(int stage, double lambda) {
+  const std::array<double, 3> loads = step_loads(stage, lambda);
+  dT_ = loads[0];
+  p_ = loads[1];
+  gf_ = loads[2];
   eps0_ = setup_.pipe.free_strain(dT_, p_);
   sigma_h_ = setup_.pipe.hoop_stress(p_);
   for (PetscInt i = xs_; i < xs_ + xm_; ++i) {

@@ -18,6 +18,7 @@
 #include "pipeline/petsc_compat.hpp"  // mpi.h through PETSc, without OpenMPI's C++ bindings
 #include "pipeline/pipe_beam_element.hpp"
 #include "pipeline/pipeline_setup.hpp"
+#include "pipeline/repeat_predictor.hpp"
 #include "pipeline/soil_spring.hpp"
 
 namespace aspi::pipeline {
@@ -96,7 +97,8 @@ using StepObserver = std::function<void(const StepRecord&, const Profile&)>;
 /// and -aspi_dlambda_min (smallest load-factor increment, 1e-6), -aspi_growth (increase after
 /// an easy increment, 1.5), -aspi_easy_iterations (4), -aspi_max_cuts (20) and
 /// -aspi_extrapolate (start each increment but a stage's first from the last two converged states
-/// extrapolated to the new load factor, the secant predictor; true) and -aspi_max_translation
+/// extrapolated to the new load factor, the secant predictor, and an increment that repeats the
+/// loads of an earlier stage's from that one's converged increment; true) and -aspi_max_translation
 /// (longest node displacement of one Newton update, m; the pipe diameter
 /// D: a longer Newton step, as where the soil's tangent softens to zero and leaves the
 /// linearised pipe nearly free, is shortened to it).
@@ -189,6 +191,8 @@ class PipelineAnalysis {
   LoopState read_checkpoint_content();  ///< this rank's part: reads, checks and restores
   /// After a converged increment: checkpoint when due or asked; true when the run must stop.
   bool checkpoint_after_step(const LoopState& at);
+  /// (temperature change K, pressure Pa, ground factor -) at load factor lambda of a stage.
+  std::array<double, 3> step_loads(int stage, double lambda) const;
   void set_loads(int stage, double lambda);
   bool trial_springs(const NodeDofs* xa, std::string& why);
   void commit_springs();
@@ -276,7 +280,8 @@ class PipelineAnalysis {
   Vec X_ = nullptr, X_last_ = nullptr, F_ = nullptr, S_ = nullptr;
   Vec X_prev_ = nullptr;      // the converged state before X_last_'s (the predictor's secant)
   std::string last_failure_;  // why the last increment failed to converge (for the diagnosis)
-  PetscBool extrapolate_ = PETSC_TRUE;  // -aspi_extrapolate: secant predictor within a stage
+  PetscBool extrapolate_ = PETSC_TRUE;  // -aspi_extrapolate: the predictors below and the secant
+  RepeatPredictor repeats_;             // increments of earlier steps, for the repeated ones
   Mat J_ = nullptr;
   DiagonalBlocks diagonal_;   // J_'s node-diagonal blocks, for the springs' in-place addition
   Mat K_elements_ = nullptr;  // the elastic linear pipe's element stiffness, assembled once

@@ -1,5 +1,6 @@
 // Checkpoints of a pipeline analysis: the committed state in global node order, written
 // atomically on rank 0 and read back by any number of ranks for a restart.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -19,9 +20,10 @@ namespace aspi::pipeline {
 
 namespace {
 
-// Format 3 holds the converged state before the last one (the predictor's secant) and ends with
-// the FNV-1a 64 hash of every byte before it (format 2 had neither).
-constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '3'};
+// Format 4 holds the converged state before the last one (the predictor's secant) and the
+// increments of the steps a repeated step starts from, and ends with the FNV-1a 64 hash of every
+// byte before it (format 3 had no repeated steps, format 2 neither of the others).
+constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '4'};
 constexpr std::size_t kChecksumBytes = sizeof(std::uint64_t);
 
 double wall_seconds() {
@@ -220,6 +222,17 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
   // The solution in global (natural) order.
   const std::vector<double> x_all = gather_to_zero(X_);
   const std::vector<double> x_prev_all = gather_to_zero(X_prev_);  // the predictor's secant
+  // The repeated steps' increments: their loads (6 per step) and the increments one after the
+  // other, each in global order.
+  std::vector<double> repeat_loads, repeat_dx;
+  for (std::size_t k = 0; k < repeats_.size(); ++k) {
+    const StepLoads& l = repeats_.loads(k);
+    repeat_loads.insert(repeat_loads.end(), l.from.begin(), l.from.end());
+    repeat_loads.insert(repeat_loads.end(), l.to.begin(), l.to.end());
+    const std::vector<double>& mine = repeats_.increment(k);
+    const std::vector<double> dx = gather_owned_to_zero(mine, comm_);
+    repeat_dx.insert(repeat_dx.end(), dx.begin(), dx.end());
+  }
   if (rank_ == 0) {
     Writer w;
     w.bytes.insert(w.bytes.end(), kMagic, kMagic + sizeof(kMagic));
@@ -227,6 +240,8 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
     w.put(at);
     w.put_array(x_all.data(), x_all.size());
     w.put_array(x_prev_all.data(), x_prev_all.size());
+    w.put_array(repeat_loads.data(), repeat_loads.size());
+    w.put_array(repeat_dx.data(), repeat_dx.size());
     w.put_array(springs.data(), springs.size());
     w.put_array(history_.data(), history_.size());
     const std::string extra = extra_save_ ? extra_save_() : std::string();
@@ -301,6 +316,8 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint_content() {
   check_position(at, setup_.stages.size(), r);
   const std::vector<double> x = r.get_array<double>();
   const std::vector<double> x_prev = r.get_array<double>();
+  const std::vector<double> repeat_loads = r.get_array<double>();
+  const std::vector<double> repeat_dx = r.get_array<double>();
   const std::vector<double> springs = r.get_array<double>();
   std::vector<StepRecord> history = r.get_array<StepRecord>();
   const std::vector<char> extra = r.get_array<char>();
@@ -309,6 +326,12 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint_content() {
     r.fail("wrong solution size");
   require_finite(x, "solution", r);
   require_finite(x_prev, "previous solution", r);
+  const std::size_t repeated = repeat_loads.size() / 6;
+  if (repeat_loads.size() % 6 != 0 || repeated > repeats_.capacity() ||
+      repeat_dx.size() != repeated * x.size())
+    r.fail("wrong size of the repeated steps' increments");
+  require_finite(repeat_loads, "repeated steps' loads", r);
+  require_finite(repeat_dx, "repeated steps' increments", r);
   require_finite(springs, "soil or element states", r);
   for (const StepRecord& h : history) check_record(h, setup_.stages.size(), r);
   // Every node block must have the length this model's states take (a block of another length
@@ -332,6 +355,14 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint_content() {
   for (PetscInt i = xs_; i < xs_ + xm_; ++i)
     std::memcpy(&xa[i], x_prev.data() + kDofsPerNode * i, sizeof(NodeDofs));
   petsc_check(DMDAVecRestoreArray(da_, X_prev_, &xa), "DMDAVecRestoreArray");
+  repeats_.clear();
+  for (std::size_t k = 0; k < repeated; ++k) {
+    StepLoads l;
+    std::copy_n(repeat_loads.data() + 6 * k, 3, l.from.begin());
+    std::copy_n(repeat_loads.data() + 6 * k + 3, 3, l.to.begin());
+    const double* mine = repeat_dx.data() + k * x.size() + kDofsPerNode * xs_;
+    repeats_.restore(l, std::vector<double>(mine, mine + kDofsPerNode * xm_));
+  }
   // Walk the node blocks: element states where the element is held, soil states where the node
   // is owned.
   const bool element_states = element_state_size() > 0;

@@ -33,8 +33,10 @@ PipelineSetup cyclic_setup() {
   s.lateral = [](double) { return std::make_unique<BilinearSpring>(2e4, 5e-3, 2e4); };
   s.vertical = [](double) { return std::make_unique<LinearSpring>(1e6); };
   s.ground = {GroundMovement::Kind::step, 1, 10.0, 0.0, 0.02};
+  // Heat-up 3 repeats the loads of heat-up 2 step for step: it starts from their increments.
   s.stages = {LoadStage{"heat", 40.0, 0.0, 0.5, 3}, LoadStage{"cool", 0.0, 0.0, 1.0, 3},
-              LoadStage{"heat again", 40.0, 0.0, 1.0, 3}};
+              LoadStage{"heat again", 40.0, 0.0, 1.0, 3}, LoadStage{"cool again", 0.0, 0.0, 1.0, 3},
+              LoadStage{"heat 3", 40.0, 0.0, 1.0, 3}};
   return s;
 }
 
@@ -67,23 +69,26 @@ TEST(PipelineCheckpoint, InterruptedRunResumesToTheSameAnswer) {
   reference.run();
 
   const std::string file = temp_file("aspi_pipeline_interrupted");
-  std::string extra_seen;
-  {
-    PipelineAnalysis first(cyclic_setup());
-    first.set_checkpoint(file, 1e9);  // only on the stop request
-    int steps = 0;
-    first.set_stop_request([&steps] { return ++steps == 5; });  // inside the second stage
-    first.set_checkpoint_extra([] { return std::string("accumulators"); }, nullptr);
-    EXPECT_THROW(first.run(), PipelineAnalysis::Interrupted);
-    EXPECT_EQ(first.history().size(), 5u);
+  // Inside the second stage, and inside the last (whose steps start from held increments).
+  for (const int stop : {5, 14}) {
+    std::string extra_seen;
+    {
+      PipelineAnalysis first(cyclic_setup());
+      first.set_checkpoint(file, 1e9);  // only on the stop request
+      int steps = 0;
+      first.set_stop_request([&steps, stop] { return ++steps == stop; });
+      first.set_checkpoint_extra([] { return std::string("accumulators"); }, nullptr);
+      EXPECT_THROW(first.run(), PipelineAnalysis::Interrupted);
+      EXPECT_EQ(first.history().size(), static_cast<std::size_t>(stop));
+    }
+    PipelineAnalysis resumed(cyclic_setup());
+    resumed.resume_from(file);
+    resumed.set_checkpoint_extra(nullptr, [&extra_seen](const std::string& s) { extra_seen = s; });
+    resumed.run();
+    EXPECT_TRUE(resumed.resumed());
+    EXPECT_EQ(extra_seen, "accumulators");
+    expect_same_run(reference, resumed);
   }
-  PipelineAnalysis resumed(cyclic_setup());
-  resumed.resume_from(file);
-  resumed.set_checkpoint_extra(nullptr, [&extra_seen](const std::string& s) { extra_seen = s; });
-  resumed.run();
-  EXPECT_TRUE(resumed.resumed());
-  EXPECT_EQ(extra_seen, "accumulators");
-  expect_same_run(reference, resumed);
   std::remove(file.c_str());
 }
 
@@ -239,21 +244,31 @@ TEST(PipelineCheckpoint, RefusesSealedContentThatNoRunCouldHaveWritten) {
     PipelineAnalysis first(cyclic_setup());
     first.set_checkpoint(file, 1e9);
     int steps = 0;
-    first.set_stop_request([&steps] { return ++steps == 4; });
+    first.set_stop_request([&steps] { return ++steps == 8; });  // inside "heat again"
     EXPECT_THROW(first.run(), PipelineAnalysis::Interrupted);
   }
   std::ifstream in(file, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
-  // Layout (format 3): magic (8 bytes), the inputs' fingerprint (4 x 8), the loop state, then
-  // the solution as a count (8) and its values.
+  // Layout (format 4): magic (8 bytes), the inputs' fingerprint (4 x 8), the loop state, then
+  // arrays as a count (8) and their values: the solution, the previous one, the repeated steps'
+  // loads and their increments, the node blocks.
   const std::size_t at = 8 + 32;
   const std::size_t solution = at + sizeof(PipelineAnalysis::LoopState) + 8;
-  const int stage = 7;  // the programme has 3 stages
+  const int stage = 7;  // the programme has 5 stages
   const double nan = std::nan("");
   const double block = 1e300;  // the first node block's length
   const std::size_t n_x = 6 * 21;
-  const std::size_t springs = solution + 8 * n_x + 8 + 8 * n_x + 8;
+  auto count_at = [&bytes](std::size_t offset) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, bytes.data() + offset, sizeof n);
+    return static_cast<std::size_t>(n);
+  };
+  const std::size_t repeat_loads = solution + 8 * n_x + 8 + 8 * n_x;
+  ASSERT_EQ(count_at(repeat_loads), 6u * 2) << "the two steps of \"heat again\" so far are held";
+  const std::size_t repeat_dx = repeat_loads + 8 + 8 * count_at(repeat_loads);
+  ASSERT_EQ(count_at(repeat_dx), 2 * n_x);
+  const std::size_t springs = repeat_dx + 8 + 8 * count_at(repeat_dx) + 8;
   struct Case {
     std::size_t offset;
     const void* value;
@@ -262,6 +277,8 @@ TEST(PipelineCheckpoint, RefusesSealedContentThatNoRunCouldHaveWritten) {
   };
   for (const Case& c : {Case{at, &stage, sizeof stage, "outside this analysis's stages"},
                         Case{solution + 8 * 5, &nan, sizeof nan, "not finite in the solution"},
+                        Case{repeat_dx + 8 + 8 * 3, &nan, sizeof nan,
+                             "not finite in the repeated steps' increments"},
                         Case{springs, &block, sizeof block, "a block length of"}}) {
     const std::vector<char> crafted = resealed(bytes, c.offset, c.value, c.size);
     std::ofstream(file, std::ios::binary | std::ios::trunc)
