@@ -3,7 +3,7 @@
 # spheres; at the thesis' 2 mm/s a 20 mm pull is about 7 million steps (see README: weeks on this
 # machine); run it checkpointed and continue with --resume.
 kind: pullout
-title: Rough-34 full thesis model (Table 7.1 zones A-E), lab-first set, 20 mm at 2 mm/s
+title: Rough-34 full thesis model (Table 7.1 zones A-E), lab-first set, 20 mm at 5 mm/s
 seed: 1
 threads: 2
 pipe:
@@ -49,7 +49,10 @@ loading:
   nominal_pressure: 34 kPa
   unit_weight: 17 kN/m^3
   crown_depth: 199 mm
-  pull_velocity: 2 mm/s
+  # 2.5 times the thesis's 2 mm/s: on the reduced case 5 mm/s keeps the peak within 1.3 % and
+  # T within 2 % of the 2 mm/s curve at every 0.1 mm (results/pullout/rate_study/), and the
+  # shear band's inertial number does not depend on the grain size.
+  pull_velocity: 5 mm/s
   pull_displacement: 20 mm
 equilibrium:
   unbalanced_force: 0.01

@@ -194,7 +194,7 @@ TEST(PulloutCase, BadInputIsRejectedWithTheKey) {
   expect_error("roughness: 1.01", "roughness: 2.0", "roughness R_n");
   expect_error("crown_depth: 199 mm", "crown_depth: 3 m", "top wall stress");
   expect_error("- {f_s: 6, thickness: 25 mm}", "- {f_s: 6}", "thickness");
-  expect_error("pull_velocity: 2 mm/s", "pull_velocty: 2 mm/s", "did you mean");
+  expect_error("pull_velocity: 5 mm/s", "pull_velocty: 5 mm/s", "did you mean");
 }
 
 }  // namespace
