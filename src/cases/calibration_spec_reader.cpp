@@ -108,9 +108,8 @@ DemSettings read_dem(const io::InputNode& d) {
       s.seeds.push_back(static_cast<std::uint64_t>(v));
     }
   }
-  s.history_every = d.integer_or("history_every", 500);
+  s.history_every = schema("dem").read_integer_or(d, "history_every", 500);
   s.length_scale = schema("dem").read_or(d, "length_scale", s.length_scale);
-  if (s.history_every < 1) d.fail("history_every", "must be >= 1");
   s.capillary.f_s = s.length_scale;
   if (auto c = d.find("capillary")) {
     const io::InputSection& capillary = schema("dem.capillary");
@@ -228,12 +227,9 @@ FitSettings read_fit(const io::InputNode& f) {
       s.pullout_targets.push_back(read_pullout_target((*l)[i]));
   }
   if (f.has("retention")) s.retention = schema("fit").choice(f, "retention");
-  s.points = f.integer_or("points", s.points);
-  if (s.points < 5 || s.points > 2000) f.fail("points", "must be in [5, 2000]");
-  s.starts = f.integer_or("starts", s.starts);
-  if (s.starts < 1 || s.starts > 50) f.fail("starts", "must be in [1, 50]");
-  s.max_iterations = f.integer_or("max_iterations", s.max_iterations);
-  if (s.max_iterations < 1) f.fail("max_iterations", "must be >= 1");
+  s.points = schema("fit").read_integer_or(f, "points", s.points);
+  s.starts = schema("fit").read_integer_or(f, "starts", s.starts);
+  s.max_iterations = schema("fit").read_integer_or(f, "max_iterations", s.max_iterations);
   s.model_step = schema("fit").read_or(f, "model_step", s.model_step);
   if (!(s.model_step > 0.0 && s.model_step <= 1e-4)) f.fail("model_step", "must be in (0, 0.1 mm]");
   return s;

@@ -79,7 +79,7 @@ io::InputSchema build() {
           {"loading", "mapping", "50 mm/s, 3 mm", "shearing speed and travel"},
           {"numerics", "mapping", "defaults below", "damping, gravity, time step"},
           {"seeds", "list of integers", "[1]", "packing seeds: every test runs once per seed"},
-          {"history_every", "integer", "500", "steps between recorded rows, >= 1"},
+          {"history_every", "integer", "500", "steps between recorded rows", {}, {}, ">= 1"},
           {"length_scale",
            "number",
            "1",
@@ -239,9 +239,9 @@ io::InputSchema build() {
            "the model's S_r(s): the start model's, or dem: van Genuchten (m = 1 - 1/n) fitted to "
            "the DEM's degree of saturation of the tests with suction",
            {"start_model", "dem"}},
-          {"points", "integer", "60", "bins per curve along the travel, in [5, 2000]"},
-          {"starts", "integer", "3", "starting points of the fit, in [1, 50]"},
-          {"max_iterations", "integer", "60", "trust-region iterations per start, >= 1"},
+          {"points", "integer", "60", "bins per curve along the travel", {}, {}, "in [5, 2000]"},
+          {"starts", "integer", "3", "starting points of the fit", {}, {}, "in [1, 50]"},
+          {"max_iterations", "integer", "60", "trust-region iterations per start", {}, {}, ">= 1"},
           {"model_step", "length", "0.01 mm",
            "slip increment of the model's element tests, in (0, 0.1 mm]"},
       }));

@@ -1,6 +1,8 @@
 // The schema of element-test case files: the keys read_case accepts, with units and meanings.
 #include "cases/case_file_schema.hpp"
 
+#include "cases/pipe_schema_rows.hpp"
+
 namespace aspi::cases {
 
 namespace {
@@ -43,26 +45,20 @@ io::InputSchema build() {
            "results of the real test, for comparison (`measured.*`)"},
           {"notes", "text", "none", "free text"},
       }));
-  s.push_back(InputSection(
-      "pipe", "",
-      {
-          {"diameter", "length", "required", "outside diameter D", {}, {}, "in (0, 10 m]"},
-          {"wall_thickness", "length", "required", "wall thickness t, in (0, D/2)"},
-          {"density", "density", "required", "steel density", {}, {}, "in (0, 1e5 kg/m^3]"},
-          {"contents_weight",
-           "force/length",
-           "0 kN/m",
-           "weight of the contents per length",
-           {},
-           {},
-           ">= 0"},
-          {"ala_coating",
-           "",
-           "none",
-           "ALA 2001 coating class of the guideline baseline (`aspi validate`)",
-           {"concrete", "coal_tar", "rough_steel", "smooth_steel", "fusion_bonded_epoxy",
-            "polyethylene"}},
-      }));
+  s.push_back(
+      InputSection("pipe", "",
+                   {
+                       pipe_rows::diameter(),
+                       pipe_rows::wall_thickness(),
+                       pipe_rows::density(),
+                       pipe_rows::contents_weight(),
+                       {"ala_coating",
+                        "",
+                        "none",
+                        "ALA 2001 coating class of the guideline baseline (`aspi validate`)",
+                        {"concrete", "coal_tar", "rough_steel", "smooth_steel",
+                         "fusion_bonded_epoxy", "polyethylene"}},
+                   }));
   s.push_back(InputSection("box", "",
                            {
                                {"nominal_pressure",

@@ -252,9 +252,7 @@ void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
     const io::InputSection& section = schema("loads.history.cycles");
     section.expect_keys(c);
     pipeline::ThermalCycles tc;
-    tc.count = c.integer("count");
-    if (tc.count < 1 || tc.count > 1000000)
-      c.fail("count", "must be an integer in [1, 1000000]; got " + c.text("count"));
+    tc.count = section.read_integer(c, "count");
     tc.dT_low = section.read_or(c, "temperature_low", 0.0);
     tc.dT_high = section.read(c, "temperature_high");
     if (!(tc.dT_high > tc.dT_low))
@@ -268,26 +266,18 @@ void read_history(const io::InputNode& h, const pipeline::LoadStage& previous,
       tc.pressure_low = section.read_or(c, "pressure_low", previous.pressure);
       tc.pressure_high = section.read_or(c, "pressure_high", tc.pressure_low);
     }
-    auto steps = [&](const char* key, int lo, int fallback) {
-      const int v = c.integer_or(key, fallback);
-      if (v < lo || v > 100000)
-        c.fail(key,
-               "must be an integer in [" + std::to_string(lo) + ", 100000]; got " + c.text(key));
-      return v;
-    };
-    tc.steps_heat = steps("steps_heat", 1, 10);
-    tc.steps_cool = steps("steps_cool", 1, 10);
-    tc.steps_hold = steps("steps_hold", 0, 0);
+    tc.steps_heat = section.read_integer_or(c, "steps_heat", 10);
+    tc.steps_cool = section.read_integer_or(c, "steps_cool", 10);
+    tc.steps_hold = section.read_integer_or(c, "steps_hold", 0);
     const double increments =
         static_cast<double>(tc.count) * (tc.steps_heat + tc.steps_cool + tc.steps_hold);
     if (increments > kMaxIncrements) c.fail("count", increments_message(increments));
     more = pipeline::cycle_stages(tc, previous);
   } else {
     const io::InputNode t = h.at("table");
-    schema("loads.history.table").expect_keys(t);
-    const int steps = t.integer_or("steps", 10);
-    if (steps < 1 || steps > 100000)
-      t.fail("steps", "must be an integer in [1, 100000]; got " + t.text("steps"));
+    const io::InputSection& section = schema("loads.history.table");
+    section.expect_keys(t);
+    const int steps = section.read_integer_or(t, "steps", 10);
     more = pipeline::table_stages(read_history_rows(t), steps, previous);
     if (more.empty()) t.fail("", "the table changes neither temperature nor pressure");
     // Cycles continue the numbering of the stages before (none of which are in cycles).
@@ -339,9 +329,7 @@ std::vector<pipeline::LoadStage> read_stages(const io::InputNode& loads,
                  "there is no loads.ground_movement nor prescribed end movement (ends:) to scale");
         stage.ground_factor = section.read(s, "ground_factor");
       }
-      stage.steps = s.integer_or("steps", 10);
-      if (stage.steps < 1 || stage.steps > 100000)
-        s.fail("steps", "must be an integer in [1, 100000]; got " + s.text("steps"));
+      stage.steps = section.read_integer_or(s, "steps", 10);
       moves_ground = moves_ground || stage.ground_factor != 0.0;
       stages.push_back(stage);
       previous = stage;

@@ -51,10 +51,7 @@ pipeline::SteelLaw read_steel(const io::InputNode& p, const pipeline::PipeProper
   } else {
     steel.n = sec.read(st, "exponent");
   }
-  if (st.has("fibres")) {
-    fibres = st.integer("fibres");
-    if (fibres < 8 || fibres > 256) st.fail("fibres", "must be in [8, 256]");
-  }
+  fibres = sec.read_integer_or(st, "fibres", fibres);
   return steel;
 }
 

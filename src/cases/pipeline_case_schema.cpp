@@ -3,6 +3,7 @@
 // the interface law).
 #include "cases/pipeline_case_schema.hpp"
 
+#include "cases/pipe_schema_rows.hpp"
 #include "cases/pipeline_case_outputs.hpp"
 
 namespace aspi::cases {
@@ -75,8 +76,8 @@ io::InputSchema build() {
   s.push_back(InputSection(
       "pipe", "",
       {
-          {"diameter", "length", "required", "outside diameter D", {}, {}, "in (0, 10 m]"},
-          {"wall_thickness", "length", "required", "wall thickness t, in (0, D/2)"},
+          pipe_rows::diameter(),
+          pipe_rows::wall_thickness(),
           {"youngs_modulus", "pressure", "required", "E of the steel", {}, {}, "in (0, 10000 GPa]"},
           {"poisson_ratio", "number", "required", "nu", {}, {}, "in [0, 0.5)"},
           {"thermal_expansion",
@@ -86,14 +87,8 @@ io::InputSchema build() {
            {},
            {},
            "in [0, 1e-3 1/K]"},
-          {"density", "density", "required", "steel density", {}, {}, "in (0, 1e5 kg/m^3]"},
-          {"contents_weight",
-           "force/length",
-           "0 kN/m",
-           "weight of the contents per length",
-           {},
-           {},
-           ">= 0"},
+          pipe_rows::density(),
+          pipe_rows::contents_weight(),
           {"steel", "mapping", "elastic", "the steel law (`pipe.steel.*`)"},
       }));
   const V plastic = {"bilinear", "ramberg_osgood"};
@@ -125,7 +120,7 @@ io::InputSchema build() {
            {},
            {"ramberg_osgood"},
            "in (1, 1000]"},
-          {"fibres", "integer", "16", "fibres around the wall, in [8, 256]", {}, plastic},
+          {"fibres", "integer", "16", "fibres around the wall", {}, plastic, "in [8, 256]"},
       }));
   s.push_back(InputSection(
       "alignment[]", "",
@@ -411,7 +406,7 @@ io::InputSchema build() {
            {},
            {},
            "in [-10, 10]"},
-          {"steps", "integer", "10", "load increments of the stage, in [1, 100000]"},
+          {"steps", "integer", "10", "load increments of the stage", {}, {}, "in [1, 100000]"},
       },
       "targets carry over from stage to stage; a stage needs temperature_change, pressure or "
       "ground_factor."));
@@ -425,7 +420,7 @@ io::InputSchema build() {
   s.push_back(InputSection(
       "loads.history.cycles", "",
       {
-          {"count", "integer", "required", "number of cycles, in [1, 1000000]"},
+          {"count", "integer", "required", "number of cycles", {}, {}, "in [1, 1000000]"},
           {"temperature_low",
            "temperature difference",
            "0 K",
@@ -461,9 +456,15 @@ io::InputSchema build() {
            {},
            {},
            "in [0, 1000 MPa]"},
-          {"steps_heat", "integer", "10", "increments of each heat-up"},
-          {"steps_cool", "integer", "10", "increments of each cool-down"},
-          {"steps_hold", "integer", "0", "increments of a hold in operation (0: none)"},
+          {"steps_heat", "integer", "10", "increments of each heat-up", {}, {}, "in [1, 100000]"},
+          {"steps_cool", "integer", "10", "increments of each cool-down", {}, {}, "in [1, 100000]"},
+          {"steps_hold",
+           "integer",
+           "0",
+           "increments of a hold in operation (0: none)",
+           {},
+           {},
+           "in [0, 100000]"},
       }));
   s.push_back(InputSection(
       "loads.history.table", "",
@@ -472,7 +473,13 @@ io::InputSchema build() {
            "rows `[label, temperature_change, pressure]`, e.g. `[2 h, 60 K, 10 MPa]`"},
           {"file", "path", "none",
            "CSV file instead of rows: a header line, then `label, temperature change, pressure`"},
-          {"steps", "integer", "10", "increments from one row to the next, in [1, 100000]"},
+          {"steps",
+           "integer",
+           "10",
+           "increments from one row to the next",
+           {},
+           {},
+           "in [1, 100000]"},
           {"notes", "text", "none", "free text"},
       }));
   const V& schedules = OutputSchedule::names();

@@ -89,7 +89,8 @@ InputSection::InputSection(std::string path, std::string selector, std::vector<I
       throw std::logic_error("input schema '" + path_ + "': key '" + k.name + "' declared twice");
     ranges_.emplace_back();
     if (k.range.empty()) continue;
-    const std::optional<core::Dimension> d = value_dimension(k.value);
+    const std::optional<core::Dimension> d =
+        k.value == "integer" ? std::optional(core::dim::dimensionless) : value_dimension(k.value);
     if (!d)
       throw std::logic_error("input schema '" + path_ + "': key '" + k.name + "' has a range but " +
                              "its value '" + k.value + "' is not a dimension");
@@ -161,6 +162,21 @@ core::Dimension InputSection::dimension(const std::string& name) const {
 ValueRange InputSection::range(const std::string& name) const {
   const InputKey& k = key(name);
   return ranges_[std::size_t(&k - keys_.data())];
+}
+
+int InputSection::read_integer(const InputNode& node, const std::string& name) const {
+  const InputKey& k = key(name);
+  if (k.value != "integer")
+    throw std::logic_error("input schema '" + path_ + "': key '" + name + "' is not an integer");
+  const int v = node.integer(name);
+  if (!range(name).contains(v))
+    node.fail(name, "must be an integer " + k.range + "; got " + node.text(name));
+  return v;
+}
+
+int InputSection::read_integer_or(const InputNode& node, const std::string& name,
+                                  int absent) const {
+  return node.has(name) ? read_integer(node, name) : absent;
 }
 
 double InputSection::read(const InputNode& node, const std::string& name) const {

@@ -80,6 +80,11 @@ class InputSection {
   double read_or(const InputNode& node, const std::string& key, double absent) const;
   /// read() when `node` has `key`, else nullopt.
   std::optional<double> read_optional(const InputNode& node, const std::string& key) const;
+  /// The required whole number of an "integer" key, checked against its range ("in [1,
+  /// 100000]"): file, line, column, key, "must be an integer in [1, 100000]; got 0".
+  int read_integer(const InputNode& node, const std::string& key) const;
+  /// read_integer() when `node` has `key`, else `absent`.
+  int read_integer_or(const InputNode& node, const std::string& key, int absent) const;
 
   /// Keys that no expect_keys call of this process has accepted since the last reset_usage():
   /// a test reads every kind of input and requires this to be empty, so that the schema holds

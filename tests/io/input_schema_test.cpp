@@ -167,6 +167,23 @@ TEST(InputSection, ReadReportsTheRangeAsTheNodesReadersDo) {
   EXPECT_TRUE(contains(error_of([&] { s.read(n, "wall"); }), "length")) << "a bare number";
 }
 
+TEST(InputSection, WholeNumbersTakeTheirRangeFromTheSchema) {
+  const InputSection s("loads.stages[]", "",
+                       {{"steps", "integer", "10", "load increments", {}, {}, "in [1, 100000]"},
+                        {"hold", "integer", "0", "hold increments", {}, {}, ">= 0"},
+                        {"name", "text", "none", "name"}});
+  const InputNode n = InputNode::from_string("steps: 0\nhold: 3\nname: x\nbig: 2.5\n", "s.yaml");
+  EXPECT_EQ(s.read_integer(n, "hold"), 3);
+  EXPECT_EQ(s.read_integer_or(InputNode::from_string("{}", "e.yaml"), "steps", 10), 10);
+  const std::string low = error_of([&] { s.read_integer(n, "steps"); });
+  EXPECT_TRUE(contains(low, "s.yaml:1:")) << low;
+  EXPECT_TRUE(contains(low, "steps")) << low;
+  EXPECT_TRUE(contains(low, "must be an integer in [1, 100000]; got 0")) << low;
+  EXPECT_THROW(s.read_integer(n, "name"), std::logic_error);  // not an integer key
+  const InputSection t("x", "", {{"big", "integer", "1", "", {}, {}, ">= 1"}});
+  EXPECT_TRUE(contains(error_of([&] { t.read_integer(n, "big"); }), "expected an integer"));
+}
+
 TEST(InputSection, RangesAreCheckedWhenTheSchemaIsBuilt) {
   // A range on a key whose value is no dimension, or a range that does not read.
   EXPECT_THROW(InputSection("x", "", {{"title", "text", "", "", {}, {}, "> 0"}}), std::logic_error);
@@ -179,6 +196,7 @@ TEST(InputSection, RangesAreCheckedWhenTheSchemaIsBuilt) {
   EXPECT_EQ(value_dimension("length (table: list)"), core::dim::length);
   EXPECT_FALSE(value_dimension("path or mapping"));
   EXPECT_FALSE(value_dimension("integer"));
+  EXPECT_NO_THROW(InputSection("x", "", {{"n", "integer", "", "", {}, {}, "in [1, 50]"}}));
   EXPECT_THROW(InputSection("x", "", {{"t", "text", "", ""}}).dimension("t"), std::logic_error);
 }
 
