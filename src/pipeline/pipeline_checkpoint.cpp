@@ -207,18 +207,7 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
     local.push_back(static_cast<double>(node_state.size()));
     local.insert(local.end(), node_state.begin(), node_state.end());
   }
-  int size = 1;
-  MPI_Comm_size(comm_, &size);
-  const int n_local = static_cast<int>(local.size());
-  std::vector<int> counts(size), offsets(size, 0);
-  MPI_Gather(&n_local, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-  std::vector<double> springs;
-  if (rank_ == 0) {
-    for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-    springs.resize(static_cast<std::size_t>(offsets[size - 1] + counts[size - 1]));
-  }
-  MPI_Gatherv(local.data(), n_local, MPI_DOUBLE, springs.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, comm_);
+  const std::vector<double> springs = gather_owned_to_zero(local, comm_);
   // The solution in global (natural) order.
   const std::vector<double> x_all = gather_to_zero(X_);
   const std::vector<double> x_prev_all = gather_to_zero(X_prev_);  // the predictor's secant
