@@ -3,7 +3,7 @@
 # spheres; at the thesis' 2 mm/s a 20 mm pull is about 7 million steps (see README: weeks on this
 # machine); run it checkpointed and continue with --resume.
 kind: pullout
-title: Rough-34 full thesis model (Table 7.1 zones A-E), lab-first set, 20 mm at 5 mm/s
+title: Rough-34 full thesis model (Table 7.1 zones A-E), lab-first set, 20 mm at 5 mm/s, pull step 2
 seed: 1
 threads: 2
 pipe:
@@ -58,6 +58,10 @@ equilibrium:
   unbalanced_force: 0.01
   top_wall_speed: 0.01 mm/s
   max_steps: 5000000
+numerics:
+  # The pull takes twice the equilibrium's step: on the reduced case one packing pulled with
+  # both gives the same peak to 0.1 % (results/pullout/rate_study/).
+  pull_time_step_factor: 2
 output:
   history_every: 2000
   snapshot_every: 500000

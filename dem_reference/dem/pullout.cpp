@@ -107,6 +107,8 @@ Pullout::Pullout(const PulloutSpec& s) : spec_(s) {
   require(s.unbalanced_limit > 0.0 && s.wall_speed_limit > 0.0, "equilibrium limits must be > 0");
   require(s.time_step_factor > 0.0 && s.time_step_factor <= kMaxTimeStepFactor,
           "time_step_factor must be in (0, 2.5]");
+  require(s.pull_time_step_factor >= 0.0 && s.pull_time_step_factor <= kMaxTimeStepFactor,
+          "pull_time_step_factor must be in (0, 2.5] (0 or absent: time_step_factor)");
   for (std::size_t k = 0; k < s.zones.size(); ++k)
     require(s.zones[k].f_s > 0.0 && (k + 1 == s.zones.size() || s.zones[k].thickness > 0.0),
             "zone " + std::to_string(k) + ": need f_s > 0 and thickness > 0");
@@ -344,6 +346,8 @@ Pullout::Phase Pullout::advance(long n) {
           displacement_ = 0.0;
           pipe_z_pull_ = sim.clumps.x[0].z;
           sim.clumps.v[0].x = s.pull_velocity;
+          if (s.pull_time_step_factor > 0.0)
+            sim.settings.dt = s.pull_time_step_factor * sim.critical_time_step();
           break;
         }
       }

@@ -97,6 +97,9 @@ struct PulloutSpec {
   double damping = 0.2;                  ///< [-] local non-viscous damping
   double gravity = 9.81;                 ///< [m/s^2] along -z
   double time_step_factor = 1.0;         ///< [-] dt = factor * critical_time_step()
+  /// [-] the factor from the start of the pull on; 0: time_step_factor. One equilibrated packing
+  /// (the same for any value: the equilibrium runs at time_step_factor) pulled with two steps.
+  double pull_time_step_factor = 0.0;
   std::uint64_t seed = 1;                ///< lattice jitter and radii
   std::string capillary = "none";  ///< capillary slot: none | willett | rabinovich | laplace_young
   double suction = 0.0;            ///< [Pa] laplace_young: matric suction

@@ -89,6 +89,7 @@ void read_pullout(Reader& r, const YAML::Node& root, const std::string& path, Ca
     g.number("damping", s.damping);
     g.quantity("gravity", dim::acceleration, s.gravity);
     g.number("time_step_factor", s.time_step_factor);
+    g.number("pull_time_step_factor", s.pull_time_step_factor);
     g.finish();
   }
   {

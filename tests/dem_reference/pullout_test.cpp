@@ -195,6 +195,8 @@ TEST(PulloutCase, BadInputIsRejectedWithTheKey) {
   expect_error("crown_depth: 199 mm", "crown_depth: 3 m", "top wall stress");
   expect_error("- {f_s: 6, thickness: 25 mm}", "- {f_s: 6}", "thickness");
   expect_error("pull_velocity: 5 mm/s", "pull_velocty: 5 mm/s", "did you mean");
+  expect_error("seed: 1\n", "seed: 1\nnumerics: {pull_time_step_factor: 3}\n",
+               "pull_time_step_factor must be in (0, 2.5]");
 }
 
 }  // namespace
