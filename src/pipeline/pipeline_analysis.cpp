@@ -76,8 +76,10 @@ void PipelineAnalysis::run() {
       double target = std::min(1.0, at.lambda + at.dl);
       if (1.0 - target < 1e-9) target = 1.0;
       petsc_check(VecCopy(X_, X_last_), "VecCopy");
-      // Secant predictor: x = x_n + r (x_n - x_{n-1}), r the ratio of the load increments, entry
-      // by entry (the same arithmetic on any number of ranks). The held dofs are imposed anew.
+      // Predictor: a step that repeats an earlier stage's step takes that step's increment;
+      // otherwise the secant x = x_n + r (x_n - x_{n-1}), r the ratio of the load increments,
+      // entry by entry (the same arithmetic on any number of ranks). The held dofs are imposed
+      // anew.
       const StepLoads loads{step_loads(at.stage, at.lambda), step_loads(at.stage, target)};
       if (extrapolate_ && repeats_.predict(loads, X_)) {
         // the increment of the step that this one repeats

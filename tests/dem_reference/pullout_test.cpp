@@ -195,7 +195,7 @@ TEST(PulloutCase, BadInputIsRejectedWithTheKey) {
   expect_error("crown_depth: 199 mm", "crown_depth: 3 m", "top wall stress");
   expect_error("- {f_s: 6, thickness: 25 mm}", "- {f_s: 6}", "thickness");
   expect_error("pull_velocity: 5 mm/s", "pull_velocty: 5 mm/s", "did you mean");
-  expect_error("seed: 1\n", "seed: 1\nnumerics: {pull_time_step_factor: 3}\n",
+  expect_error("pull_time_step_factor: 2", "pull_time_step_factor: 3",
                "pull_time_step_factor must be in (0, 2.5]");
 }
 
