@@ -29,8 +29,9 @@ endfunction()
 # folder and label keeps process starts (PETSc/MPI cost ~0.5 s each) few. MAIN replaces the
 # shared GoogleTest main (aspi_test_main), e.g. by one that initialises PETSc once per process;
 # such an executable is one ctest entry (all its tests in one process) instead of one per test.
+# ENV: environment entries ("NAME=value") of the folder's tests.
 function(aspi_tests)
-  cmake_parse_arguments(T "" "DIR;MAIN" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "DIR;MAIN" "LIBS;ENV" ${ARGN})
   if(NOT T_MAIN)
     set(T_MAIN aspi_test_main)
   endif()
@@ -49,10 +50,11 @@ function(aspi_tests)
       target_compile_definitions(${_exe} PRIVATE
         ASPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASPI_BINARY_DIR="${PROJECT_BINARY_DIR}")
       if(T_MAIN STREQUAL "aspi_test_main")
-        gtest_discover_tests(${_exe} PROPERTIES LABELS ${_label} DISCOVERY_TIMEOUT 60)
+        gtest_discover_tests(${_exe} PROPERTIES LABELS ${_label} ENVIRONMENT "${T_ENV}"
+                             DISCOVERY_TIMEOUT 60)
       else()
         add_test(NAME ${_exe} COMMAND ${_exe} --gtest_color=no)
-        set_tests_properties(${_exe} PROPERTIES LABELS ${_label} TIMEOUT 900)
+        set_tests_properties(${_exe} PROPERTIES LABELS ${_label} TIMEOUT 900 ENVIRONMENT "${T_ENV}")
       endif()
     endif()
   endforeach()

@@ -23,7 +23,10 @@ aspi_tests(DIR pipeline/results LIBS aspi::pipeline_results)
 aspi_tests(DIR architecture LIBS aspi::core)
 # Tests that run the aspi binary as separate processes: MPI ranks (mpiexec from FindMPI),
 # interrupted and resumed runs.
-aspi_tests(DIR process LIBS nlohmann_json::nlohmann_json)
+# Under the asan preset, the aspi processes they start report OpenMPI's own leaks at exit:
+# suppressed (lsan_mpi.supp), with the full unwinding that names those frames.
+aspi_tests(DIR process LIBS nlohmann_json::nlohmann_json ENV
+           "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/process/lsan_mpi.supp:fast_unwind_on_malloc=0")
 target_compile_definitions(test_process_verify PRIVATE ASPI_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_process_verify aspi)
 # The installation test runs `cmake --install` of this build tree into a temporary prefix.
