@@ -66,16 +66,13 @@ PetscErrorCode DiagonalBlocks::locate(Mat P, PetscInt block_size) {
 
 PetscErrorCode DiagonalBlocks::begin(Mat P, Mat base) {
   PetscFunctionBeginUser;
-  Mat A, B;
-  PetscCall(parts(P, &A, &B));
-  PetscCall(MatSeqBAIJGetArray(A, &values_));
-  base_ = base;
+  Mat B;
+  PetscCall(parts(P, &owned_, &B));
+  PetscCall(MatSeqBAIJGetArray(owned_, &values_));
   if (base) {
-    Mat A0, B0;
-    PetscCall(parts(base, &A0, &B0));
-    PetscScalar* a0;
-    PetscCall(MatSeqBAIJGetArray(A0, &a0));
-    base_values_ = a0;
+    Mat B0;
+    PetscCall(parts(base, &base_owned_, &B0));
+    PetscCall(MatSeqBAIJGetArray(base_owned_, &base_values_));
     if (B) {  // the couplings with other ranks' nodes: no node block goes there
       PetscInt n = 0, n0 = 0;
       PetscCall(stored_values(B, bs_, &n));
@@ -92,20 +89,12 @@ PetscErrorCode DiagonalBlocks::begin(Mat P, Mat base) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode DiagonalBlocks::end(Mat P) {
+PetscErrorCode DiagonalBlocks::end() {
   PetscFunctionBeginUser;
-  Mat A, B;
-  PetscCall(parts(P, &A, &B));
-  PetscCall(MatSeqBAIJRestoreArray(A, &values_));
-  values_ = nullptr;
-  if (base_) {
-    Mat A0, B0;
-    PetscCall(parts(base_, &A0, &B0));
-    auto* a0 = const_cast<PetscScalar*>(base_values_);
-    PetscCall(MatSeqBAIJRestoreArray(A0, &a0));
-  }
-  base_ = nullptr;
-  base_values_ = nullptr;
+  PetscCall(MatSeqBAIJRestoreArray(owned_, &values_));
+  if (base_owned_) PetscCall(MatSeqBAIJRestoreArray(base_owned_, &base_values_));
+  owned_ = base_owned_ = nullptr;
+  values_ = base_values_ = nullptr;
   PetscFunctionReturn(0);
 }
 

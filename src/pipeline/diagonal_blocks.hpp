@@ -36,15 +36,16 @@ class DiagonalBlocks {
   }
   /// Ends adding. Assemble P afterwards (MatAssemblyBegin/End), which moves its state on, so
   /// that a factorisation sees the new values.
-  PetscErrorCode end(Mat P);
+  PetscErrorCode end();
 
  private:
   std::vector<PetscInt> row_;       // per owned block row and one past: start of its values
   std::vector<PetscInt> diagonal_;  // per owned block row: start of its diagonal block's values
   PetscInt bs_ = 0;
-  PetscScalar* values_ = nullptr;  // P's owned part, between begin and end
-  const PetscScalar* base_values_ = nullptr;
-  Mat base_ = nullptr;
+  // Between begin and end: the owned parts of P and of the base (nullptr: none) and their values.
+  Mat owned_ = nullptr, base_owned_ = nullptr;
+  PetscScalar* values_ = nullptr;
+  PetscScalar* base_values_ = nullptr;
 };
 
 }  // namespace aspi::pipeline

@@ -81,9 +81,8 @@ void PipelineAnalysis::run() {
       // entry by entry (the same arithmetic on any number of ranks). The held dofs are imposed
       // anew.
       const StepLoads loads{step_loads(at.stage, at.lambda), step_loads(at.stage, target)};
-      if (extrapolate_ && repeats_.predict(loads, X_)) {
-        // the increment of the step that this one repeats
-      } else if (extrapolate_ && at.dl_last > 0.0) {
+      const bool repeated = extrapolate_ && repeats_.predict(loads, X_);
+      if (!repeated && extrapolate_ && at.dl_last > 0.0) {
         const double r = (target - at.lambda) / at.dl_last;
         petsc_check(VecAXPBY(X_, -r, 1.0 + r, X_prev_), "VecAXPBY");
       }
@@ -431,7 +430,7 @@ PetscErrorCode PipelineAnalysis::assemble(Vec x, Vec f, Mat P) {
     else if (P)
       PetscCall(MatSetValuesBlocked(P, 1, &i, 1, &i, block, ADD_VALUES));
   }  // for owned nodes
-  if (in_place) PetscCall(diagonal_.end(P));
+  if (in_place) PetscCall(diagonal_.end());
 
   if (fa) PetscCall(DMDAVecRestoreArray(da_, f, &fa));
   if (P) {

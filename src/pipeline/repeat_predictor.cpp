@@ -8,15 +8,16 @@
 
 namespace aspi::pipeline {
 
-const RepeatPredictor::Step* RepeatPredictor::held(const StepLoads& loads) const {
-  for (const Step& s : steps_)
-    if (s.loads == loads) return &s;
-  return nullptr;
+std::size_t RepeatPredictor::index_of(const StepLoads& loads) const {
+  std::size_t k = 0;
+  while (k < steps_.size() && !(steps_[k].loads == loads)) ++k;
+  return k;
 }
 
 bool RepeatPredictor::predict(const StepLoads& loads, Vec x) const {
-  const Step* s = held(loads);
-  if (!s) return false;
+  const std::size_t k = index_of(loads);
+  if (k == steps_.size()) return false;
+  const Step* s = &steps_[k];
   PetscInt n = 0;
   petsc_check(VecGetLocalSize(x, &n), "VecGetLocalSize");
   if (static_cast<std::size_t>(n) != s->dx.size())
@@ -29,12 +30,12 @@ bool RepeatPredictor::predict(const StepLoads& loads, Vec x) const {
 }
 
 void RepeatPredictor::store(const StepLoads& loads, Vec x, Vec x_start) {
-  auto* s = const_cast<Step*>(held(loads));
-  if (!s) {
+  const std::size_t k = index_of(loads);
+  if (k == steps_.size()) {
     if (steps_.size() >= capacity_) return;
     steps_.push_back({loads, {}});
-    s = &steps_.back();
   }
+  Step* s = &steps_[k];
   PetscInt n = 0;
   petsc_check(VecGetLocalSize(x, &n), "VecGetLocalSize");
   const PetscScalar *a, *a0;

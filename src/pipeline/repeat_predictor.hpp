@@ -49,7 +49,7 @@ class RepeatPredictor {
     StepLoads loads;
     std::vector<double> dx;  // this rank's entries of the increment (m, rad)
   };
-  const Step* held(const StepLoads& loads) const;
+  std::size_t index_of(const StepLoads& loads) const;  ///< size() when none is held
   std::size_t capacity_;
   std::vector<Step> steps_;
 };

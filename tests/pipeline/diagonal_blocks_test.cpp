@@ -73,7 +73,7 @@ TEST(DiagonalBlocks, AddsNodeBlocksAsMatSetValuesBlockedDoes) {
       node_block(i, b);
       blocks.add(i - lo / kBs, b);
     }
-    ASSERT_EQ(blocks.end(P), 0);
+    ASSERT_EQ(blocks.end(), 0);
     MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY);
     MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY);
     EXPECT_EQ(largest_difference(reference, P), 0.0) << (with_base ? "with" : "without") << " base";
