@@ -7,32 +7,6 @@
 
 namespace aspi::pipeline {
 
-namespace {
-
-std::vector<double> scatter_to(VecScatter to_zero, Vec v, Vec vz) {
-  petsc_check(VecScatterBegin(to_zero, v, vz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  petsc_check(VecScatterEnd(to_zero, v, vz, INSERT_VALUES, SCATTER_FORWARD), "scatter");
-  PetscInt n = 0;  // the global size on rank 0, 0 elsewhere
-  petsc_check(VecGetLocalSize(vz, &n), "VecGetLocalSize");
-  const PetscScalar* a;
-  petsc_check(VecGetArrayRead(vz, &a), "VecGetArrayRead");
-  std::vector<double> out(a, a + n);
-  petsc_check(VecRestoreArrayRead(vz, &a), "VecRestoreArrayRead");
-  return out;
-}
-
-}  // namespace
-
-std::vector<double> gather_to_zero(Vec v) {
-  VecScatter to_zero;
-  Vec vz;
-  petsc_check(VecScatterCreateToZero(v, &to_zero, &vz), "VecScatterCreateToZero");
-  std::vector<double> out = scatter_to(to_zero, v, vz);
-  petsc_check(VecDestroy(&vz), "VecDestroy");
-  petsc_check(VecScatterDestroy(&to_zero), "VecScatterDestroy");
-  return out;
-}
-
 std::vector<double> gather_owned_to_zero(const std::vector<double>& mine, MPI_Comm comm) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -69,7 +43,15 @@ std::vector<double> GatherToZero::operator()(Vec v) {
     throw std::logic_error(
         "GatherToZero: a vector of another layout than the one it was built for");
   }
-  return scatter_to(scatter_, v, target_);
+  petsc_check(VecScatterBegin(scatter_, v, target_, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  petsc_check(VecScatterEnd(scatter_, v, target_, INSERT_VALUES, SCATTER_FORWARD), "scatter");
+  PetscInt n = 0;  // the global size on rank 0, 0 elsewhere
+  petsc_check(VecGetLocalSize(target_, &n), "VecGetLocalSize");
+  const PetscScalar* a;
+  petsc_check(VecGetArrayRead(target_, &a), "VecGetArrayRead");
+  std::vector<double> out(a, a + n);
+  petsc_check(VecRestoreArrayRead(target_, &a), "VecRestoreArrayRead");
+  return out;
 }
 
 }  // namespace aspi::pipeline

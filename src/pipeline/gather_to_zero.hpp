@@ -7,22 +7,20 @@
 
 namespace aspi::pipeline {
 
-/// Collective: the entries of `v` in global order on rank 0 (empty on the other ranks).
-std::vector<double> gather_to_zero(Vec v);
-
 /// Collective: every rank's `mine` one after the other in rank order on rank 0 (empty on the
 /// others); for entries held in plain arrays, which the 1D DMDA's ranks own in global order.
 std::vector<double> gather_owned_to_zero(const std::vector<double>& mine, MPI_Comm comm);
 
-/// The same copy for vectors of one layout copied again and again (the results of every step):
-/// the scatter and rank 0's target are built on the first call and kept.
+/// Copies distributed vectors of one layout to rank 0, again and again (the results of every
+/// step, checkpoints): the scatter and rank 0's target are built on the first call and kept.
 class GatherToZero {
  public:
   GatherToZero() = default;
   GatherToZero(const GatherToZero&) = delete;
   GatherToZero& operator=(const GatherToZero&) = delete;
   ~GatherToZero();
-  /// Collective, as gather_to_zero; `v` must have the layout of the first vector gathered.
+  /// Collective: the entries of `v` in global order on rank 0 (empty on the other ranks); `v`
+  /// must have the layout of the first vector gathered.
   std::vector<double> operator()(Vec v);
 
  private:

@@ -209,8 +209,8 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
   }
   const std::vector<double> springs = gather_owned_to_zero(local, comm_);
   // The solution in global (natural) order.
-  const std::vector<double> x_all = gather_to_zero(X_);
-  const std::vector<double> x_prev_all = gather_to_zero(X_prev_);  // the predictor's secant
+  const std::vector<double> x_all = gather_nodes_(X_);
+  const std::vector<double> x_prev_all = gather_nodes_(X_prev_);  // the predictor's secant
   // The repeated steps' increments: their loads (6 per step) and the increments one after the
   // other, each in global order.
   std::vector<double> repeat_loads, repeat_dx;
