@@ -1,6 +1,7 @@
 // `kind: pullout` in the run frame: equilibrium and pull, the progress line, history.csv and
 // summary.json of the thesis' Chapter 7 model.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -118,6 +119,7 @@ class PulloutRun final : public VirtualTest {
     if (seconds_since(t_progress_) >= c_.output.progress_every) {
       std::cerr << "aspi-dem run: pullout: " << progress_line() << "\n";
       t_progress_ = Clock::now();
+      progress_top_ = {sim.time(), sim.walls[3].point.z};
     }
   }
 
@@ -200,6 +202,7 @@ class PulloutRun final : public VirtualTest {
     setup_seconds_ = setup_seconds;
     t_progress_ = t_phase_ = Clock::now();
     steps_phase_ = po_.sim().steps();
+    progress_top_ = {po_.sim().time(), po_.sim().walls[3].point.z};
   }
 
   /// Where the run stands: the pull's displacement, force and time left, or the equilibration.
@@ -221,8 +224,14 @@ class PulloutRun final : public VirtualTest {
     } else {
       line << "equilibrium step " << po_.equilibrium_steps() << ", unbalanced "
            << sim.unbalanced_force_ratio() << ", top wall " << sim.walls[3].sigma * 1e-3
-           << " kPa at " << sim.walls[3].velocity.z * 1e3 << " mm/s, " << sps * particles
-           << " particle-steps/s";
+           << " kPa at " << sim.walls[3].velocity.z * 1e3 << " mm/s";
+      // The servo's speed follows the force noise; the mean since the last line says whether
+      // the packing still compacts.
+      const double dt_line = sim.time() - progress_top_[0];
+      if (dt_line > 0.0)
+        line << " (mean " << (sim.walls[3].point.z - progress_top_[1]) / dt_line * 1e3
+             << " mm/s over " << dt_line * 1e3 << " ms)";
+      line << ", " << sps * particles << " particle-steps/s";
     }
     return line.str();
   }
@@ -235,7 +244,8 @@ class PulloutRun final : public VirtualTest {
   Clock::time_point t_progress_;
   Clock::time_point t_phase_;  ///< start of the current phase (for the rate in the line)
   long steps_phase_ = 0;
-};  // class PulloutRun
+  std::array<double, 2> progress_top_{};  ///< [s, m] time and top wall height at the last line
+};                                        // class PulloutRun
 
 }  // namespace
 
