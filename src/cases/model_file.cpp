@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cases/model_file_schema.hpp"
+#include "core/quantity.hpp"
 #include "drivers/direct_shear.hpp"
 #include "interface/cns_interface_model.hpp"
 #include "soil/k0.hpp"
@@ -186,13 +187,30 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   if (m.text("n_b") == "auto") {
     const double sigma_ref = cns.read_or(m, "peak_reference_stress", 34e3);
     const double target = std::tan(d.delta_peak);
-    double lo = 0.0, hi = 8.0;
-    p.n_b = hi;
-    if (cnl_peak_ratio(p, sigma_ref) < target)
-      m.fail("n_b", "no n_b in [0, 8] reaches delta_peak in CNL direct shear; check the inputs");
+    // The peak ratio rises with n_b (M_b grows): bracket the root by doubling from 1 inside
+    // the key's own range (so the steep high end, where the direct shear's integration may
+    // fail, is reached only if it must be), then bisect.
+    const io::ValueRange range = cns.range("n_b");
+    const auto short_of_target = [&](double n_b) {
+      p.n_b = n_b;
+      try {
+        return cnl_peak_ratio(p, sigma_ref) < target;
+      } catch (const std::runtime_error& e) {
+        m.fail("n_b", "`auto`: the CNL direct shear at n_b = " + core::format_number(n_b) +
+                          " failed (" + e.what() + "); give n_b a number or check the inputs");
+      }
+    };
+    double lo = range.lo, hi = std::min(1.0, range.hi);
+    while (short_of_target(hi)) {
+      if (hi >= range.hi)
+        m.fail("n_b", "no n_b " + cns.key("n_b").range +
+                          " reaches delta_peak in CNL direct shear; check the inputs");
+      lo = hi;
+      hi = std::min(2.0 * hi, range.hi);
+    }
     for (int it = 0; it < 30 && hi - lo > 1e-4; ++it) {
-      p.n_b = 0.5 * (lo + hi);
-      (cnl_peak_ratio(p, sigma_ref) < target ? lo : hi) = p.n_b;
+      const double mid = 0.5 * (lo + hi);
+      (short_of_target(mid) ? lo : hi) = mid;
     }
     p.n_b = 0.5 * (lo + hi);
   } else {

@@ -50,7 +50,7 @@ Kind read_shape(const io::InputNode& n) {
 }
 
 double read_displacement(const io::InputNode& n, const std::string& key) {
-  const double d = n.quantity_in(key, dim::length, -100.0, 100.0);
+  const double d = schema("loads.ground_movement").read(n, key);
   if (d == 0.0) n.fail(key, "must not be 0 (leave the pattern out)");
   return d;
 }
@@ -87,8 +87,11 @@ pipeline::GroundPattern read_table(const io::InputNode& n, double length) {
     if (!row.is_sequence() || row.size() != g.table_x.size())
       row.fail("", "must be a list of " + std::to_string(g.table_x.size()) +
                        " displacements, one per chainage");
+    // Each value in the scalar displacement's range (zeros allowed: a table holds the ground
+    // at rest too).
+    const io::ValueRange range = schema("loads.ground_movement").range("displacement");
     for (std::size_t i = 0; i < row.size(); ++i)
-      g.values.push_back(row[i].as_quantity(dim::length));
+      g.values.push_back(row[i].as_quantity_in(dim::length, range));
   }
   return g;
 }

@@ -378,20 +378,25 @@ std::string InputNode::choice(const std::string& key,
 double InputNode::quantity_in(const std::string& key, const core::Dimension& dimension,
                               double lo_si, double hi_si, bool lo_inclusive,
                               bool hi_inclusive) const {
-  const Entry found = required(key);
-  const double value = quantity_of(found.value, child_path(key), dimension);
-  if (ValueRange{lo_si, hi_si, lo_inclusive, hi_inclusive}.contains(value)) {
-    return value;
-  }
+  return quantity_in_range(required(key).value, child_path(key), dimension,
+                           {lo_si, hi_si, lo_inclusive, hi_inclusive});
+}
+
+double InputNode::quantity_in_range(const YAML::Node& value, const std::string& key_path,
+                                    const core::Dimension& dimension,
+                                    const ValueRange& range) const {
+  const double v = quantity_of(value, key_path, dimension);
+  if (range.contains(v)) return v;
   // Show the bounds in the user's unit. A temperature difference has no 273.15 offset.
-  const std::string written = trim(found.value.Scalar());
+  const std::string written = trim(value.Scalar());
   const std::string unit = core::split_quantity(written).unit;
   const core::Unit parsed = core::parse_unit(unit);
   const double offset = dimension.is_difference ? 0.0 : parsed.offset;
   const auto to_user = [&](double si) { return (si - offset) / parsed.factor; };
-  fail_at(found.value, child_path(key),
+  fail_at(value, key_path,
           "must be " +
-              describe_bounds(to_user(lo_si), to_user(hi_si), lo_inclusive, hi_inclusive, unit) +
+              describe_bounds(to_user(range.lo), to_user(range.hi), range.lo_inclusive,
+                              range.hi_inclusive, unit) +
               "; got " + written);
 }
 
@@ -556,6 +561,10 @@ std::vector<double> InputNode::quantity_list(const std::string& key,
 
 double InputNode::as_quantity(const core::Dimension& dimension) const {
   return quantity_of(node_, key_path_, dimension);
+}
+
+double InputNode::as_quantity_in(const core::Dimension& dimension, const ValueRange& range) const {
+  return quantity_in_range(node_, key_path_, dimension, range);
 }
 
 double InputNode::as_number() const { return number_of(node_, key_path_); }

@@ -12,6 +12,7 @@
 
 #include "core/dimension.hpp"
 #include "core/errors.hpp"
+#include "io/value_range.hpp"
 
 namespace aspi::io {
 
@@ -124,6 +125,8 @@ class InputNode {
 
   /// Readers for this node itself (sequence elements).
   double as_quantity(const core::Dimension& dimension) const;
+  /// as_quantity() checked against a range in SI (the message shows it in the user's unit).
+  double as_quantity_in(const core::Dimension& dimension, const ValueRange& range) const;
   double as_number() const;
   std::string as_text() const;
 
@@ -152,6 +155,9 @@ class InputNode {
   double quantity_of(const YAML::Node& value, const std::string& key_path,
                      const core::Dimension& dimension) const;
   double number_of(const YAML::Node& value, const std::string& key_path) const;
+  /// quantity_of() checked against `range`, the bounds in the unit written in `value`.
+  double quantity_in_range(const YAML::Node& value, const std::string& key_path,
+                           const core::Dimension& dimension, const ValueRange& range) const;
 
   YAML::Node node_;
   std::filesystem::path file_;

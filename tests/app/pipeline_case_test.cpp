@@ -317,6 +317,18 @@ TEST(PipelineCase, BadGroundMovementNamesTheKey) {
                 " load_factor: [1, 0], displacement: [[0 m, 0 m], [0 m, 1 m]]}\n")
                 .key(),
             "loads.ground_movement[0].load_factor[1]");
+  // A table's values keep the scalar displacement's range, shown in the unit written.
+  const core::InputError far =
+      bad("    - {type: table, direction: axial, chainage: [0 m, 50 m],"
+          " load_factor: [0, 1], displacement: [[0 m, 0 m], [0 m, 150000 mm]]}\n");
+  EXPECT_EQ(far.key(), "loads.ground_movement[0].displacement[1][1]");
+  EXPECT_NE(std::string(far.what()).find("must be in [-100000, 100000] mm; got 150000 mm"),
+            std::string::npos)
+      << far.what();
+  EXPECT_EQ(bad("    - {type: longitudinal_block, start: 10 m, length: 20 m,"
+                " displacement: -101 m}\n")
+                .key(),
+            "loads.ground_movement[0].displacement");
   const core::InputError e =
       bad("    - {type: longitudinal_block, strat: 10 m, length: 20 m, displacement: 1 m}\n");
   EXPECT_NE(std::string(e.what()).find("did you mean 'start'"), std::string::npos) << e.what();

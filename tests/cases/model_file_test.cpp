@@ -61,6 +61,23 @@ TEST(InterfaceModelFile, AutoPeakSensitivityReproducesTheMeasuredPeak) {
   EXPECT_NEAR(std::atan(peak / 34e3), 37.9 * M_PI / 180.0, 1e-3);
 }
 
+TEST(InterfaceModelFile, AutoPeakSensitivityOutOfReachIsAnInputErrorAtTheKey) {
+  // An 85 deg peak over a 33.5 deg critical state: the bracket of the root grows to the top of
+  // the key's range [0, 20], where the direct shear gives up: bad input at n_b (with the n_b
+  // tried), not a numerical failure.
+  std::string yaml =
+      surface_yaml("0.38 mm", 59.0, "friction: {delta_peak: 85 deg, delta_cs: 33.5 deg}\n");
+  yaml.replace(yaml.find("n_b: 1.5"), 8, "n_b: auto");
+  try {
+    cases::read_interface_model(io::InputNode::from_string(yaml, "steep.yaml"));
+    FAIL() << "expected an InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.key(), "cns_model.n_b") << e.what();
+    EXPECT_NE(std::string(e.what()).find("steep.yaml:13:8:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("n_b = 20 failed"), std::string::npos) << e.what();
+  }
+}
+
 TEST(InterfaceModelFile, UnknownCnsKeyIsAnInputError) {
   std::string yaml = surface_yaml("0.38 mm", 59.0, "");
   yaml += "  h_hatt: 3\n";
