@@ -22,6 +22,7 @@
 #include "core/quantity.hpp"
 #include "io/run_directory.hpp"
 #include "report/report_page.hpp"
+#include "uq/study_schema.hpp"
 
 namespace aspi::app {
 
@@ -39,8 +40,10 @@ CLI::App* add_uq_command(CLI::App& app, UqOptions& options) {
       ->required();
   uq->add_option("--out,-o", options.out, "Output directory for samples.csv and summary.json")
       ->required();
+  // The study key's own bounds (docs/input_reference.md).
+  const io::ValueRange samples = uq::uq_study_schema().section("sampling").range("samples");
   uq->add_option("--samples,-n", options.samples, "Number of samples (overrides the study's)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(static_cast<int>(samples.lo), static_cast<int>(samples.hi)));
   uq->add_option("--ranks-per-sample,-k", options.ranks_per_sample,
                  "MPI ranks that solve one sample together (a long line); must divide the "
                  "number of ranks")

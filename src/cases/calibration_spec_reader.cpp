@@ -89,8 +89,6 @@ DemSettings read_dem(const io::InputNode& d) {
     loading.expect_keys(*l);
     b.velocity = loading.read_or(*l, "velocity", b.velocity);
     b.displacement = loading.read_or(*l, "displacement", b.displacement);
-    if (!(b.velocity > 0.0)) l->fail("velocity", "must be > 0");
-    if (!(b.displacement > 0.0)) l->fail("displacement", "must be > 0");
   }
   if (auto n = d.find("numerics")) {
     const io::InputSection& numerics = schema("dem.numerics");
@@ -134,11 +132,8 @@ VirtualTest read_test(const io::InputNode& t, const dem::DirectShearSpec& base) 
   if (!v.cns && t.has("cns_stiffness")) t.fail("cns_stiffness", "only for control: cns");
   v.roughness = keys.read_or(t, "roughness", base.roughness);
   v.suction = keys.read_or(t, "suction", 0.0);
-  if (!(v.suction >= 0.0 && v.suction <= 1e8)) t.fail("suction", "must be in [0, 100 MPa]");
   v.displacement = keys.read_or(t, "displacement", base.displacement);
-  if (!(v.displacement > 0.0)) t.fail("displacement", "must be > 0");
-  v.cycles = t.integer_or("cycles", 0);
-  if (v.cycles < 0) t.fail("cycles", "must be >= 0");
+  v.cycles = keys.read_integer_or(t, "cycles", 0);
   if (v.cycles > 0) v.amplitude = keys.read(t, "amplitude");
   v.weight = keys.read_or(t, "weight", 1.0);
   return v;
@@ -231,7 +226,6 @@ FitSettings read_fit(const io::InputNode& f) {
   s.starts = schema("fit").read_integer_or(f, "starts", s.starts);
   s.max_iterations = schema("fit").read_integer_or(f, "max_iterations", s.max_iterations);
   s.model_step = schema("fit").read_or(f, "model_step", s.model_step);
-  if (!(s.model_step > 0.0 && s.model_step <= 1e-4)) f.fail("model_step", "must be in (0, 0.1 mm]");
   return s;
 }
 

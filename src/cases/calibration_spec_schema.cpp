@@ -166,12 +166,12 @@ io::InputSchema build() {
           {"material", "mapping", "required", "their material (`dem.surface.material.*`)"},
       }));
   s.push_back(material("dem.surface.material", "0.7"));
-  s.push_back(
-      InputSection("dem.loading", "",
-                   {
-                       {"velocity", "velocity", "50 mm/s", "surface speed, > 0"},
-                       {"displacement", "length", "3 mm", "shear travel of a monotonic test, > 0"},
-                   }));
+  s.push_back(InputSection(
+      "dem.loading", "",
+      {
+          {"velocity", "velocity", "50 mm/s", "surface speed", {}, {}, "> 0"},
+          {"displacement", "length", "3 mm", "shear travel of a monotonic test", {}, {}, "> 0"},
+      }));
   s.push_back(
       InputSection("dem.numerics", "",
                    {
@@ -205,11 +205,16 @@ io::InputSchema build() {
            {},
            {},
            "in (0, 10]"},
-          {"suction", "pressure", "0 kPa",
-           "matric suction s >= 0, constant while shearing; > 0: DEM with dem.capillary bridges, "
-           "model at this suction"},
-          {"displacement", "length", "dem.loading.displacement", "monotonic travel, > 0"},
-          {"cycles", "integer", "0", "two-way cycles (0: monotonic)"},
+          {"suction",
+           "pressure",
+           "0 kPa",
+           "matric suction, constant while shearing; > 0: DEM with dem.capillary bridges, model "
+           "at this suction",
+           {},
+           {},
+           "in [0, 100 MPa]"},
+          {"displacement", "length", "dem.loading.displacement", "monotonic travel", {}, {}, "> 0"},
+          {"cycles", "integer", "0", "two-way cycles (0: monotonic)", {}, {}, "in [0, 1000000]"},
           {"amplitude",
            "length",
            "required when cycles > 0",
@@ -242,8 +247,13 @@ io::InputSchema build() {
           {"points", "integer", "60", "bins per curve along the travel", {}, {}, "in [5, 2000]"},
           {"starts", "integer", "3", "starting points of the fit", {}, {}, "in [1, 50]"},
           {"max_iterations", "integer", "60", "trust-region iterations per start", {}, {}, ">= 1"},
-          {"model_step", "length", "0.01 mm",
-           "slip increment of the model's element tests, in (0, 0.1 mm]"},
+          {"model_step",
+           "length",
+           "0.01 mm",
+           "slip increment of the model's element tests",
+           {},
+           {},
+           "in (0, 0.1 mm]"},
       }));
   s.push_back(InputSection(
       "fit.parameters[]", "",

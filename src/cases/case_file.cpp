@@ -34,8 +34,7 @@ drivers::ShearProtocol read_protocol(const io::InputNode& root, double step) {
                                  "); got " + p.text("displacement"));
     return protocol;
   }
-  protocol.cycles = p.integer("cycles");
-  if (protocol.cycles < 0) p.fail("cycles", "must be an integer >= 0; got " + p.text("cycles"));
+  protocol.cycles = section.read_integer(p, "cycles");
   protocol.amplitude = section.read(p, "amplitude");
   protocol.post_cyclic_displacement =
       section.read_or(p, "post_cyclic_displacement", protocol.post_cyclic_displacement);

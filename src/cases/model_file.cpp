@@ -158,7 +158,6 @@ InterfaceDefinition read_interface_model(const io::InputNode& node) {
   p.psi_formed = cns.read(m, "psi_formed");
   p.c_int = cns.read_or(m, "cohesion", 0.0);
   d.unloading_ratio = cns.read_or(m, "unloading_ratio", 1.0);
-  if (d.unloading_ratio < 1.0) m.fail("unloading_ratio", "must be >= 1 (unloading is stiffer)");
   const io::InputNode band = m.at("band_thickness_d50");
   const io::InputSection& thickness = schema.section("cns_model.band_thickness_d50");
   thickness.expect_keys(band);

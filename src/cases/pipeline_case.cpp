@@ -5,7 +5,6 @@
 #include "cases/pipeline_case_parts.hpp"
 #include "cases/pipeline_case_schema.hpp"
 
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,6 +18,7 @@
 #include "cases/model_file.hpp"
 #include "core/constants.hpp"
 #include "core/dimension.hpp"
+#include "core/machine_memory.hpp"
 #include "core/quantity.hpp"
 #include "drivers/pullout_section_builder.hpp"
 #include "guidelines/ala2001_axial.hpp"
@@ -170,11 +170,7 @@ ZoneFactories read_zone(const io::InputNode& zone, const PipeInput& pipe, Pipeli
   } else if (out.axial_law == "tz_simple1") {
     // t_ult given, or the ALA T_u of the zone (coating and optional K0), never both.
     guidelines::TzSimple1Backbone b{};
-    const int type = a.integer("type");
-    if (type != 1 && type != 2)
-      a.fail("type",
-             "must be 1 (Reese and O'Neill 1987) or 2 (Mosher 1984); got " + a.text("type"));
-    b.type = static_cast<guidelines::TzSimple1Type>(type);
+    b.type = static_cast<guidelines::TzSimple1Type>(axial.read_integer(a, "type"));
     if (a.has("t_ult")) {
       if (a.has("coating") || a.has("K0"))
         a.fail(a.has("coating") ? "coating" : "K0",
@@ -338,10 +334,8 @@ PipelineCase read_pipeline_case(const io::InputNode& root) {
   } catch (const std::invalid_argument& e) {
     root.fail("", e.what());
   }
-  const long pages = ::sysconf(_SC_PHYS_PAGES);
-  const long page = ::sysconf(_SC_PAGE_SIZE);
-  if (pages > 0 && page > 0)
-    check_pipeline_memory(root, c, static_cast<double>(pages) * static_cast<double>(page));
+  if (const double machine = core::machine_memory_bytes(); machine > 0.0)
+    check_pipeline_memory(root, c, machine);
   // The root's own text, then the files it included, as the reader parsed them.
   const std::vector<io::InputNode::SourceFile>& sources = root.sources();
   c.text = sources.front().text;

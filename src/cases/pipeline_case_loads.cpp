@@ -224,10 +224,10 @@ std::vector<pipeline::LoadHistoryRow> read_history_rows(const io::InputNode& tab
                "[2 h, 60 K, 10 MPa]");
     pipeline::LoadHistoryRow r;
     r.label = row[0].as_text();
-    r.dT = row[1].as_quantity(dim::temperature_difference);
-    r.pressure = row[2].as_quantity(dim::pressure);
-    if (!(r.pressure >= 0.0)) row[2].fail("", "pressure must be >= 0");
-    if (std::abs(r.dT) > 500.0) row[1].fail("", "temperature_change must be in [-500, 500] K");
+    // The values of a stage's keys, in their ranges.
+    const io::InputSection& stage = schema("loads.stages[]");
+    r.dT = row[1].as_quantity_in(dim::temperature_difference, stage.range("temperature_change"));
+    r.pressure = row[2].as_quantity_in(dim::pressure, stage.range("pressure"));
     out.push_back(r);
   }
   return out;

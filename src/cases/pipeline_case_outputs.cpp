@@ -35,8 +35,7 @@ OutputSchedule read_schedule(const io::InputNode& n, const std::string& key) {
     s.kind = OutputSchedule::Kind::every_n_steps;
   }
   if (s.kind == OutputSchedule::Kind::every_n_steps) {
-    s.every = n.integer(every);
-    if (s.every < 1) n.fail(every, "must be >= 1; got " + n.text(every));
+    s.every = pipeline_case_schema().section("output").read_integer(n, every);
   }
   return s;
 }

@@ -8,6 +8,7 @@
 
 #include "cases/pipeline_case.hpp"
 #include "core/errors.hpp"
+#include "core/machine_memory.hpp"
 #include "core/quantity.hpp"
 #include "io/run_directory.hpp"
 #include "uq/normal_distribution.hpp"
@@ -88,6 +89,23 @@ std::size_t design_dimensions(const uq::Study& s, const std::vector<std::size_t>
   std::size_t d = s.inputs.size();
   for (std::size_t t : field_terms) d += t;
   return std::max<std::size_t>(d, 1);
+}
+
+/// A Latin hypercube keeps one permutation of the rows per coordinate (4 bytes per row and
+/// coordinate; a Monte Carlo design keeps nothing): refused up front, at the sample count,
+/// when that alone exceeds this machine's memory.
+void check_design_memory(const io::InputNode& study_root, bool overridden, std::size_t rows,
+                         std::size_t dimensions) {
+  const double machine = core::machine_memory_bytes();
+  const double need = 4.0 * static_cast<double>(rows) * static_cast<double>(dimensions);
+  if (machine <= 0.0 || need <= machine) return;
+  const std::string what = "the Latin hypercube of " + std::to_string(rows) + " rows and " +
+                           std::to_string(dimensions) + " coordinates needs " +
+                           core::format_number(need / 1e9, 3) + " GB of memory; this machine has " +
+                           core::format_number(machine / 1e9, 3) +
+                           " GB (fewer samples, or method: monte_carlo)";
+  if (overridden) throw core::InputError({}, "--samples", what);
+  study_root.at("sampling").fail("samples", what);
 }
 
 }  // namespace
@@ -251,7 +269,9 @@ UqPlan::UqPlan(uq::Study study, std::size_t samples)
   base_ = samples > 0 ? samples : study_.samples;
   // With sensitivity the design holds A (rows 0..N-1) and B (rows N..2N-1).
   const std::size_t rows = study_.sensitivity.enabled ? 2 * base_ : base_;
-  design_ = uq::SamplingDesign(study_.method, study_.seed, rows, design_dimensions(study_, terms));
+  const std::size_t dimensions = design_dimensions(study_, terms);
+  check_design_memory(study_root, samples > 0, rows, dimensions);
+  design_ = uq::SamplingDesign(study_.method, study_.seed, rows, dimensions);
 }
 
 std::size_t UqPlan::runs() const {

@@ -173,9 +173,7 @@ FieldInput read_field(const io::InputNode& n) {
   f.unit = unit_of(n);
   f.location = n.location();
   f.marginal = read_marginal(n, f.unit, uq_study_schema().section("fields[]"));
-  const int zone = n.integer("zone");
-  if (zone < 0) n.fail("zone", "a zone index is an integer >= 0");
-  f.zone = zone;
+  f.zone = uq_study_schema().section("fields[]").read_integer(n, "zone");
   f.covariance =
       field_covariance_from_name(uq_study_schema().section("fields[]").choice(n, "covariance"));
   const io::InputSection& keys = uq_study_schema().section("fields[]");
@@ -198,12 +196,8 @@ Study read_study(const io::InputNode& root) {
   const io::InputNode sampling = root.at("sampling");
   schema.section("sampling").expect_keys(sampling);
   s.method = sampling_method_from_name(schema.section("sampling").choice(sampling, "method"));
-  const int samples = sampling.integer("samples");
-  if (samples < 1) sampling.fail("samples", "must be >= 1");
-  s.samples = std::size_t(samples);
-  const int seed = sampling.integer_or("seed", 1);
-  if (seed < 0) sampling.fail("seed", "must be >= 0");
-  s.seed = std::uint64_t(seed);
+  s.samples = std::size_t(schema.section("sampling").read_integer(sampling, "samples"));
+  s.seed = std::uint64_t(schema.section("sampling").read_integer_or(sampling, "seed", 1));
   s.confidence = schema.section("").read_or(root, "confidence", 0.95);
   if (root.has("inputs")) s.inputs = read_inputs(root.at("inputs"));
   s.correlation =
@@ -262,9 +256,8 @@ Study read_study(const io::InputNode& root) {
     const io::InputNode n = root.at("sensitivity");
     schema.section("sensitivity").expect_keys(n);
     s.sensitivity.enabled = true;
-    const int resamples = n.integer_or("resamples", 200);
-    if (resamples < 10) n.fail("resamples", "at least 10 bootstrap resamples");
-    s.sensitivity.resamples = std::size_t(resamples);
+    s.sensitivity.resamples =
+        std::size_t(schema.section("sensitivity").read_integer_or(n, "resamples", 200));
     if (s.method != SamplingMethod::monte_carlo)
       sampling.fail("method",
                     "Sobol indices (sensitivity) need method: monte_carlo: the "

@@ -84,17 +84,23 @@ io::InputSchema build() {
       },
       "A study needs at least one input, interface group or field. Sample i's inputs are a "
       "function of the seed, i and the sample count only (docs/uq.md)."));
-  s.push_back(InputSection(
-      "sampling", "",
-      {
-          {"method",
-           "",
-           "required",
-           "monte_carlo or latin_hypercube (Sobol indices need monte_carlo)",
-           {"monte_carlo", "latin_hypercube"}},
-          {"samples", "integer", "required", "number of samples N, >= 1 (`--samples` overrides)"},
-          {"seed", "integer", "1", "seed of the design, >= 0"},
-      }));
+  s.push_back(
+      InputSection("sampling", "",
+                   {
+                       {"method",
+                        "",
+                        "required",
+                        "monte_carlo or latin_hypercube (Sobol indices need monte_carlo)",
+                        {"monte_carlo", "latin_hypercube"}},
+                       {"samples",
+                        "integer",
+                        "required",
+                        "number of samples N (`--samples` overrides)",
+                        {},
+                        {},
+                        "in [1, 1000000]"},
+                       {"seed", "integer", "1", "seed of the design", {}, {}, "in [0, 2147483647]"},
+                   }));
   s.push_back(
       InputSection("inputs[]", "distribution",
                    with({{"name", "text", "required", "the input's name (column of samples.csv)"},
@@ -141,7 +147,13 @@ io::InputSchema build() {
   s.push_back(InputSection(
       "fields[]", "distribution",
       with({{"name", "text", "required", "the field's name (columns NAME_0, NAME_1, ...)"},
-            {"zone", "integer", "required", "soil zone (0 first), >= 0, one field per zone"},
+            {"zone",
+             "integer",
+             "required",
+             "soil zone (0 first), one field per zone",
+             {},
+             {},
+             ">= 0"},
             {"key", "text", "required", "zone-relative key path, e.g. cover, axial.friction_angle"},
             {"covariance",
              "",
@@ -175,11 +187,16 @@ io::InputSchema build() {
            "limits on the largest compressive strain, as magnitudes (each in (0, 1))"},
       },
       "The exceedance of utilisation 1 (the case's own strain limits) is always reported."));
-  s.push_back(InputSection(
-      "sensitivity", "",
-      {
-          {"resamples", "integer", "200", "bootstrap resamples of the index intervals, >= 10"},
-      }));
+  s.push_back(InputSection("sensitivity", "",
+                           {
+                               {"resamples",
+                                "integer",
+                                "200",
+                                "bootstrap resamples of the index intervals",
+                                {},
+                                {},
+                                "in [10, 100000]"},
+                           }));
   return io::InputSchema(
       "uq_study", "Probabilistic studies (`kind: uq_study`, `aspi uq`)",
       "A study samples the uncertain inputs of one pipeline case and runs one pipeline per "

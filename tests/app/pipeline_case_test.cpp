@@ -418,6 +418,14 @@ TEST(PipelineCase, BadHistoryNamesTheKey) {
   EXPECT_EQ(bad("    table: {rows: [[0 h, 10 K, -1 MPa]]}\n").key(),
             "loads.history.table.rows[0][2]");
   EXPECT_EQ(bad("    table: {rows: [[0 h, 10, 1 MPa]]}\n").key(), "loads.history.table.rows[0][1]");
+  // A row's values keep the ranges of a stage's keys, shown in the unit written.
+  const core::InputError hot = bad("    table: {rows: [[0 h, 0 K, 1 MPa], [1 h, 600 K, 1 MPa]]}\n");
+  EXPECT_EQ(hot.key(), "loads.history.table.rows[1][1]");
+  EXPECT_NE(std::string(hot.what()).find("must be in [-500, 500] K; got 600 K"), std::string::npos)
+      << hot.what();
+  EXPECT_NE(std::string(bad("    table: {rows: [[0 h, 0 K, 2000000 kPa]]}\n").what())
+                .find("must be in [0, 1e+06] kPa; got 2000000 kPa"),
+            std::string::npos);
   EXPECT_EQ(bad("    cycles: {count: 2, temperature_high: 60 K}\n"
                 "    table: {rows: [[0 h, 10 K, 1 MPa]]}\n")
                 .key(),

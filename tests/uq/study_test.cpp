@@ -79,6 +79,15 @@ TEST(Study, BadInputIsAnErrorAtItsKey) {
       error_of(with(kStudy, "[[1, 0.2], [0.2, 1]]", "[[1, 0.2], [0.3, 1]]")).find("not symmetric"),
       std::string::npos);
   EXPECT_NE(error_of(with(kStudy, "samples: 50", "samples: 0")).find("samples"), std::string::npos);
+  // Counts are bounded before anything is drawn (a hostile 2e9 samples would fill the memory).
+  EXPECT_NE(error_of(with(kStudy, "samples: 50", "samples: 2000000000"))
+                .find("sampling.samples': must be an integer in [1, 1000000]; got 2000000000"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(kStudy, "seed: 4", "seed: -1")).find("sampling.seed"), std::string::npos);
+  EXPECT_NE(error_of(with(kStudy, "latin_hypercube", "monte_carlo") +
+                     "sensitivity: {resamples: 1000000000}\n")
+                .find("sensitivity.resamples': must be an integer in [10, 100000]"),
+            std::string::npos);
   EXPECT_NE(error_of(with(kStudy, "sd: 0.1 m", "sd: 0 m")).find("inputs[0].sd"), std::string::npos);
   EXPECT_NE(error_of(with(kStudy, "segment_length", "segment_lenght")).find("did you mean"),
             std::string::npos);
