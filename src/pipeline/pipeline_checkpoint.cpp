@@ -20,10 +20,12 @@ namespace aspi::pipeline {
 
 namespace {
 
-// Format 4 holds the converged state before the last one (the predictor's secant) and the
-// increments of the steps a repeated step starts from, and ends with the FNV-1a 64 hash of every
-// byte before it (format 3 had no repeated steps, format 2 neither of the others).
-constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '4'};
+// Format 5 writes the load position and the step records field by field, so that equal states
+// give equal files (format 4 wrote them as raw structs, padding bytes included). Format 4 added
+// the converged state before the last one (the predictor's secant) and the increments of the
+// steps a repeated step starts from; every format from 3 on ends with the FNV-1a 64 hash of every
+// byte before it.
+constexpr char kMagic[8] = {'A', 'S', 'P', 'I', 'P', 'C', 'K', '5'};
 constexpr std::size_t kChecksumBytes = sizeof(std::uint64_t);
 
 double wall_seconds() {
@@ -65,6 +67,7 @@ class Reader {
     take(v.data(), n * sizeof(T));
     return v;
   }
+  std::size_t left() const { return bytes_.size() - pos_; }
   [[noreturn]] void fail(const std::string& why) const {
     throw PipelineAnalysis::CheckpointRefused("checkpoint " + file_ + ": " + why);
   }
@@ -80,6 +83,57 @@ class Reader {
   std::string file_;
   std::size_t pos_ = 0;
 };
+
+// The load position and the step records, field by field.
+void put_position(Writer& w, const PipelineAnalysis::LoopState& at) {
+  w.put<std::int32_t>(at.stage);
+  w.put(at.lambda);
+  w.put(at.dl);
+  w.put<std::int32_t>(at.step);
+  w.put(at.dl_last);
+}
+
+PipelineAnalysis::LoopState get_position(Reader& r) {
+  PipelineAnalysis::LoopState at;
+  at.stage = r.get<std::int32_t>();
+  at.lambda = r.get<double>();
+  at.dl = r.get<double>();
+  at.step = r.get<std::int32_t>();
+  at.dl_last = r.get<double>();
+  return at;
+}
+
+static_assert(sizeof(StepRecord) == 168,
+              "a StepRecord field was added or removed: write and read it in put_record and "
+              "get_record, and change the checkpoint format");
+constexpr std::size_t kRecordBytes = 5 * sizeof(std::int32_t) + 18 * sizeof(double);
+
+void put_record(Writer& w, const StepRecord& h) {
+  for (const int v : {h.stage, h.step, h.cycle, h.newton_iterations, h.cuts})
+    w.put<std::int32_t>(v);
+  for (const double v : {h.lambda, h.dT, h.pressure, h.ground_factor, h.N_max, h.N_min, h.eps_max,
+                         h.eps_min, h.ux_start, h.ux_end, h.sigma_vm_max, h.eps_bending_max})
+    w.put(v);
+  for (const auto* reaction : {&h.reaction_start, &h.reaction_end})
+    for (const double v : *reaction) w.put(v);
+}
+
+std::vector<StepRecord> get_records(Reader& r) {
+  const auto n = r.get<std::uint64_t>();
+  if (n > r.left() / kRecordBytes) r.fail("truncated");
+  std::vector<StepRecord> records(n);
+  for (StepRecord& h : records) {
+    for (int* v : {&h.stage, &h.step, &h.cycle, &h.newton_iterations, &h.cuts})
+      *v = r.get<std::int32_t>();
+    for (double* v :
+         {&h.lambda, &h.dT, &h.pressure, &h.ground_factor, &h.N_max, &h.N_min, &h.eps_max,
+          &h.eps_min, &h.ux_start, &h.ux_end, &h.sigma_vm_max, &h.eps_bending_max})
+      *v = r.get<double>();
+    for (auto* reaction : {&h.reaction_start, &h.reaction_end})
+      for (double& v : *reaction) v = r.get<double>();
+  }
+  return records;
+}
 
 /// What a checkpoint must agree on with the analysis that resumes it.
 struct Fingerprint {
@@ -226,13 +280,14 @@ void PipelineAnalysis::write_checkpoint(const LoopState& at) {
     Writer w;
     w.bytes.insert(w.bytes.end(), kMagic, kMagic + sizeof(kMagic));
     w.put(fingerprint(setup_));
-    w.put(at);
+    put_position(w, at);
     w.put_array(x_all.data(), x_all.size());
     w.put_array(x_prev_all.data(), x_prev_all.size());
     w.put_array(repeat_loads.data(), repeat_loads.size());
     w.put_array(repeat_dx.data(), repeat_dx.size());
     w.put_array(springs.data(), springs.size());
-    w.put_array(history_.data(), history_.size());
+    w.put<std::uint64_t>(history_.size());
+    for (const StepRecord& h : history_) put_record(w, h);
     const std::string extra = extra_save_ ? extra_save_() : std::string();
     w.put_array(extra.data(), extra.size());
     w.put(core::fnv1a64_bytes(w.bytes.data(), w.bytes.size()));
@@ -301,14 +356,14 @@ PipelineAnalysis::LoopState PipelineAnalysis::read_checkpoint_content() {
   // The checksum shows that aspi wrote the content; what follows also checks that the content
   // is one this analysis can continue from (positions, sizes, finite values), so that nothing
   // is read past its block and no NaN enters a result.
-  const LoopState at = r.get<LoopState>();
+  const LoopState at = get_position(r);
   check_position(at, setup_.stages.size(), r);
   const std::vector<double> x = r.get_array<double>();
   const std::vector<double> x_prev = r.get_array<double>();
   const std::vector<double> repeat_loads = r.get_array<double>();
   const std::vector<double> repeat_dx = r.get_array<double>();
   const std::vector<double> springs = r.get_array<double>();
-  std::vector<StepRecord> history = r.get_array<StepRecord>();
+  std::vector<StepRecord> history = get_records(r);
   const std::vector<char> extra = r.get_array<char>();
   const PetscInt n_nodes = setup_.elements + 1;
   if (static_cast<PetscInt>(x.size()) != n_nodes * kDofsPerNode || x_prev.size() != x.size())

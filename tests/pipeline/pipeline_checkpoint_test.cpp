@@ -238,6 +238,26 @@ std::vector<char> resealed(std::vector<char> bytes, std::size_t offset, const vo
   return bytes;
 }
 
+TEST(PipelineCheckpoint, TwoRunsStoppedAtTheSameStepWriteTheSameBytes) {
+  // No padding or other unset bytes: equal states give equal files (and checksums).
+  std::vector<std::vector<char>> files;
+  for (int run = 0; run < 2; ++run) {
+    const std::string file = temp_file("aspi_pipeline_bytes_" + std::to_string(run));
+    {
+      PipelineAnalysis a(cyclic_setup());
+      a.set_checkpoint(file, 1e9);
+      int steps = 0;
+      a.set_stop_request([&steps] { return ++steps == 8; });
+      EXPECT_THROW(a.run(), PipelineAnalysis::Interrupted);
+    }
+    std::ifstream in(file, std::ios::binary);
+    files.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::remove(file.c_str());
+  }
+  ASSERT_GT(files[0].size(), 1000u);
+  EXPECT_TRUE(files[0] == files[1]);
+}
+
 TEST(PipelineCheckpoint, RefusesSealedContentThatNoRunCouldHaveWritten) {
   const std::string file = temp_file("aspi_pipeline_sealed");
   {
@@ -250,11 +270,12 @@ TEST(PipelineCheckpoint, RefusesSealedContentThatNoRunCouldHaveWritten) {
   std::ifstream in(file, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
-  // Layout (format 4): magic (8 bytes), the inputs' fingerprint (4 x 8), the loop state, then
-  // arrays as a count (8) and their values: the solution, the previous one, the repeated steps'
-  // loads and their increments, the node blocks.
+  // Layout (format 5): magic (8 bytes), the inputs' fingerprint (4 x 8), the load position
+  // (stage int32, lambda, dl, step int32, dl_last: 32 bytes), then arrays as a count (8) and
+  // their values: the solution, the previous one, the repeated steps' loads and their
+  // increments, the node blocks.
   const std::size_t at = 8 + 32;
-  const std::size_t solution = at + sizeof(PipelineAnalysis::LoopState) + 8;
+  const std::size_t solution = at + 32 + 8;
   const int stage = 7;  // the programme has 5 stages
   const double nan = std::nan("");
   const double block = 1e300;  // the first node block's length
