@@ -1,7 +1,12 @@
 // Unit tests of the interface model reader: the roughness law, the hardness rule, n_b: auto.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "cases/model_file.hpp"
@@ -62,20 +67,30 @@ TEST(InterfaceModelFile, AutoPeakSensitivityReproducesTheMeasuredPeak) {
 }
 
 TEST(InterfaceModelFile, AutoPeakSensitivityOutOfReachIsAnInputErrorAtTheKey) {
-  // An 85 deg peak over a 33.5 deg critical state: the bracket of the root grows to the top of
-  // the key's range [0, 20], where the direct shear gives up: bad input at n_b (with the n_b
-  // tried), not a numerical failure.
+  // The dense sand made very loose (I_D 5 %: state parameter above 0 at 34 kPa, so the peak
+  // sensitivity lowers the peak), a 60 deg peak over a 33.5 deg critical state: the bracket of
+  // the root grows to the top of the key's range [0, 20] without reaching it: bad input at n_b.
+  std::ifstream dense(kModels + "soils/fujian_sand_dense.yaml");
+  std::string soil((std::istreambuf_iterator<char>(dense)), std::istreambuf_iterator<char>());
+  soil.replace(soil.find("relative_density: 0.85"), 22, "relative_density: 0.05");
+  const std::filesystem::path loose = std::filesystem::temp_directory_path() /
+                                      ("aspi_loose_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(loose) << soil;
   std::string yaml =
-      surface_yaml("0.38 mm", 59.0, "friction: {delta_peak: 85 deg, delta_cs: 33.5 deg}\n");
+      surface_yaml("0.38 mm", 59.0, "friction: {delta_peak: 60 deg, delta_cs: 33.5 deg}\n");
+  yaml.replace(yaml.find(kModels + "soils/fujian_sand_dense.yaml"),
+               (kModels + "soils/fujian_sand_dense.yaml").size(), loose.string());
   yaml.replace(yaml.find("n_b: 1.5"), 8, "n_b: auto");
   try {
     cases::read_interface_model(io::InputNode::from_string(yaml, "steep.yaml"));
-    FAIL() << "expected an InputError";
+    ADD_FAILURE() << "expected an InputError";
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.key(), "cns_model.n_b") << e.what();
     EXPECT_NE(std::string(e.what()).find("steep.yaml:13:8:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("n_b = 20 failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no n_b in [0, 20] reaches delta_peak"), std::string::npos)
+        << e.what();
   }
+  std::filesystem::remove(loose);
 }
 
 TEST(InterfaceModelFile, UnknownCnsKeyIsAnInputError) {
