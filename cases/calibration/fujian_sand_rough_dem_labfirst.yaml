@@ -6,7 +6,7 @@
 # and scatters by 8 deg between seeds), 20 mm high (a 10 mm box is about 4 degrees too strong),
 # the thesis' ridged pipe clump (rows 1.07 mm apart across the shear direction), radius-expansion
 # target 0.396 (I_D 85 %), rolling strength 0.5 for soil and pipe and pipe friction 17 deg instead
-# of the thesis's 0.8 and 20 deg (see dem_reference/results/issue4_strength_study/README.md: with
+# of the thesis's 0.8 and 20 deg (see dem_reference/results/strength_study/README.md: with
 # those the boxes are 3-5 degrees too strong, and the smooth lab angle lies below a 20 deg micro
 # friction). 10 mm of travel: at 6 mm the box is still softening (its last fifth 35 deg at 34 kPa
 # against 30 deg at 8-10 mm, where the full box also levels off). k_n is fitted: the CNS test's

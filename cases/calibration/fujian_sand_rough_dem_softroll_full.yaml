@@ -3,7 +3,7 @@
 # the thesis's rolling strength 0.8 and a rolling stiffness of 0.2 for soil and pipe, about a
 # quarter of the thesis's 0.8 / 0.7 (between equal spheres, the stiffness on PFC's effective
 # radius; the strength stays YADE's: a calibration to the lab, not a reading of the thesis). In
-# the 30 x 30 x 20 mm strength-study box (dem_reference/results/issue4_strength_study) the
+# the 30 x 30 x 20 mm strength-study box (dem_reference/results/strength_study) the
 # lab-first micro-parameters (rolling strength 0.5, stiffness 0.8 / 0.7) peak at 39.2 deg and end
 # at 31.7 deg at 8 mm; these at 37.9 and 32.6 (lab 37.9 / 33.5): the softer rolling takes 1.3 deg
 # off the peak and puts 0.9 deg on the critical state.
