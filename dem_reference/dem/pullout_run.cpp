@@ -1,7 +1,6 @@
 // `kind: pullout` in the run frame: equilibrium and pull, the progress line, history.csv and
 // summary.json of the thesis' Chapter 7 model.
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -119,7 +118,8 @@ class PulloutRun final : public VirtualTest {
     if (seconds_since(t_progress_) >= c_.output.progress_every) {
       std::cerr << "aspi-dem run: pullout: " << progress_line() << "\n";
       t_progress_ = Clock::now();
-      progress_top_ = {sim.time(), sim.walls[3].point.z};
+      line_time_ = sim.time();
+      line_top_z_ = sim.walls[3].point.z;
     }
   }
 
@@ -202,7 +202,8 @@ class PulloutRun final : public VirtualTest {
     setup_seconds_ = setup_seconds;
     t_progress_ = t_phase_ = Clock::now();
     steps_phase_ = po_.sim().steps();
-    progress_top_ = {po_.sim().time(), po_.sim().walls[3].point.z};
+    line_time_ = po_.sim().time();
+    line_top_z_ = po_.sim().walls[3].point.z;
   }
 
   /// Where the run stands: the pull's displacement, force and time left, or the equilibration.
@@ -227,10 +228,10 @@ class PulloutRun final : public VirtualTest {
            << " kPa at " << sim.walls[3].velocity.z * 1e3 << " mm/s";
       // The servo's speed follows the force noise; the mean since the last line says whether
       // the packing still compacts.
-      const double dt_line = sim.time() - progress_top_[0];
+      const double dt_line = sim.time() - line_time_;
       if (dt_line > 0.0)
-        line << " (mean " << (sim.walls[3].point.z - progress_top_[1]) / dt_line * 1e3
-             << " mm/s over " << dt_line * 1e3 << " ms)";
+        line << " (mean " << (sim.walls[3].point.z - line_top_z_) / dt_line * 1e3 << " mm/s over "
+             << dt_line * 1e3 << " ms)";
       line << ", " << sps * particles << " particle-steps/s";
     }
     return line.str();
@@ -244,8 +245,9 @@ class PulloutRun final : public VirtualTest {
   Clock::time_point t_progress_;
   Clock::time_point t_phase_;  ///< start of the current phase (for the rate in the line)
   long steps_phase_ = 0;
-  std::array<double, 2> progress_top_{};  ///< [s, m] time and top wall height at the last line
-};                                        // class PulloutRun
+  double line_time_ = 0.0;   ///< [s] simulated time at the last progress line
+  double line_top_z_ = 0.0;  ///< [m] top wall height at the last progress line
+};                           // class PulloutRun
 
 }  // namespace
 

@@ -82,14 +82,14 @@ pipeline::GroundPattern read_table(const io::InputNode& n, double length) {
   if (!rows.is_sequence() || rows.size() != g.table_factor.size())
     n.fail("displacement", "must be a list of " + std::to_string(g.table_factor.size()) +
                                " rows, one per load factor");
+  // Each value in the scalar displacement's range (zeros allowed: a table holds the ground at
+  // rest too).
+  const io::ValueRange range = schema("loads.ground_movement").range("displacement");
   for (std::size_t j = 0; j < rows.size(); ++j) {
     const io::InputNode row = rows[j];
     if (!row.is_sequence() || row.size() != g.table_x.size())
       row.fail("", "must be a list of " + std::to_string(g.table_x.size()) +
                        " displacements, one per chainage");
-    // Each value in the scalar displacement's range (zeros allowed: a table holds the ground
-    // at rest too).
-    const io::ValueRange range = schema("loads.ground_movement").range("displacement");
     for (std::size_t i = 0; i < row.size(); ++i)
       g.values.push_back(row[i].as_quantity_in(dim::length, range));
   }
@@ -214,6 +214,8 @@ std::vector<pipeline::LoadHistoryRow> read_history_rows(const io::InputNode& tab
   const io::InputNode rows = table.at("rows");
   if (!rows.is_sequence() || rows.size() == 0)
     table.fail("rows", "must be a non-empty list of [label, temperature_change, pressure]");
+  // The values of a stage's keys, in their ranges.
+  const io::InputSection& stage = schema("loads.stages[]");
   std::vector<pipeline::LoadHistoryRow> out;
   out.reserve(rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -224,8 +226,6 @@ std::vector<pipeline::LoadHistoryRow> read_history_rows(const io::InputNode& tab
                "[2 h, 60 K, 10 MPa]");
     pipeline::LoadHistoryRow r;
     r.label = row[0].as_text();
-    // The values of a stage's keys, in their ranges.
-    const io::InputSection& stage = schema("loads.stages[]");
     r.dT = row[1].as_quantity_in(dim::temperature_difference, stage.range("temperature_change"));
     r.pressure = row[2].as_quantity_in(dim::pressure, stage.range("pressure"));
     out.push_back(r);

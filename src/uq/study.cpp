@@ -172,11 +172,10 @@ FieldInput read_field(const io::InputNode& n) {
   f.key = n.text("key");
   f.unit = unit_of(n);
   f.location = n.location();
-  f.marginal = read_marginal(n, f.unit, uq_study_schema().section("fields[]"));
-  f.zone = uq_study_schema().section("fields[]").read_integer(n, "zone");
-  f.covariance =
-      field_covariance_from_name(uq_study_schema().section("fields[]").choice(n, "covariance"));
   const io::InputSection& keys = uq_study_schema().section("fields[]");
+  f.marginal = read_marginal(n, f.unit, keys);
+  f.zone = keys.read_integer(n, "zone");
+  f.covariance = field_covariance_from_name(keys.choice(n, "covariance"));
   f.correlation_length = keys.read(n, "correlation_length");
   f.segment_length = keys.read(n, "segment_length");
   f.energy = keys.read_or(n, "energy", 0.99);
